@@ -1,0 +1,170 @@
+# Top-level CMakeLists.txt of the out-of-tree CGAL package Polyhedral_dual_mesh_3.
+#
+# In-tree CGAL packages have no top-level CMakeLists.txt (see CONVENTIONS.md 2.11); this
+# one builds the examples (including the command-line tool `polydual_mesh`) and the tests,
+# and installs the headers with a CMake package config so that users can write
+#
+#   find_package(Polyhedral_dual_mesh_3 REQUIRED)
+#   target_link_libraries(app PRIVATE Polyhedral_dual_mesh_3::Polyhedral_dual_mesh_3)
+#
+# The examples/ and test/ CMakeLists.txt also work as standalone projects.
+
+cmake_minimum_required(VERSION 3.12...3.31)
+project(Polyhedral_dual_mesh_3 VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# Default to an optimised build (CGAL warns about unoptimised builds). Test programs keep
+# their asserts even in Release, see test/Polyhedral_dual_mesh_3/CMakeLists.txt.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING
+      "Choose the type of build: Debug Release RelWithDebInfo MinSizeRel." FORCE)
+endif()
+
+set(PDM3_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+    "Shared test directory (contains geometry/ and tools/); passed to the tests")
+option(PDM3_INSTALL_TOOL "Install the command-line tool polydual_mesh" ON)
+
+# include(CTest) must come BEFORE find_package(CGAL): CGAL_add_test.cmake declares
+# option(BUILD_TESTING OFF), and if it runs first no ctest test is registered.
+include(CTest)
+
+# No version in find_package: find_package(CGAL 5.5) would reject CGAL 6.x
+# (CGALConfigVersion requires the same major version).
+find_package(CGAL REQUIRED)
+if(NOT DEFINED CGAL_VERSION OR CGAL_VERSION VERSION_LESS 5.5)
+  message(FATAL_ERROR
+    "Polyhedral_dual_mesh_3 requires CGAL >= 5.5 (found: '${CGAL_VERSION}').")
+endif()
+message(STATUS "Polyhedral_dual_mesh_3: using CGAL ${CGAL_VERSION}")
+
+# ----------------------------------------------------------------------------
+# Optional dependencies (visible in examples/ and test/ below this directory)
+# ----------------------------------------------------------------------------
+find_package(Eigen3 3.1.0 QUIET)
+include(CGAL_Eigen3_support)
+if(TARGET CGAL::Eigen3_support)
+  message(STATUS "Polyhedral_dual_mesh_3: Eigen3 found (CGAL::Eigen3_support)")
+else()
+  message(STATUS "NOTICE: Eigen3 not found; code that needs it will not be compiled")
+endif()
+
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+if(TARGET CGAL::TBB_support)
+  message(STATUS "Polyhedral_dual_mesh_3: TBB found (CGAL::TBB_support, CGAL_LINKED_WITH_TBB)")
+else()
+  message(STATUS "NOTICE: TBB not found; the programs will run sequentially")
+endif()
+
+# TetGen (Debian: libtet1.5-dev -> /usr/include/tetgen.h, libtet.so). The imported
+# target defines TETLIBRARY (library interface of tetgen.h) and CGAL_PDM3_HAS_TETGEN.
+find_path(PDM3_TETGEN_INCLUDE_DIR NAMES tetgen.h)
+find_library(PDM3_TETGEN_LIBRARY NAMES tet tetgen)
+mark_as_advanced(PDM3_TETGEN_INCLUDE_DIR PDM3_TETGEN_LIBRARY)
+if(PDM3_TETGEN_INCLUDE_DIR AND PDM3_TETGEN_LIBRARY AND NOT TARGET PDM3::TetGen)
+  add_library(PDM3::TetGen UNKNOWN IMPORTED)
+  set_target_properties(PDM3::TetGen PROPERTIES
+    IMPORTED_LOCATION "${PDM3_TETGEN_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${PDM3_TETGEN_INCLUDE_DIR}"
+    INTERFACE_COMPILE_DEFINITIONS "TETLIBRARY;CGAL_PDM3_HAS_TETGEN")
+  message(STATUS "Polyhedral_dual_mesh_3: TetGen found (${PDM3_TETGEN_LIBRARY})")
+else()
+  message(STATUS "NOTICE: TetGen not found; the TetGen point source will not be available")
+endif()
+
+# ----------------------------------------------------------------------------
+# The header-only library target
+# ----------------------------------------------------------------------------
+add_library(Polyhedral_dual_mesh_3 INTERFACE)
+target_include_directories(Polyhedral_dual_mesh_3 INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+# CGALConfig.cmake makes CGAL::CGAL an ALIAS of the imported target `CGAL`; the export
+# therefore records `CGAL` (see the shim in the generated package config below).
+target_link_libraries(Polyhedral_dual_mesh_3 INTERFACE CGAL::CGAL)
+target_compile_features(Polyhedral_dual_mesh_3 INTERFACE cxx_std_17)
+add_library(Polyhedral_dual_mesh_3::Polyhedral_dual_mesh_3 ALIAS Polyhedral_dual_mesh_3)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+add_subdirectory(examples/Polyhedral_dual_mesh_3)
+if(BUILD_TESTING)
+  add_subdirectory(test/Polyhedral_dual_mesh_3)
+endif()
+
+# ----------------------------------------------------------------------------
+# Installation: headers, exported target, package config
+# ----------------------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(PDM3_CONFIG_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/cmake/Polyhedral_dual_mesh_3")
+
+install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/include/"
+        DESTINATION include
+        FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
+
+install(TARGETS Polyhedral_dual_mesh_3 EXPORT Polyhedral_dual_mesh_3Targets)
+install(EXPORT Polyhedral_dual_mesh_3Targets
+        NAMESPACE Polyhedral_dual_mesh_3::
+        FILE Polyhedral_dual_mesh_3Targets.cmake
+        DESTINATION "${PDM3_CONFIG_INSTALL_DIR}")
+
+if(PDM3_INSTALL_TOOL AND TARGET polydual_mesh AND NOT CMAKE_VERSION VERSION_LESS 3.13)
+  # OPTIONAL: `cmake --install` still works when the tool has not been built.
+  install(TARGETS polydual_mesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" OPTIONAL)
+endif()
+
+# The config template is generated here, so the source tree needs no .in file.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/Polyhedral_dual_mesh_3Config.cmake.in" [=[
+# Package config of Polyhedral_dual_mesh_3 (header-only CGAL package).
+@PACKAGE_INIT@
+
+include(CMakeFindDependencyMacro)
+# No version here, for the same reason as in the package's own CMakeLists.txt.
+find_dependency(CGAL)
+if(CGAL_VERSION VERSION_LESS 5.5)
+  set(Polyhedral_dual_mesh_3_FOUND FALSE)
+  set(Polyhedral_dual_mesh_3_NOT_FOUND_MESSAGE
+      "Polyhedral_dual_mesh_3 requires CGAL >= 5.5 (found: ${CGAL_VERSION})")
+  return()
+endif()
+
+# The exported target links `CGAL`, the real name behind the alias CGAL::CGAL that
+# CGALConfig.cmake defines; provide it should a CGAL config define only CGAL::CGAL.
+if(NOT TARGET CGAL AND TARGET CGAL::CGAL)
+  add_library(CGAL INTERFACE IMPORTED)
+  set_target_properties(CGAL PROPERTIES INTERFACE_LINK_LIBRARIES CGAL::CGAL)
+endif()
+
+if(NOT TARGET Polyhedral_dual_mesh_3::Polyhedral_dual_mesh_3)
+  include("${CMAKE_CURRENT_LIST_DIR}/Polyhedral_dual_mesh_3Targets.cmake")
+endif()
+set_and_check(Polyhedral_dual_mesh_3_INCLUDE_DIR "@PACKAGE_PDM3_INSTALL_INCLUDEDIR@")
+check_required_components(Polyhedral_dual_mesh_3)
+]=])
+
+set(PDM3_INSTALL_INCLUDEDIR include)
+configure_package_config_file(
+  "${CMAKE_CURRENT_BINARY_DIR}/Polyhedral_dual_mesh_3Config.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/Polyhedral_dual_mesh_3Config.cmake"
+  INSTALL_DESTINATION "${PDM3_CONFIG_INSTALL_DIR}"
+  PATH_VARS PDM3_INSTALL_INCLUDEDIR)
+
+if(CMAKE_VERSION VERSION_LESS 3.14)
+  write_basic_package_version_file(
+    "${CMAKE_CURRENT_BINARY_DIR}/Polyhedral_dual_mesh_3ConfigVersion.cmake"
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+else()
+  write_basic_package_version_file(
+    "${CMAKE_CURRENT_BINARY_DIR}/Polyhedral_dual_mesh_3ConfigVersion.cmake"
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+endif()
+
+install(FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/Polyhedral_dual_mesh_3Config.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/Polyhedral_dual_mesh_3ConfigVersion.cmake"
+  DESTINATION "${PDM3_CONFIG_INSTALL_DIR}")

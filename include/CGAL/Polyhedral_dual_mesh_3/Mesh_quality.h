@@ -1,0 +1,485 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_MESH_QUALITY_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_MESH_QUALITY_H
+
+#include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+
+/*!
+\ingroup PkgPolyhedralDualMesh3Classes
+\brief Quality measures of a `Polyhedral_mesh_3`, computed as OpenFOAM's `checkMesh` does.
+Angles are in degrees.
+*/
+struct Mesh_quality
+{
+  std::size_t cells = 0, faces = 0, internal_faces = 0, points = 0;
+  double min_volume = 0, max_volume = 0, total_volume = 0;
+  double max_volume_ratio = 1;           ///< max over internal faces of larger / smaller neighbour volume
+  double max_non_orthogonality = 0;      ///< degrees
+  double average_non_orthogonality = 0;  ///< degrees, over internal faces
+  double max_skewness = 0;
+  double max_warpage = 0;                ///< degrees: max angle between a fan triangle's normal and the face normal
+  std::size_t concave_cells = 0, non_closed_cells = 0, negative_volume_cells = 0, wrongly_oriented_faces = 0;
+  std::vector<double> patch_area;        ///< one per patch, same order as `Polyhedral_mesh_3::patches`
+};
+
+namespace internal {
+
+typedef std::array<double, 3> Vec3;
+
+inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {{a[0] + b[0], a[1] + b[1], a[2] + b[2]}}; }
+inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+inline Vec3 operator*(double s, const Vec3& a) { return {{s * a[0], s * a[1], s * a[2]}}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 cross(const Vec3& a, const Vec3& b)
+{ return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}}; }
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+/// OpenFOAM's constants (doubleScalar.H).
+const double foam_small = 1e-15;
+const double foam_v_small = 1e-300;
+const double foam_root_v_small = 1e-150;
+
+inline double angle_degrees(const Vec3& a, const Vec3& b)
+{
+  return std::atan2(norm(cross(a, b)), dot(a, b)) * 180.0 / 3.14159265358979323846;
+}
+
+inline Vec3 face_average_point(const Polyhedral_mesh_3& mesh, const std::vector<std::size_t>& f)
+{
+  Vec3 c = {{0, 0, 0}};
+  for(std::size_t id : f) c = c + mesh.points[id];
+  return (1.0 / double(f.size())) * c;
+}
+
+/// Face centre and area vector as in primitiveMeshFaceCentresAndAreas.C.
+inline void face_centre_and_area(const Polyhedral_mesh_3& mesh, const std::vector<std::size_t>& f,
+                                 Vec3& centre, Vec3& area)
+{
+  const std::vector<std::array<double, 3> >& p = mesh.points;
+  if(f.size() == 3)
+  {
+    centre = (1.0 / 3.0) * (p[f[0]] + p[f[1]] + p[f[2]]);
+    area = 0.5 * cross(p[f[1]] - p[f[0]], p[f[2]] - p[f[0]]);
+    return;
+  }
+  const Vec3 average = face_average_point(mesh, f);
+  Vec3 sum_n = {{0, 0, 0}}, sum_ac = {{0, 0, 0}};
+  double sum_a = 0;
+  for(std::size_t i = 0; i < f.size(); ++i)
+  {
+    const Vec3& here = p[f[i]];
+    const Vec3& next = p[f[(i + 1) % f.size()]];
+    const Vec3 c = here + next + average;
+    const Vec3 n = cross(next - here, average - here);
+    const double a = norm(n);
+    sum_n = sum_n + n;
+    sum_a += a;
+    sum_ac = sum_ac + a * c;
+  }
+  if(sum_a < foam_root_v_small) { centre = average; area = {{0, 0, 0}}; }
+  else { centre = (1.0 / (3.0 * sum_a)) * sum_ac; area = 0.5 * sum_n; }
+}
+
+/// Max angle between the normals of the fan triangles (around the average point) and the face normal.
+inline double face_warpage(const Polyhedral_mesh_3& mesh, const std::vector<std::size_t>& f, const Vec3& area)
+{
+  if(f.size() == 3 || norm(area) == 0) return 0;
+  const Vec3 average = face_average_point(mesh, f);
+  double worst = 0;
+  for(std::size_t i = 0; i < f.size(); ++i)
+  {
+    const Vec3& here = mesh.points[f[i]];
+    const Vec3& next = mesh.points[f[(i + 1) % f.size()]];
+    const Vec3 n = cross(next - here, average - here);
+    if(norm(n) > 0) worst = std::max(worst, angle_degrees(n, area));
+  }
+  return worst;
+}
+
+struct Mesh_geometry
+{
+  std::vector<Vec3> face_centres, face_areas, cell_centres;
+  std::vector<double> cell_volumes;
+};
+
+/// Cell centres and volumes as in primitiveMeshCellCentresAndVols.C.
+inline void compute_cells(const Polyhedral_mesh_3& mesh, Mesh_geometry& g)
+{
+  const std::size_t nc = mesh.number_of_cells, ni = mesh.neighbour.size();
+  std::vector<Vec3> estimate(nc, Vec3{{0, 0, 0}});
+  std::vector<int> n_faces(nc, 0);
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    estimate[mesh.owner[f]] = estimate[mesh.owner[f]] + g.face_centres[f];
+    ++n_faces[mesh.owner[f]];
+    if(f < ni) { estimate[mesh.neighbour[f]] = estimate[mesh.neighbour[f]] + g.face_centres[f]; ++n_faces[mesh.neighbour[f]]; }
+  }
+  for(std::size_t c = 0; c < nc; ++c)
+    if(n_faces[c] > 0) estimate[c] = (1.0 / n_faces[c]) * estimate[c];
+
+  g.cell_centres.assign(nc, Vec3{{0, 0, 0}});
+  g.cell_volumes.assign(nc, 0.);
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    const std::size_t own = mesh.owner[f];
+    const double v_own = dot(g.face_areas[f], g.face_centres[f] - estimate[own]);
+    g.cell_centres[own] = g.cell_centres[own] + v_own * (0.75 * g.face_centres[f] + 0.25 * estimate[own]);
+    g.cell_volumes[own] += v_own;
+    if(f < ni)
+    {
+      const std::size_t nei = mesh.neighbour[f];
+      const double v_nei = dot(g.face_areas[f], estimate[nei] - g.face_centres[f]);
+      g.cell_centres[nei] = g.cell_centres[nei] + v_nei * (0.75 * g.face_centres[f] + 0.25 * estimate[nei]);
+      g.cell_volumes[nei] += v_nei;
+    }
+  }
+  for(std::size_t c = 0; c < nc; ++c)
+  {
+    if(std::abs(g.cell_volumes[c]) > foam_v_small) g.cell_centres[c] = (1.0 / g.cell_volumes[c]) * g.cell_centres[c];
+    else g.cell_centres[c] = estimate[c];
+    g.cell_volumes[c] /= 3.0;
+  }
+}
+
+inline Mesh_geometry compute_geometry(const Polyhedral_mesh_3& mesh)
+{
+  Mesh_geometry g;
+  g.face_centres.resize(mesh.faces.size());
+  g.face_areas.resize(mesh.faces.size());
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+    face_centre_and_area(mesh, mesh.faces[f], g.face_centres[f], g.face_areas[f]);
+  compute_cells(mesh, g);
+  return g;
+}
+
+/// Normalised skewness, primitiveMeshTools::faceSkewness (internal) / boundaryFaceSkewness.
+inline double face_skewness(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, std::size_t f)
+{
+  const Vec3& fc = g.face_centres[f];
+  const Vec3& area = g.face_areas[f];
+  const Vec3& own_cc = g.cell_centres[mesh.owner[f]];
+  const Vec3 cpf = fc - own_cc;
+  Vec3 d;
+  double scale;
+  if(f < mesh.neighbour.size()) { d = g.cell_centres[mesh.neighbour[f]] - own_cc; scale = 0.2; }
+  else
+  {
+    const double mag_area = norm(area);
+    const Vec3 normal = mag_area > foam_v_small ? (1.0 / mag_area) * area : Vec3{{0, 0, 0}};
+    d = dot(normal, cpf) * normal;
+    scale = 0.4;
+  }
+  const Vec3 sv = cpf - (dot(area, cpf) / (dot(area, d) + foam_root_v_small)) * d;
+  const Vec3 sv_hat = (1.0 / (norm(sv) + foam_root_v_small)) * sv;
+  double fd = scale * norm(d) + foam_root_v_small;
+  for(std::size_t id : mesh.faces[f]) fd = std::max(fd, std::abs(dot(sv_hat, mesh.points[id] - fc)));
+  return norm(sv) / fd;
+}
+
+/// Cosine between the owner->neighbour vector and the face area (primitiveMeshTools::faceOrthogonality).
+inline double face_orthogonality(const Mesh_geometry& g, std::size_t f, std::size_t own, std::size_t nei)
+{
+  const Vec3 d = g.cell_centres[nei] - g.cell_centres[own];
+  const Vec3& s = g.face_areas[f];
+  return dot(d, s) / (norm(d) * norm(s) + foam_root_v_small);
+}
+
+/// Per-cell closedness and concavity data: outward area sums and point-vs-face-plane tests.
+inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, Mesh_quality& q)
+{
+  const std::size_t nc = mesh.number_of_cells, ni = mesh.neighbour.size();
+  std::vector<Vec3> sum_area(nc, Vec3{{0, 0, 0}});
+  std::vector<double> sum_mag(nc, 0.);
+  std::vector<std::vector<std::size_t> > faces_of(nc);
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    sum_area[mesh.owner[f]] = sum_area[mesh.owner[f]] + g.face_areas[f];
+    sum_mag[mesh.owner[f]] += norm(g.face_areas[f]);
+    faces_of[mesh.owner[f]].push_back(f);
+    if(f < ni)
+    {
+      sum_area[mesh.neighbour[f]] = sum_area[mesh.neighbour[f]] - g.face_areas[f];
+      sum_mag[mesh.neighbour[f]] += norm(g.face_areas[f]);
+      faces_of[mesh.neighbour[f]].push_back(f);
+    }
+  }
+  std::vector<std::size_t> cell_points;
+  for(std::size_t c = 0; c < nc; ++c)
+  {
+    // closedness tolerance: |sum of outward area vectors| > 1e-6 * total face area
+    if(norm(sum_area[c]) > 1e-6 * sum_mag[c]) ++q.non_closed_cells;
+    cell_points.clear();
+    for(std::size_t f : faces_of[c]) cell_points.insert(cell_points.end(), mesh.faces[f].begin(), mesh.faces[f].end());
+    std::sort(cell_points.begin(), cell_points.end());
+    cell_points.erase(std::unique(cell_points.begin(), cell_points.end()), cell_points.end());
+    Vec3 lo = {{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
+    Vec3 hi = (-1.0) * lo;
+    for(std::size_t id : cell_points)
+      for(int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], mesh.points[id][i]); hi[i] = std::max(hi[i], mesh.points[id][i]); }
+    const double tolerance = 1e-9 * (cell_points.empty() ? 0. : norm(hi - lo));   // of the cell size
+    bool concave = false;
+    for(std::size_t k = 0; k < faces_of[c].size() && !concave; ++k)
+    {
+      const std::size_t f = faces_of[c][k];
+      const double mag_area = norm(g.face_areas[f]);
+      if(mag_area == 0) continue;
+      const Vec3 normal = ((mesh.owner[f] == c) ? 1.0 : -1.0) / mag_area * g.face_areas[f];
+      const std::vector<std::size_t>& own_points = mesh.faces[f];
+      for(std::size_t id : cell_points)
+        if(std::find(own_points.begin(), own_points.end(), id) == own_points.end()
+           && dot(normal, mesh.points[id] - g.face_centres[f]) > tolerance)
+        { concave = true; break; }
+    }
+    if(concave) ++q.concave_cells;
+  }
+}
+
+/// Face pyramid check (primitiveMeshCheck checkFacePyramids, minPyrVol = -small).
+inline bool is_wrongly_oriented(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, std::size_t f)
+{
+  const double own_pyramid = dot(g.face_areas[f], g.face_centres[f] - g.cell_centres[mesh.owner[f]]) / 3.0;
+  if(own_pyramid < -foam_small) return true;
+  if(f < mesh.neighbour.size())
+  {
+    const double nei_pyramid = dot(g.face_areas[f], g.cell_centres[mesh.neighbour[f]] - g.face_centres[f]) / 3.0;
+    if(nei_pyramid < -foam_small) return true;
+  }
+  return false;
+}
+
+inline void check_faces(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, Mesh_quality& q)
+{
+  const std::size_t ni = mesh.neighbour.size();
+  double sum_angle = 0;
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    q.max_skewness = std::max(q.max_skewness, face_skewness(mesh, g, f));
+    q.max_warpage = std::max(q.max_warpage, face_warpage(mesh, mesh.faces[f], g.face_areas[f]));
+    if(is_wrongly_oriented(mesh, g, f)) ++q.wrongly_oriented_faces;
+    if(f >= ni) continue;
+    const double cosine = face_orthogonality(g, f, mesh.owner[f], mesh.neighbour[f]);
+    const double angle = std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180.0 / 3.14159265358979323846;
+    q.max_non_orthogonality = std::max(q.max_non_orthogonality, angle);
+    sum_angle += angle;
+    const double v1 = std::abs(g.cell_volumes[mesh.owner[f]]), v2 = std::abs(g.cell_volumes[mesh.neighbour[f]]);
+    const double smaller = std::min(v1, v2), larger = std::max(v1, v2);
+    q.max_volume_ratio = std::max(q.max_volume_ratio,
+                                  smaller > 0 ? larger / smaller : std::numeric_limits<double>::infinity());
+  }
+  q.average_non_orthogonality = ni > 0 ? sum_angle / double(ni) : 0.;
+}
+
+inline bool fail(std::string& problem, const std::string& what) { problem = what; return false; }
+
+inline bool check_face_indices(const Polyhedral_mesh_3& mesh, std::string& problem)
+{
+  if(mesh.owner.size() != mesh.faces.size())
+    return fail(problem, "owner has " + std::to_string(mesh.owner.size()) + " entries for "
+                         + std::to_string(mesh.faces.size()) + " faces");
+  if(mesh.neighbour.size() > mesh.faces.size()) return fail(problem, "more neighbours than faces");
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    const std::vector<std::size_t>& face = mesh.faces[f];
+    for(std::size_t id : face)
+      if(id >= mesh.points.size()) return fail(problem, "face " + std::to_string(f) + ": point index out of range");
+    std::vector<std::size_t> sorted = face;
+    std::sort(sorted.begin(), sorted.end());
+    if(std::unique(sorted.begin(), sorted.end()) - sorted.begin() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+      return fail(problem, "face " + std::to_string(f) + ": fewer than 3 distinct points or a repeated point");
+    if(mesh.owner[f] >= mesh.number_of_cells) return fail(problem, "face " + std::to_string(f) + ": owner out of range");
+    if(f < mesh.neighbour.size())
+    {
+      if(mesh.neighbour[f] >= mesh.number_of_cells) return fail(problem, "face " + std::to_string(f) + ": neighbour out of range");
+      if(mesh.owner[f] >= mesh.neighbour[f]) return fail(problem, "internal face " + std::to_string(f) + ": owner >= neighbour");
+    }
+  }
+  return true;
+}
+
+inline bool check_face_order_and_patches(const Polyhedral_mesh_3& mesh, std::string& problem)
+{
+  for(std::size_t f = 1; f < mesh.neighbour.size(); ++f)
+    if(std::make_pair(mesh.owner[f], mesh.neighbour[f]) < std::make_pair(mesh.owner[f - 1], mesh.neighbour[f - 1]))
+      return fail(problem, "internal faces are not in upper-triangular order at face " + std::to_string(f));
+  std::size_t next = mesh.neighbour.size();
+  for(const Polyhedral_mesh_3::Patch& p : mesh.patches)
+  {
+    if(p.start != next) return fail(problem, "patch " + p.name + " does not start right after the previous faces");
+    next += p.size;
+  }
+  if(next != mesh.faces.size()) return fail(problem, "patches do not cover the boundary faces exactly");
+  if(!mesh.cell_region.empty() && mesh.cell_region.size() != mesh.number_of_cells)
+    return fail(problem, "cell_region size differs from the number of cells");
+  return true;
+}
+
+/// Each cell's edges, oriented outward, must pair up: a->b once and b->a once.
+inline bool check_cells_closed(const Polyhedral_mesh_3& mesh, std::string& problem)
+{
+  std::vector<std::tuple<std::size_t, std::size_t, std::size_t> > edges;   // (cell, from, to)
+  std::vector<bool> has_face(mesh.number_of_cells, false);
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    const std::vector<std::size_t>& face = mesh.faces[f];
+    for(std::size_t i = 0; i < face.size(); ++i)
+    {
+      const std::size_t a = face[i], b = face[(i + 1) % face.size()];
+      edges.push_back(std::make_tuple(mesh.owner[f], a, b));
+      if(f < mesh.neighbour.size()) edges.push_back(std::make_tuple(mesh.neighbour[f], b, a));
+    }
+    has_face[mesh.owner[f]] = true;
+    if(f < mesh.neighbour.size()) has_face[mesh.neighbour[f]] = true;
+  }
+  for(std::size_t c = 0; c < mesh.number_of_cells; ++c)
+    if(!has_face[c]) return fail(problem, "cell " + std::to_string(c) + " has no face");
+  std::sort(edges.begin(), edges.end());
+  for(std::size_t i = 0; i < edges.size(); ++i)
+  {
+    if(i + 1 < edges.size() && edges[i] == edges[i + 1])
+      return fail(problem, "cell " + std::to_string(std::get<0>(edges[i])) + ": an edge is used twice in the same "
+                           "direction (wrongly oriented face or non-manifold cell)");
+    const std::tuple<std::size_t, std::size_t, std::size_t> reverse(std::get<0>(edges[i]), std::get<2>(edges[i]), std::get<1>(edges[i]));
+    if(!std::binary_search(edges.begin(), edges.end(), reverse))
+      return fail(problem, "cell " + std::to_string(std::get<0>(edges[i])) + " is not closed: edge "
+                           + std::to_string(std::get<1>(edges[i])) + "-" + std::to_string(std::get<2>(edges[i]))
+                           + " has no opposite edge in the cell");
+  }
+  return true;
+}
+
+struct Sorted_face_hash
+{
+  std::size_t operator()(const std::vector<std::size_t>& v) const
+  {
+    std::size_t h = v.size();
+    for(std::size_t x : v) h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+
+inline bool check_duplicates_and_unused(const Polyhedral_mesh_3& mesh, std::string& problem)
+{
+  std::unordered_map<std::vector<std::size_t>, std::size_t, Sorted_face_hash> seen;
+  std::vector<bool> used(mesh.points.size(), false);
+  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  {
+    std::vector<std::size_t> key = mesh.faces[f];
+    for(std::size_t id : key) used[id] = true;
+    std::sort(key.begin(), key.end());
+    const auto inserted = seen.emplace(key, f);
+    if(!inserted.second)
+      return fail(problem, "faces " + std::to_string(inserted.first->second) + " and " + std::to_string(f)
+                           + " have the same points");
+  }
+  for(std::size_t p = 0; p < used.size(); ++p)
+    if(!used[p]) return fail(problem, "point " + std::to_string(p) + " is not used by any face");
+  return true;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgPolyhedralDualMesh3Classes
+\brief Computes the quality of `mesh` the way OpenFOAM's `checkMesh` does (face centres and
+areas by triangle decomposition around the face's average point, cell centres and volumes
+by pyramids around the average of the face centres, non-orthogonality, skewness and face
+pyramids as in `primitiveMeshCheck`). A cell is not closed if the norm of the sum of its
+outward face area vectors exceeds 1e-6 times the sum of their norms; it is concave if a
+point of the cell lies outside the plane of one of its faces (not holding that point) by
+more than 1e-9 of its bounding-box diagonal. Expects `check_mesh_topology()` to pass.
+*/
+inline Mesh_quality compute_mesh_quality(const Polyhedral_mesh_3& mesh)
+{
+  Mesh_quality q;
+  q.cells = mesh.number_of_cells;
+  q.faces = mesh.faces.size();
+  q.internal_faces = mesh.neighbour.size();
+  q.points = mesh.points.size();
+  const internal::Mesh_geometry g = internal::compute_geometry(mesh);
+  if(!g.cell_volumes.empty())
+  {
+    q.min_volume = *std::min_element(g.cell_volumes.begin(), g.cell_volumes.end());
+    q.max_volume = *std::max_element(g.cell_volumes.begin(), g.cell_volumes.end());
+  }
+  for(double v : g.cell_volumes)
+  {
+    q.total_volume += v;
+    if(v < internal::foam_v_small) ++q.negative_volume_cells;
+  }
+  internal::check_faces(mesh, g, q);
+  internal::check_cells(mesh, g, q);
+  q.patch_area.assign(mesh.patches.size(), 0.);
+  for(std::size_t p = 0; p < mesh.patches.size(); ++p)
+    for(std::size_t f = mesh.patches[p].start; f < mesh.patches[p].start + mesh.patches[p].size && f < mesh.faces.size(); ++f)
+      q.patch_area[p] += internal::norm(g.face_areas[f]);
+  return q;
+}
+
+/*!
+\brief Prints a short multi-line summary of `q`; patch areas are named after `mesh`'s
+patches if `mesh` is given.
+*/
+inline void print_mesh_quality(std::ostream& os, const Mesh_quality& q, const Polyhedral_mesh_3* mesh = nullptr)
+{
+  os << "cells: " << q.cells << "  faces: " << q.faces << " (internal " << q.internal_faces << ")  points: "
+     << q.points << "\n"
+     << "cell volume: min " << q.min_volume << "  max " << q.max_volume << "  total " << q.total_volume << "\n"
+     << "max neighbour volume ratio: " << q.max_volume_ratio << "\n"
+     << "non-orthogonality: max " << q.max_non_orthogonality << "  average " << q.average_non_orthogonality << " deg\n"
+     << "max skewness: " << q.max_skewness << "\n"
+     << "max face warpage: " << q.max_warpage << " deg\n"
+     << "concave cells: " << q.concave_cells << "  non-closed cells: " << q.non_closed_cells
+     << "  negative-volume cells: " << q.negative_volume_cells << "  wrongly oriented faces: "
+     << q.wrongly_oriented_faces << "\n";
+  for(std::size_t p = 0; p < q.patch_area.size(); ++p)
+    os << "patch " << ((mesh != nullptr && p < mesh->patches.size()) ? mesh->patches[p].name : std::to_string(p))
+       << " area: " << q.patch_area[p] << "\n";
+}
+
+inline void print_mesh_quality(std::ostream& os, const Mesh_quality& q, const Polyhedral_mesh_3& mesh)
+{
+  print_mesh_quality(os, q, &mesh);
+}
+
+/*!
+\brief Checks the topology of `mesh`: point indices in range, at least 3 distinct points
+per face, owner < neighbour, upper-triangular internal face order, contiguous patches,
+every cell closed (each of its edges used once in each direction by its outward
+oriented faces), no two faces with the same point set, no unused point.
+Returns false with `problem` describing the first failure.
+*/
+inline bool check_mesh_topology(const Polyhedral_mesh_3& mesh, std::string& problem)
+{
+  problem.clear();
+  return internal::check_face_indices(mesh, problem)
+      && internal::check_face_order_and_patches(mesh, problem)
+      && internal::check_cells_closed(mesh, problem)
+      && internal::check_duplicates_and_unused(mesh, problem);
+}
+
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_MESH_QUALITY_H

@@ -1,0 +1,59 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_POLYHEDRAL_MESH_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_POLYHEDRAL_MESH_3_H
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+
+/*!
+\ingroup PkgPolyhedralDualMesh3Classes
+\brief A polyhedral cell complex in the face-based layout of an OpenFOAM `polyMesh`.
+
+- `points` are the rounded coordinates of the exact mesh vertices;
+- `faces[i]` lists point indices; the face normal (right-hand rule) points out of
+  `owner[i]` and, for an internal face, into `neighbour[i]`;
+- internal faces come first (`neighbour.size()` of them), ordered upper-triangular:
+  by owner, then by neighbour, with `owner[i] < neighbour[i]`;
+- boundary faces follow, grouped by patch: patch `p` holds faces
+  `patches[p].start` to `patches[p].start + patches[p].size - 1`;
+- `cell_region[c]` is the region of cell `c`, an index into `region_names`.
+*/
+struct Polyhedral_mesh_3
+{
+  struct Patch
+  {
+    std::string name;
+    std::size_t start = 0;
+    std::size_t size = 0;
+  };
+
+  std::vector<std::array<double, 3> > points;
+  std::vector<std::vector<std::size_t> > faces;
+  std::vector<std::size_t> owner;
+  std::vector<std::size_t> neighbour;
+  std::vector<Patch> patches;
+  std::size_t number_of_cells = 0;
+  std::vector<int> cell_region;
+  std::vector<std::string> region_names;
+
+  std::size_t number_of_internal_faces() const { return neighbour.size(); }
+  std::size_t number_of_faces() const { return faces.size(); }
+};
+
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_POLYHEDRAL_MESH_3_H

@@ -1,0 +1,341 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_DOMAIN_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_DOMAIN_3_H
+
+#include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/convex_polytope_3.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+/// One half-space of a local cone: the negative side of `plane`.
+template <class EK>
+struct Constraint
+{
+  typename EK::Plane_3 plane;
+  Plane_label label;
+};
+
+/// A convex piece of the domain's local cone at a site: an intersection of half-spaces.
+template <class EK>
+using Cone = std::vector<Constraint<EK> >;
+
+/// The solid model classified into model faces (planar patches), model edges
+/// (chains of input edges between two model faces, convex or concave) and
+/// model vertices (corners).
+template <class EK>
+class Domain_3
+{
+public:
+  typedef Exact_predicates_inexact_constructions_kernel IK;
+  typedef typename EK::Point_3 EPoint;
+  typedef typename EK::Plane_3 EPlane;
+  typedef typename EK::Vector_3 EVector;
+  typedef std::array<double, 3> Vec;
+
+  struct Model_face
+  {
+    std::size_t patch = 0;
+    EPlane plane;
+    Vec unit_normal{{0, 0, 0}};
+    std::vector<std::size_t> triangles;
+    bool exactly_planar = true;
+  };
+  struct Model_edge
+  {
+    std::array<int, 2> face{{-1, -1}};     // face[0] is the face on the left of the chain
+    bool concave = false;
+    std::vector<std::size_t> chain;         // input vertex indices
+    EPlane cut;                             // concave only: face[0]'s side negative
+  };
+
+  const Triangle_surface_3& surface;
+  std::vector<EPoint> epoints;
+  std::vector<int> triangle_face;
+  std::vector<Model_face> faces;
+  std::vector<Model_edge> edges;
+  std::vector<int> corner_of_vertex;        // input vertex -> corner index, or -1
+  std::vector<std::size_t> corners;         // input vertex of each corner
+  std::vector<std::vector<std::size_t> > vertex_triangles;
+  double coplanar_angle = 1e-6;             // radians: rounding tolerance for flat faces
+
+  explicit Domain_3(const Triangle_surface_3& s) : surface(s) {}
+
+  void classify()
+  {
+    for(const auto& p : surface.points) epoints.emplace_back(p[0], p[1], p[2]);
+    build_vertex_triangles();
+    build_edge_map();
+    build_model_faces();
+    build_model_edges();
+  }
+
+  Plane_label model_label(int f) const { Plane_label l; l.kind = Plane_label::MODEL; l.id = f; return l; }
+  /// The two sides of the cut plane of concave edge `e` carry labels 2e (negative side kept) and 2e+1.
+  Plane_label cut_label(int e, bool flipped) const
+  { Plane_label l; l.kind = Plane_label::CUT; l.id = 2 * std::int64_t(e) + (flipped ? 1 : 0); return l; }
+
+  Constraint<EK> face_constraint(int f) const { return {faces[f].plane, model_label(f)}; }
+
+  /// The convex pieces of the local cone at a site on model edge `e`.
+  std::vector<Cone<EK> > edge_pieces(int e) const
+  {
+    const Model_edge& me = edges[e];
+    if(!me.concave) return {{face_constraint(me.face[0]), face_constraint(me.face[1])}};
+    return {{face_constraint(me.face[0]), {me.cut, cut_label(e, false)}},
+            {face_constraint(me.face[1]), {me.cut.opposite(), cut_label(e, true)}}};
+  }
+
+  std::vector<Cone<EK> > face_pieces(int f) const { return {{face_constraint(f)}}; }
+
+  const std::array<std::size_t, 3>& triangle(std::size_t t) const { return surface.triangles[t]; }
+
+  int number_of_concave_edges() const
+  { int n = 0; for(const auto& e : edges) n += e.concave; return n; }
+
+  // Model faces around input vertex v, each once.
+  std::vector<int> faces_at(std::size_t v) const
+  {
+    std::vector<int> r;
+    for(std::size_t t : vertex_triangles[v]) r.push_back(triangle_face[t]);
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+    return r;
+  }
+
+  std::vector<int> edges_at_corner(std::size_t v) const
+  {
+    std::vector<int> r;
+    for(std::size_t e = 0; e < edges.size(); ++e)
+      if(edges[e].chain.front() == v || edges[e].chain.back() == v) r.push_back(int(e));
+    return r;
+  }
+
+private:
+  // undirected edge -> (triangle where it runs i->j with i<j, triangle where it runs j->i)
+  std::map<std::pair<std::size_t, std::size_t>, std::array<std::size_t, 2> > edge_triangles_;
+
+  void build_vertex_triangles()
+  {
+    vertex_triangles.assign(surface.points.size(), {});
+    for(std::size_t t = 0; t < surface.triangles.size(); ++t)
+      for(std::size_t v : surface.triangles[t]) vertex_triangles[v].push_back(t);
+  }
+
+  void build_edge_map()
+  {
+    for(std::size_t t = 0; t < surface.triangles.size(); ++t)
+      for(int k = 0; k < 3; ++k) {
+        std::size_t a = surface.triangles[t][k], b = surface.triangles[t][(k + 1) % 3];
+        auto key = std::make_pair(std::min(a, b), std::max(a, b));
+        auto it = edge_triangles_.emplace(key, std::array<std::size_t, 2>{{std::size_t(-1), std::size_t(-1)}}).first;
+        it->second[a < b ? 0 : 1] = t;
+      }
+    for(const auto& e : edge_triangles_)
+      if(e.second[0] == std::size_t(-1) || e.second[1] == std::size_t(-1))
+        throw std::invalid_argument("surface is not closed and consistently oriented");
+  }
+
+  Vec triangle_normal(std::size_t t) const
+  {
+    const auto& T = surface.triangles[t];
+    const auto &p = surface.points[T[0]], &q = surface.points[T[1]], &r = surface.points[T[2]];
+    const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+    const double w[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    return {{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}};
+  }
+
+  static Vec normalized(Vec n)
+  {
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if(l > 0) for(double& x : n) x /= l;
+    return n;
+  }
+
+  std::size_t apex(std::size_t t, std::size_t a, std::size_t b) const
+  {
+    for(std::size_t v : surface.triangles[t]) if(v != a && v != b) return v;
+    return a;
+  }
+
+  bool same_model_face(std::size_t t, std::size_t u, std::size_t a, std::size_t b) const
+  {
+    if(surface.triangle_patch[t] != surface.triangle_patch[u]) return false;
+    const auto& T = surface.triangles[t];
+    if(CGAL::orientation(epoints[T[0]], epoints[T[1]], epoints[T[2]], epoints[apex(u, a, b)]) == COPLANAR)
+      return true;
+    const Vec n = normalized(triangle_normal(t)), m = normalized(triangle_normal(u));
+    const double c = n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
+    return c > std::cos(coplanar_angle);
+  }
+
+  void build_model_faces()
+  {
+    triangle_face.assign(surface.triangles.size(), -1);
+    for(std::size_t seed = 0; seed < surface.triangles.size(); ++seed) {
+      if(triangle_face[seed] >= 0) continue;
+      const int f = int(faces.size());
+      faces.emplace_back();
+      std::vector<std::size_t> stack(1, seed);
+      triangle_face[seed] = f;
+      while(!stack.empty()) {
+        const std::size_t t = stack.back(); stack.pop_back();
+        faces[f].triangles.push_back(t);
+        for(int k = 0; k < 3; ++k) {
+          std::size_t a = surface.triangles[t][k], b = surface.triangles[t][(k + 1) % 3];
+          const auto& tt = edge_triangles_.at(std::make_pair(std::min(a, b), std::max(a, b)));
+          const std::size_t u = (tt[0] == t) ? tt[1] : tt[0];
+          if(triangle_face[u] < 0 && same_model_face(t, u, a, b)) { triangle_face[u] = f; stack.push_back(u); }
+        }
+      }
+      set_face_plane(faces[f]);
+    }
+  }
+
+  void set_face_plane(Model_face& F) const
+  {
+    const auto& T = surface.triangles[F.triangles.front()];
+    F.patch = surface.triangle_patch[F.triangles.front()];
+    EPlane exact(epoints[T[0]], epoints[T[1]], epoints[T[2]]);
+    Vec area{{0, 0, 0}}, centroid{{0, 0, 0}};
+    double total = 0;
+    F.exactly_planar = true;
+    for(std::size_t t : F.triangles) {
+      const Vec n = triangle_normal(t);
+      const double a = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for(int i = 0; i < 3; ++i) area[i] += n[i];
+      for(std::size_t v : surface.triangles[t]) {
+        for(int i = 0; i < 3; ++i) centroid[i] += a * surface.points[v][i] / 3;
+        if(F.exactly_planar && exact.oriented_side(epoints[v]) != ON_ORIENTED_BOUNDARY) F.exactly_planar = false;
+      }
+      total += a;
+    }
+    F.unit_normal = normalized(area);
+    if(F.exactly_planar) { F.plane = exact; return; }
+    for(double& c : centroid) c /= total;
+    F.plane = EPlane(EPoint(centroid[0], centroid[1], centroid[2]), EVector(area[0], area[1], area[2]));
+  }
+
+  typedef std::pair<std::size_t, std::size_t> Vertex_pair;
+
+  bool is_feature(const std::array<std::size_t, 2>& tt) const
+  { return triangle_face[tt[0]] != triangle_face[tt[1]]; }
+
+  // Feature edges as directed pairs (a,b) with face[0] = face of the triangle running a->b.
+  std::map<std::size_t, std::vector<std::size_t> > feature_graph() const
+  {
+    std::map<std::size_t, std::vector<std::size_t> > g;
+    for(const auto& e : edge_triangles_)
+      if(is_feature(e.second)) { g[e.first.first].push_back(e.first.second); g[e.first.second].push_back(e.first.first); }
+    return g;
+  }
+
+  std::pair<int, int> face_pair(std::size_t a, std::size_t b) const
+  {
+    const auto& tt = edge_triangles_.at(std::make_pair(std::min(a, b), std::max(a, b)));
+    int f = triangle_face[tt[0]], g = triangle_face[tt[1]];
+    return std::make_pair(std::min(f, g), std::max(f, g));
+  }
+
+  bool is_corner(std::size_t v, const std::vector<std::size_t>& nb) const
+  {
+    if(faces_at(v).size() >= 3 || nb.size() != 2) return true;
+    return face_pair(v, nb[0]) != face_pair(v, nb[1]);
+  }
+
+  void build_model_edges()
+  {
+    const auto graph = feature_graph();
+    corner_of_vertex.assign(surface.points.size(), -1);
+    for(const auto& g : graph)
+      if(is_corner(g.first, g.second)) add_corner(g.first);
+    std::set<Vertex_pair> used;
+    for(std::size_t c = 0; c < corners.size(); ++c)
+      for(std::size_t nb : graph.at(corners[c])) walk_chain(corners[c], nb, graph, used);
+    for(const auto& g : graph)                      // closed loops without corner
+      for(std::size_t nb : g.second)
+        if(!used.count(Vertex_pair(std::min(g.first, nb), std::max(g.first, nb)))) {
+          add_corner(g.first);
+          for(std::size_t n2 : g.second) walk_chain(g.first, n2, graph, used);
+        }
+  }
+
+  void add_corner(std::size_t v)
+  {
+    if(corner_of_vertex[v] >= 0) return;
+    corner_of_vertex[v] = int(corners.size());
+    corners.push_back(v);
+  }
+
+  void walk_chain(std::size_t start, std::size_t next, const std::map<std::size_t, std::vector<std::size_t> >& graph,
+                  std::set<Vertex_pair>& used)
+  {
+    if(used.count(Vertex_pair(std::min(start, next), std::max(start, next)))) return;
+    Model_edge e;
+    e.chain.push_back(start);
+    std::size_t prev = start, cur = next;
+    used.insert(Vertex_pair(std::min(prev, cur), std::max(prev, cur)));
+    while(true) {
+      e.chain.push_back(cur);
+      if(corner_of_vertex[cur] >= 0) break;
+      const auto& nb = graph.at(cur);
+      const std::size_t nx = (nb[0] == prev) ? nb[1] : nb[0];
+      prev = cur; cur = nx;
+      used.insert(Vertex_pair(std::min(prev, cur), std::max(prev, cur)));
+    }
+    set_edge_faces_and_convexity(e);
+    edges.push_back(e);
+  }
+
+  void set_edge_faces_and_convexity(Model_edge& e) const
+  {
+    const std::size_t a = e.chain[0], b = e.chain[1];
+    const auto& tt = edge_triangles_.at(std::make_pair(std::min(a, b), std::max(a, b)));
+    const std::size_t left = (a < b) ? tt[0] : tt[1], right = (a < b) ? tt[1] : tt[0];
+    e.face = {{triangle_face[left], triangle_face[right]}};
+    const auto& T = surface.triangles[left];
+    const Oriented_side s = EPlane(epoints[T[0]], epoints[T[1]], epoints[T[2]]).oriented_side(epoints[apex(right, a, b)]);
+    e.concave = (s == ON_POSITIVE_SIDE);
+    if(e.concave) e.cut = bisecting_plane(e, left);
+  }
+
+  // Plane through the chain's end points and (approximately) the bisector of the fluid wedge.
+  EPlane bisecting_plane(const Model_edge& e, std::size_t left) const
+  {
+    const Vec& m0 = faces[e.face[0]].unit_normal;
+    const Vec& m1 = faces[e.face[1]].unit_normal;
+    const EPoint& a = epoints[e.chain.front()];
+    const EPoint& b = epoints[e.chain.back()];
+    const EVector d(-(m0[0] + m1[0]), -(m0[1] + m1[1]), -(m0[2] + m1[2]));
+    EPlane q(a, b, a + d);
+    const auto& T = surface.triangles[left];
+    const std::size_t ap = apex(left, e.chain[0], e.chain[1]);
+    (void)T;
+    if(q.oriented_side(epoints[ap]) == ON_POSITIVE_SIDE) q = q.opposite();
+    return q;
+  }
+};
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_DOMAIN_3_H

@@ -1,0 +1,238 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SAMPLING_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SAMPLING_3_H
+
+#include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
+
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+/// A Delaunay site and where it lies on the model.
+struct Site
+{
+  enum Kind : std::int8_t { INTERIOR, FACE, EDGE, CORNER };
+  std::array<double, 3> point;
+  Kind kind;
+  int ref;        // model face, model edge or corner index; -1 inside
+};
+
+/// Spatial queries on the input surface: distance to it, distance to the model
+/// edges, and inside/outside (exact predicates, ray shooting).
+class Surface_queries
+{
+public:
+  typedef Exact_predicates_inexact_constructions_kernel IK;
+  typedef IK::Point_3 Point_3;
+  typedef std::vector<IK::Triangle_3>::const_iterator Tri_it;
+  typedef std::vector<IK::Segment_3>::const_iterator Seg_it;
+  typedef AABB_tree<AABB_traits<IK, AABB_triangle_primitive<IK, Tri_it> > > Tri_tree;
+  typedef AABB_tree<AABB_traits<IK, AABB_segment_primitive<IK, Seg_it> > > Seg_tree;
+  typedef Surface_mesh<Point_3> Mesh;
+
+  template <class EK>
+  explicit Surface_queries(const Domain_3<EK>& d)
+  {
+    const auto& s = d.surface;
+    auto P = [&](std::size_t i) { return Point_3(s.points[i][0], s.points[i][1], s.points[i][2]); };
+    for(const auto& t : s.triangles) triangles_.emplace_back(P(t[0]), P(t[1]), P(t[2]));
+    for(const auto& e : d.edges)
+      for(std::size_t k = 0; k + 1 < e.chain.size(); ++k) segments_.emplace_back(P(e.chain[k]), P(e.chain[k + 1]));
+    tri_tree_.insert(triangles_.begin(), triangles_.end());
+    tri_tree_.accelerate_distance_queries();
+    if(!segments_.empty()) {
+      seg_tree_.insert(segments_.begin(), segments_.end());
+      seg_tree_.accelerate_distance_queries();
+    }
+    std::vector<Mesh::Vertex_index> vi;
+    for(std::size_t i = 0; i < s.points.size(); ++i) vi.push_back(mesh_.add_vertex(P(i)));
+    for(const auto& t : s.triangles) mesh_.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
+    side_.reset(new Side_of_triangle_mesh<Mesh, IK>(mesh_));
+  }
+
+  double distance_to_surface(const Point_3& p) const { return std::sqrt(tri_tree_.squared_distance(p)); }
+  double distance_to_edges(const Point_3& p) const
+  { return segments_.empty() ? 1e300 : std::sqrt(seg_tree_.squared_distance(p)); }
+  bool is_inside(const Point_3& p) const { return (*side_)(p) == ON_BOUNDED_SIDE; }
+
+private:
+  std::vector<IK::Triangle_3> triangles_;
+  std::vector<IK::Segment_3> segments_;
+  Tri_tree tri_tree_;
+  Seg_tree seg_tree_;
+  Mesh mesh_;
+  std::unique_ptr<Side_of_triangle_mesh<Mesh, IK> > side_;
+};
+
+/// Samples model vertices, model edges (spacing H), model faces (hexagonal
+/// lattice of spacing H, kept `face_margin` H away from the model edges) and
+/// the interior (body-centred cubic lattice of the same density, kept
+/// `interior_margin` H away from the surface).
+template <class EK>
+class Sampler_3
+{
+public:
+  typedef std::array<double, 3> Vec;
+  double face_margin = 0.5;
+  double interior_margin = 0.25;
+  std::function<bool(const Vec&)> admit = [](const Vec&) { return true; };   // protecting balls
+
+  Sampler_3(const Domain_3<EK>& d, const Surface_queries& q, double h) : d_(d), q_(q), h_(h) {}
+
+  void sample_boundary(std::vector<Site>& out) const
+  {
+    for(std::size_t c = 0; c < d_.corners.size(); ++c)
+      out.push_back({d_.surface.points[d_.corners[c]], Site::CORNER, int(c)});
+    for(std::size_t e = 0; e < d_.edges.size(); ++e) sample_edge(int(e), out);
+    for(std::size_t f = 0; f < d_.faces.size(); ++f) sample_face(int(f), out);
+  }
+
+  void sample_interior(std::vector<Site>& out) const
+  {
+    const Bbox_3 b = bbox();
+    const double a = std::cbrt(2.0) * h_;        // two lattice points per cube of side a: one per h^3
+    const int nx = int(std::ceil((b.xmax() - b.xmin()) / a)) + 1;
+    const int ny = int(std::ceil((b.ymax() - b.ymin()) / a)) + 1;
+    const int nz = int(std::ceil((b.zmax() - b.zmin()) / a)) + 1;
+    for(int shift = 0; shift < 2; ++shift)
+      for(int i = 0; i < nx; ++i)
+        for(int j = 0; j < ny; ++j)
+          sample_column(b.xmin() + (i + 0.5 * shift + 0.123) * a, b.ymin() + (j + 0.5 * shift + 0.377) * a,
+                        b.zmin() + (0.5 * shift + 0.231) * a, a, nz, out);
+  }
+
+  /// User points: kept if inside and away from the surface.
+  void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
+  {
+    for(const Vec& p : pts) {
+      const Surface_queries::Point_3 x(p[0], p[1], p[2]);
+      if(q_.distance_to_surface(x) >= interior_margin * h_ && q_.is_inside(x) && admit(p)) out.push_back({p, Site::INTERIOR, -1});
+    }
+  }
+
+private:
+  const Domain_3<EK>& d_;
+  const Surface_queries& q_;
+  double h_;
+
+  Bbox_3 bbox() const
+  {
+    Bbox_3 b;
+    for(const auto& p : d_.surface.points) b += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+    return b;
+  }
+
+  void sample_column(double x, double y, double z0, double a, int nz, std::vector<Site>& out) const
+  {
+    bool known = false, inside = false;
+    double known_z = 0, known_d = 0;
+    for(int k = 0; k < nz; ++k) {
+      const double z = z0 + k * a;
+      const Surface_queries::Point_3 p(x, y, z);
+      const double dist = q_.distance_to_surface(p);
+      if(dist < interior_margin * h_) { known = false; continue; }
+      // the ball of radius known_d around the last tested point holds no surface
+      if(!(known && std::abs(z - known_z) < known_d)) { inside = q_.is_inside(p); known = true; known_z = z; known_d = dist; }
+      if(inside && admit({{x, y, z}})) out.push_back({{{x, y, z}}, Site::INTERIOR, -1});
+    }
+  }
+
+  static Vec sub(const Vec& a, const Vec& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+  static double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+  static double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+
+  void sample_edge(int e, std::vector<Site>& out) const
+  {
+    const auto& chain = d_.edges[e].chain;
+    const auto& P = d_.surface.points;
+    std::vector<double> arc(1, 0.0);
+    for(std::size_t k = 0; k + 1 < chain.size(); ++k) arc.push_back(arc.back() + norm(sub(P[chain[k + 1]], P[chain[k]])));
+    const double L = arc.back();
+    const int n = std::max(1, int(std::lround(L / h_)));
+    std::size_t seg = 0;
+    for(int k = 1; k < n; ++k) {
+      const double s = L * k / n;
+      while(seg + 2 < arc.size() && arc[seg + 1] < s) ++seg;
+      const double t = (s - arc[seg]) / (arc[seg + 1] - arc[seg]);
+      const Vec &a = P[chain[seg]], &b = P[chain[seg + 1]];
+      out.push_back({{{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])}}, Site::EDGE, e});
+    }
+  }
+
+  void face_frame(int f, Vec& o, Vec& u, Vec& w) const
+  {
+    const Vec& n = d_.faces[f].unit_normal;
+    o = d_.surface.points[d_.triangle(d_.faces[f].triangles.front())[0]];
+    Vec t = std::abs(n[0]) < 0.6 ? Vec{{1, 0, 0}} : Vec{{0, 1, 0}};
+    u = {{n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2], n[0] * t[1] - n[1] * t[0]}};
+    const double l = norm(u);
+    for(double& x : u) x /= l;
+    w = {{n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]}};
+  }
+
+  void sample_face(int f, std::vector<Site>& out) const
+  {
+    Vec o, u, w;
+    face_frame(f, o, u, w);
+    const double dy = h_ * std::sqrt(3.0) / 2;
+    std::unordered_set<std::int64_t> seen;
+    for(std::size_t t : d_.faces[f].triangles) {
+      double X[3], Y[3];
+      for(int k = 0; k < 3; ++k) {
+        const Vec r = sub(d_.surface.points[d_.triangle(t)[k]], o);
+        X[k] = dot(r, u); Y[k] = dot(r, w);
+      }
+      const int j0 = int(std::floor(std::min({Y[0], Y[1], Y[2]}) / dy)), j1 = int(std::ceil(std::max({Y[0], Y[1], Y[2]}) / dy));
+      for(int j = j0; j <= j1; ++j) {
+        const double sx = 0.5 * (j & 1) + 0.25;
+        const int i0 = int(std::floor(std::min({X[0], X[1], X[2]}) / h_ - sx)) - 1;
+        const int i1 = int(std::ceil(std::max({X[0], X[1], X[2]}) / h_ - sx)) + 1;
+        for(int i = i0; i <= i1; ++i) {
+          const double x = (i + sx) * h_, y = (j + 0.25) * dy;
+          if(!in_triangle(X, Y, x, y)) continue;
+          const std::int64_t key = (std::int64_t(i) << 32) ^ std::int64_t(std::uint32_t(j));
+          if(!seen.insert(key).second) continue;
+          const Vec p{{o[0] + x * u[0] + y * w[0], o[1] + x * u[1] + y * w[1], o[2] + x * u[2] + y * w[2]}};
+          if(q_.distance_to_edges(Surface_queries::Point_3(p[0], p[1], p[2])) >= face_margin * h_)
+            out.push_back({p, Site::FACE, f});
+        }
+      }
+    }
+  }
+
+  static bool in_triangle(const double* X, const double* Y, double x, double y)
+  {
+    const double d = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    const double a = ((X[1] - x) * (Y[2] - y) - (X[2] - x) * (Y[1] - y)) / d;
+    const double b = ((X[2] - x) * (Y[0] - y) - (X[0] - x) * (Y[2] - y)) / d;
+    const double c = 1 - a - b;
+    return a >= -1e-12 && b >= -1e-12 && c >= -1e-12;
+  }
+};
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SAMPLING_3_H

@@ -1,0 +1,203 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_H
+
+#include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/corner_decomposition_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/dual_builder_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/protection_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Real_timer.h>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+
+/// \ingroup PkgPolyhedralDualMesh3Functions
+/// How concave cells are treated.
+enum class Concave_method
+{
+  CUT,   ///< cut-along-concave-edge (Algorithm IV): every cell convex (default)
+  NONE   ///< keep the concave cells at concave model edges (to show the problem)
+};
+
+/// \ingroup PkgPolyhedralDualMesh3Functions
+/// Options of `polyhedral_dual_mesh_3()`.
+struct Options
+{
+  double size = 0;                       ///< target cell size H; 0: bounding-box diagonal / 20
+  Concave_method concave = Concave_method::CUT;
+  std::vector<std::array<double, 3> > points;  ///< user interior points (replace the lattice if not empty)
+  std::function<void(const std::string&, double)> progress;  ///< phase name, fraction done
+};
+
+/// \ingroup PkgPolyhedralDualMesh3Functions
+/// What a run did, with the time of each phase in seconds.
+struct Report
+{
+  std::size_t model_faces = 0, model_edges = 0, concave_edges = 0, model_vertices = 0;
+  std::size_t sites = 0, boundary_sites = 0, tetrahedra = 0, cells = 0, t_vertices = 0, empty_cells = 0;
+  double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cells = 0, time_assemble = 0;
+};
+
+namespace internal {
+
+template <class EK>
+std::vector<std::vector<Cone<EK> > > site_pieces(const Domain_3<EK>& d, const Surface_queries& q,
+                                                 const std::vector<Site>& sites)
+{
+  auto inside = [&q](const std::array<double, 3>& p) { return q.is_inside(Surface_queries::Point_3(p[0], p[1], p[2])); };
+  Corner_decomposition_3<EK, decltype(inside)> corner(d, inside);
+  std::vector<std::vector<Cone<EK> > > corner_pieces;
+  for(std::size_t c = 0; c < d.corners.size(); ++c) corner_pieces.push_back(corner(d.corners[c]));
+  std::vector<std::vector<Cone<EK> > > out;
+  out.reserve(sites.size());
+  for(const Site& s : sites) {
+    switch(s.kind) {
+      case Site::INTERIOR: out.push_back({Cone<EK>()}); break;
+      case Site::FACE: out.push_back(d.face_pieces(s.ref)); break;
+      case Site::EDGE: out.push_back(d.edge_pieces(s.ref)); break;
+      case Site::CORNER: out.push_back(corner_pieces[std::size_t(s.ref)]); break;
+    }
+  }
+  return out;
+}
+
+// Face sites that would own points of other faces are dropped; then the balls
+// are rebuilt from the final boundary sites and guard the interior sampling.
+template <class EK>
+void protect_boundary(const Domain_3<EK>& d, double h, std::vector<Site>& sites, Sampler_3<EK>& sampler,
+                      std::unique_ptr<Protection_3<EK> >& protection)
+{
+  protection.reset(new Protection_3<EK>(d, h));
+  protection->build(sites);
+  std::vector<Site> kept;
+  for(const Site& s : sites)
+    if(s.kind != Site::FACE || protection->admits(s.point, {s.ref})) kept.push_back(s);
+  sites.swap(kept);
+  protection->build(sites);
+  Protection_3<EK>* p = protection.get();
+  sampler.admit = [p](const std::array<double, 3>& x) { return p->admits(x, {}); };
+}
+
+inline void remove_duplicate_sites(std::vector<Site>& sites)
+{
+  std::stable_sort(sites.begin(), sites.end(), [](const Site& a, const Site& b) { return a.point < b.point; });
+  sites.erase(std::unique(sites.begin(), sites.end(), [](const Site& a, const Site& b) { return a.point == b.point; }),
+              sites.end());
+}
+
+inline double default_size(const Triangle_surface_3& s)
+{
+  Bbox_3 b;
+  for(const auto& p : s.points) b += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+  const double dx = b.xmax() - b.xmin(), dy = b.ymax() - b.ymin(), dz = b.zmax() - b.zmin();
+  return std::sqrt(dx * dx + dy * dy + dz * dz) / 20;
+}
+
+inline Bbox_3 enlarged_bbox(const Triangle_surface_3& s)
+{
+  Bbox_3 b;
+  for(const auto& p : s.points) b += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+  const double m = 0.1 * std::max({b.xmax() - b.xmin(), b.ymax() - b.ymin(), b.zmax() - b.zmin()});
+  return Bbox_3(b.xmin() - m, b.ymin() - m, b.zmin() - m, b.xmax() + m, b.ymax() + m, b.zmax() + m);
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgPolyhedralDualMesh3Functions
+\brief Meshes the solid bounded by `surface` with convex polyhedral cells: the
+restricted Voronoi cells of a boundary-conforming Delaunay sample of spacing
+`options.size`, cut along the concave model edges (Algorithm IV).
+
+\tparam EK an exact-constructions kernel for the plane cuts (default `Epeck`)
+\pre `surface` is closed, manifold, outward oriented and free of self-intersections
+(as `IO::read_triangle_surface()` guarantees).
+\throws std::invalid_argument for an impossible size, std::runtime_error when the
+sampling is not boundary-conforming somewhere (the message says where).
+*/
+template <class EK = Exact_predicates_exact_constructions_kernel>
+Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Options& options = Options(),
+                                         Report* report = nullptr)
+{
+  using namespace internal;
+  Report r;
+  Real_timer timer;
+  auto phase = [&](double& t) { t = timer.time(); timer.reset(); };
+  auto progress = options.progress ? options.progress : [](const std::string&, double) {};
+  const double h = options.size > 0 ? options.size : default_size(surface);
+  if(!(h > 0) || !std::isfinite(h)) throw std::invalid_argument("the cell size must be a positive number");
+
+  timer.start();
+  progress("classify", 0);
+  Domain_3<EK> domain(surface);
+  domain.classify();
+  Surface_queries queries(domain);
+  phase(r.time_classify);
+
+  progress("sample", 0);
+  Sampler_3<EK> sampler(domain, queries, h);
+  std::vector<Site> sites;
+  sampler.sample_boundary(sites);
+  std::unique_ptr<Protection_3<EK> > protection;
+  protect_boundary(domain, h, sites, sampler, protection);
+  r.boundary_sites = sites.size();
+  if(options.points.empty()) sampler.sample_interior(sites);
+  else sampler.filter_user_points(options.points, sites);
+  remove_duplicate_sites(sites);
+  std::vector<std::vector<Cone<EK> > > pieces = site_pieces(domain, queries, sites);
+  phase(r.time_sample);
+
+  progress("delaunay", 0);
+  Dual_builder_3<EK> builder(domain, sites, pieces);
+  builder.progress = progress;
+  builder.merge_pieces = (options.concave == Concave_method::NONE);
+  builder.triangulate();
+  builder.group_cospherical_cells();
+  phase(r.time_delaunay);
+
+  builder.build_cells(enlarged_bbox(surface));
+  r.t_vertices = builder.insert_t_vertices();
+  phase(r.time_cells);
+
+  Polyhedral_mesh_3 mesh = builder.assemble(surface.patch_names);
+  mesh.region_names = {"region0"};
+  mesh.cell_region.assign(mesh.number_of_cells, 0);
+  phase(r.time_assemble);
+
+  r.model_faces = domain.faces.size();
+  r.model_edges = domain.edges.size();
+  r.concave_edges = std::size_t(domain.number_of_concave_edges());
+  r.model_vertices = domain.corners.size();
+  r.sites = sites.size();
+  r.tetrahedra = builder.triangulation().number_of_finite_cells();
+  r.cells = mesh.number_of_cells;
+  r.empty_cells = builder.number_of_empty_cells();
+  if(report) *report = r;
+  return mesh;
+}
+
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_H

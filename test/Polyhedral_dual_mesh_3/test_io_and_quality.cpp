@@ -1,0 +1,448 @@
+// Tests of the readers, the OpenFOAM / VTK writers and the mesh quality checks.
+// Usage: test_io_and_quality [path/to/shared/geometry]
+
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
+#include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#define PDM3_CHECK(c) do { if(!(c)) { std::cerr << "check failed: " #c " at line " << __LINE__ << "\n"; std::exit(EXIT_FAILURE); } } while(0)
+
+namespace PDM = CGAL::Polyhedral_dual_meshes_3;
+namespace fs = std::filesystem;
+
+typedef std::array<double, 3> Point;
+typedef std::array<Point, 3> Triangle;
+
+// ---------------------------------------------------------------------------
+// Hex blocks as Polyhedral_mesh_3
+// ---------------------------------------------------------------------------
+
+std::size_t block_point(std::size_t nx, std::size_t i, std::size_t j, std::size_t k)
+{
+  return i + (nx + 1) * (j + 2 * k);
+}
+
+/// Quad of the block at constant `axis` = `level`, cell column `i`, normal towards +axis.
+std::vector<std::size_t> block_quad(std::size_t nx, int axis, std::size_t level, std::size_t i, bool positive)
+{
+  std::vector<std::size_t> q;
+  if(axis == 0)
+    q = {block_point(nx, level, 0, 0), block_point(nx, level, 1, 0), block_point(nx, level, 1, 1), block_point(nx, level, 0, 1)};
+  else if(axis == 1)
+    q = {block_point(nx, i, level, 0), block_point(nx, i, level, 1), block_point(nx, i + 1, level, 1), block_point(nx, i + 1, level, 0)};
+  else
+    q = {block_point(nx, i, 0, level), block_point(nx, i + 1, 0, level), block_point(nx, i + 1, 1, level), block_point(nx, i, 1, level)};
+  if(!positive) std::reverse(q.begin(), q.end());
+  return q;
+}
+
+void add_patch(PDM::Polyhedral_mesh_3& m, const std::string& name,
+               const std::vector<std::pair<std::vector<std::size_t>, std::size_t> >& faces)
+{
+  PDM::Polyhedral_mesh_3::Patch p;
+  p.name = name;
+  p.start = m.faces.size();
+  p.size = faces.size();
+  for(const auto& f : faces) { m.faces.push_back(f.first); m.owner.push_back(f.second); }
+  m.patches.push_back(p);
+}
+
+/// nx unit hex cells along x; patches inlet (x=0), outlet (x=nx), lid (z=1), fixedWalls (others).
+PDM::Polyhedral_mesh_3 make_block(std::size_t nx)
+{
+  PDM::Polyhedral_mesh_3 m;
+  for(std::size_t k = 0; k < 2; ++k)
+    for(std::size_t j = 0; j < 2; ++j)
+      for(std::size_t i = 0; i <= nx; ++i) m.points.push_back({{double(i), double(j), double(k)}});
+  for(std::size_t i = 1; i < nx; ++i)
+  {
+    m.faces.push_back(block_quad(nx, 0, i, 0, true));
+    m.owner.push_back(i - 1);
+    m.neighbour.push_back(i);
+  }
+  add_patch(m, "inlet", {{block_quad(nx, 0, 0, 0, false), 0}});
+  add_patch(m, "outlet", {{block_quad(nx, 0, nx, 0, true), nx - 1}});
+  std::vector<std::pair<std::vector<std::size_t>, std::size_t> > lid, walls;
+  for(std::size_t c = 0; c < nx; ++c)
+  {
+    lid.push_back({block_quad(nx, 2, 1, c, true), c});
+    walls.push_back({block_quad(nx, 1, 0, c, false), c});
+    walls.push_back({block_quad(nx, 1, 1, c, true), c});
+    walls.push_back({block_quad(nx, 2, 0, c, false), c});
+  }
+  add_patch(m, "lid", lid);
+  add_patch(m, "fixedWalls", walls);
+  m.number_of_cells = nx;
+  m.cell_region.assign(nx, 0);
+  m.region_names = {"fluid"};
+  return m;
+}
+
+bool near(double a, double b, double tol = 1e-12) { return std::abs(a - b) <= tol; }
+
+void test_unit_cube()
+{
+  const PDM::Polyhedral_mesh_3 cube = make_block(1);
+  std::string problem;
+  PDM3_CHECK(PDM::check_mesh_topology(cube, problem));
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(cube);
+  PDM3_CHECK(q.cells == 1 && q.faces == 6 && q.internal_faces == 0 && q.points == 8);
+  PDM3_CHECK(near(q.min_volume, 1) && near(q.max_volume, 1) && near(q.total_volume, 1));
+  PDM3_CHECK(q.max_skewness < 1e-12 && q.max_warpage < 1e-12);
+  PDM3_CHECK(q.concave_cells == 0 && q.non_closed_cells == 0 && q.negative_volume_cells == 0);
+  PDM3_CHECK(q.wrongly_oriented_faces == 0);
+  PDM3_CHECK(q.patch_area.size() == 4 && near(q.patch_area[0], 1) && near(q.patch_area[3], 3));
+  PDM::print_mesh_quality(std::cout, q, cube);
+}
+
+void test_two_hexes()
+{
+  const PDM::Polyhedral_mesh_3 block = make_block(2);
+  std::string problem;
+  PDM3_CHECK(PDM::check_mesh_topology(block, problem));
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(block);
+  PDM3_CHECK(q.cells == 2 && q.faces == 11 && q.internal_faces == 1 && q.points == 12);
+  PDM3_CHECK(near(q.total_volume, 2) && near(q.max_volume_ratio, 1));
+  PDM3_CHECK(q.max_non_orthogonality < 1e-6 && q.average_non_orthogonality < 1e-6);
+  PDM3_CHECK(q.max_skewness < 1e-12 && q.concave_cells == 0 && q.non_closed_cells == 0);
+  PDM3_CHECK(near(q.patch_area[2], 2) && near(q.patch_area[3], 6));
+}
+
+void test_wrong_orientation()
+{
+  PDM::Polyhedral_mesh_3 cube = make_block(1);
+  std::reverse(cube.faces[cube.patches[2].start].begin(), cube.faces[cube.patches[2].start].end());
+  std::string problem;
+  PDM3_CHECK(!PDM::check_mesh_topology(cube, problem));
+  std::cout << "flipped face: " << problem << "\n";
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(cube);
+  PDM3_CHECK(q.wrongly_oriented_faces == 1);
+  PDM3_CHECK(q.non_closed_cells == 1);
+
+  PDM::Polyhedral_mesh_3 block = make_block(2);
+  std::swap(block.owner[0], block.neighbour[0]);   // owner > neighbour
+  PDM3_CHECK(!PDM::check_mesh_topology(block, problem));
+
+  PDM::Polyhedral_mesh_3 extra = make_block(1);
+  extra.points.push_back({{5, 5, 5}});
+  PDM3_CHECK(!PDM::check_mesh_topology(extra, problem) && problem.find("not used") != std::string::npos);
+}
+
+// ---------------------------------------------------------------------------
+// Surface files
+// ---------------------------------------------------------------------------
+
+/// The 12 outward triangles of the cube [o, o+size]^3; the two z=max triangles first.
+std::vector<Triangle> cube_triangles(const Point& o, double size)
+{
+  const PDM::Polyhedral_mesh_3 cube = make_block(1);
+  std::vector<Triangle> result;
+  std::vector<std::size_t> order;
+  for(std::size_t f = cube.patches[2].start; f < cube.patches[2].start + 1; ++f) order.push_back(f);
+  for(std::size_t f = 0; f < cube.faces.size(); ++f) if(f != cube.patches[2].start) order.push_back(f);
+  for(std::size_t f : order)
+  {
+    const std::vector<std::size_t>& q = cube.faces[f];
+    Point p[4];
+    for(int i = 0; i < 4; ++i)
+      for(int d = 0; d < 3; ++d) p[i][d] = o[d] + size * cube.points[q[i]][d];
+    result.push_back({{p[0], p[1], p[2]}});
+    result.push_back({{p[0], p[2], p[3]}});
+  }
+  return result;
+}
+
+void write_ascii_solid(std::ostream& os, const std::string& name, const std::vector<Triangle>& t,
+                       std::size_t begin, std::size_t end)
+{
+  os.precision(17);
+  os << "solid " << name << "\n";
+  for(std::size_t i = begin; i < end; ++i)
+  {
+    os << "  facet normal 0 0 0\n    outer loop\n";
+    for(const Point& p : t[i]) os << "      vertex " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    os << "    endloop\n  endfacet\n";
+  }
+  os << "endsolid " << name << "\n";
+}
+
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string read_text(const fs::path& path)
+{
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_binary_stl(const fs::path& path, const std::vector<Triangle>& t)
+{
+  std::ofstream os(path, std::ios::binary);
+  char header[80] = "solid binary file whose header starts with solid";
+  os.write(header, 80);
+  const std::uint32_t n = std::uint32_t(t.size());
+  os.write(reinterpret_cast<const char*>(&n), 4);
+  for(const Triangle& tr : t)
+  {
+    float data[12] = {0, 0, 0};
+    for(int v = 0; v < 3; ++v)
+      for(int d = 0; d < 3; ++d) data[3 + 3 * v + d] = float(tr[v][d]);
+    os.write(reinterpret_cast<const char*>(data), 48);
+    const std::uint16_t attribute = 0;
+    os.write(reinterpret_cast<const char*>(&attribute), 2);
+  }
+}
+
+std::string cube_off(double x0)
+{
+  const PDM::Polyhedral_mesh_3 cube = make_block(1);
+  std::ostringstream os;
+  os << "OFF\n# a unit cube\n8 6 0\n";
+  for(const Point& p : cube.points) os << p[0] + x0 << " " << p[1] << " " << p[2] << "\n";
+  for(const std::vector<std::size_t>& f : cube.faces) os << "4 " << f[0] << " " << f[1] << " " << f[2] << " " << f[3] << "\n";
+  return os.str();
+}
+
+std::size_t triangles_in_patch(const PDM::Triangle_surface_3& s, const std::string& name)
+{
+  std::size_t count = 0;
+  for(std::size_t p = 0; p < s.patch_names.size(); ++p)
+    if(s.patch_names[p] == name)
+      for(std::size_t q : s.triangle_patch) count += (q == p);
+  return count;
+}
+
+double surface_volume(const PDM::Triangle_surface_3& s)
+{
+  double v = 0;
+  for(const auto& t : s.triangles)
+  {
+    const Point& a = s.points[t[0]]; const Point& b = s.points[t[1]]; const Point& c = s.points[t[2]];
+    v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return v / 6;
+}
+
+bool read_ok(const fs::path& path, PDM::Triangle_surface_3& s, bool* flipped = nullptr)
+{
+  std::string error;
+  const bool ok = PDM::IO::read_triangle_surface(path.string(), s, error, flipped);
+  if(!ok) std::cout << "  read failed: " << error << "\n";
+  return ok;
+}
+
+/// Reading must fail with `expected` in the message (and the file name).
+void expect_failure(const fs::path& path, const std::string& expected)
+{
+  PDM::Triangle_surface_3 s;
+  std::string error;
+  const bool ok = PDM::IO::read_triangle_surface(path.string(), s, error);
+  std::cout << "  expected failure: " << error << "\n";
+  PDM3_CHECK(!ok);
+  PDM3_CHECK(error.find(expected) != std::string::npos);
+  PDM3_CHECK(error.find(path.filename().string()) != std::string::npos);
+}
+
+void test_readers(const fs::path& dir)
+{
+  const std::vector<Triangle> cube = cube_triangles({{0, 0, 0}}, 1);
+  PDM::Triangle_surface_3 s;
+  bool flipped = true;
+
+  { std::ofstream os(dir / "cube.stl"); write_ascii_solid(os, "top", cube, 0, 2); write_ascii_solid(os, "sides", cube, 2, 12); }
+  PDM3_CHECK(read_ok(dir / "cube.stl", s, &flipped));
+  PDM3_CHECK(!flipped && s.points.size() == 8 && s.triangles.size() == 12 && s.patch_names.size() == 2);
+  PDM3_CHECK(triangles_in_patch(s, "top") == 2 && triangles_in_patch(s, "sides") == 10);
+  PDM3_CHECK(near(surface_volume(s), 1));
+
+  write_binary_stl(dir / "binCube.STL", cube);
+  PDM3_CHECK(read_ok(dir / "binCube.STL", s));
+  PDM3_CHECK(s.points.size() == 8 && s.triangles.size() == 12 && triangles_in_patch(s, "binCube") == 12);
+
+  write_text(dir / "offCube.off", cube_off(0));
+  PDM3_CHECK(read_ok(dir / "offCube.off", s));
+  PDM3_CHECK(s.points.size() == 8 && s.triangles.size() == 12 && triangles_in_patch(s, "offCube") == 12);
+  PDM3_CHECK(near(surface_volume(s), 1));
+
+  {
+    const PDM::Polyhedral_mesh_3 c = make_block(1);
+    std::ostringstream os;
+    os << "# cube\no cube\n";
+    for(const Point& p : c.points) os << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    os << "vn 0 0 1\n";
+    for(std::size_t f = 0; f < c.faces.size(); ++f)
+    {
+      if(f == 0) os << "g first\n";
+      if(f == 1) os << "g rest\n";
+      os << "f";
+      for(std::size_t id : c.faces[f]) os << " " << id + 1 << (f == 2 ? "//1" : "");
+      os << "\n";
+    }
+    write_text(dir / "objCube.obj", os.str());
+  }
+  PDM3_CHECK(read_ok(dir / "objCube.obj", s));
+  PDM3_CHECK(s.triangles.size() == 12 && triangles_in_patch(s, "first") == 2 && triangles_in_patch(s, "rest") == 10);
+  PDM3_CHECK(s.patch_names.size() == 2);   // the empty "cube" / stem patches are dropped
+
+  // two files, two disjoint cubes: both patches kept
+  write_text(dir / "offCube2.off", cube_off(2));
+  {
+    std::string error;
+    PDM3_CHECK(PDM::IO::read_triangle_surfaces({(dir / "offCube.off").string(), (dir / "offCube2.off").string()}, s, error)
+               || (std::cout << error << "\n", false));
+    PDM3_CHECK(s.points.size() == 16 && s.triangles.size() == 24 && s.patch_names.size() == 2);
+    PDM3_CHECK(near(surface_volume(s), 2));
+  }
+
+  // inward oriented cube
+  {
+    std::vector<Triangle> inward = cube;
+    for(Triangle& t : inward) std::swap(t[1], t[2]);
+    std::ofstream os(dir / "inward.stl");
+    write_ascii_solid(os, "", inward, 0, 12);
+  }
+  PDM3_CHECK(read_ok(dir / "inward.stl", s, &flipped));
+  PDM3_CHECK(flipped && near(surface_volume(s), 1) && triangles_in_patch(s, "inward") == 12);
+
+  { std::ofstream os(dir / "open.stl"); write_ascii_solid(os, "walls", cube, 0, 11); }
+  expect_failure(dir / "open.stl", "open");
+
+  {
+    std::vector<Triangle> bad = cube;
+    std::swap(bad[5][1], bad[5][2]);
+    std::ofstream os(dir / "inconsistent.stl");
+    write_ascii_solid(os, "walls", bad, 0, 12);
+  }
+  expect_failure(dir / "inconsistent.stl", "inconsistently oriented");
+
+  {
+    std::vector<Triangle> bad = cube;
+    bad.push_back({{Point{{0, 0, 0}}, Point{{0.5, 0, 0}}, Point{{1, 0, 0}}}});
+    std::ofstream os(dir / "degenerate.stl");
+    write_ascii_solid(os, "walls", bad, 0, bad.size());
+  }
+  expect_failure(dir / "degenerate.stl", "degenerate");
+
+  {
+    std::string off = cube_off(0);
+    off.replace(off.find("0 0 0\n"), 5, "0 nan 0");
+    write_text(dir / "nan.off", off);
+  }
+  expect_failure(dir / "nan.off", "line");
+
+  write_text(dir / "empty.stl", "");
+  expect_failure(dir / "empty.stl", "empty");
+  write_text(dir / "cube.xyz", "0 0 0\n");
+  expect_failure(dir / "cube.xyz", "unknown file extension");
+  expect_failure(dir / "missing.off", "cannot open");
+  write_text(dir / "garbage.obj", "v 0 0 0\nf 1 2 3\n");
+  expect_failure(dir / "garbage.obj", "line 2");
+
+  {
+    const std::vector<Triangle> other = cube_triangles({{0.5, 0.5, 0.5}}, 1);
+    std::ofstream os(dir / "overlap.stl");
+    write_ascii_solid(os, "a", cube, 0, 12);
+    write_ascii_solid(os, "b", other, 0, 12);
+  }
+  expect_failure(dir / "overlap.stl", "self-intersects");
+}
+
+void test_shared_geometry(const fs::path& geometry)
+{
+  PDM::Triangle_surface_3 s;
+  PDM3_CHECK(read_ok(geometry / "cavityClipped" / "cavityClipped.stl", s));
+  PDM3_CHECK(s.patch_names.size() == 2);
+  PDM3_CHECK(triangles_in_patch(s, "lid") == 406 && triangles_in_patch(s, "walls") == 1924);
+  expect_failure(geometry / "external" / "halftunnel.off", "open");
+  PDM3_CHECK(read_ok(geometry / "mergedChecks" / "mergedChecks.stl", s));
+  PDM3_CHECK(triangles_in_patch(s, "interface") == 396);
+}
+
+// ---------------------------------------------------------------------------
+// Writers
+// ---------------------------------------------------------------------------
+
+void run_check_mesh(const fs::path& case_dir)
+{
+  if(!fs::exists("/usr/bin/checkMesh")) { std::cout << "checkMesh not found: skipped\n"; return; }
+  const fs::path log = case_dir.string() + ".log";
+  const std::string command = "WM_PROJECT_DIR=/usr/share/openfoam /usr/bin/checkMesh -case '" + case_dir.string()
+                              + "' > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string output = read_text(log);
+  if(output.find("Mesh OK") == std::string::npos) std::cout << output << "\n";
+  PDM3_CHECK(status == 0);
+  PDM3_CHECK(output.find("Mesh OK") != std::string::npos);
+  PDM3_CHECK(output.find("cells:            2") != std::string::npos);
+}
+
+void test_writers(const fs::path& dir)
+{
+  PDM::Polyhedral_mesh_3 block = make_block(2);
+  std::string error;
+  const fs::path ascii_case = dir / "ascii_case";
+  PDM3_CHECK(PDM::IO::write_openfoam(ascii_case.string(), block, false, error));
+  PDM3_CHECK(fs::exists(ascii_case / "constant/polyMesh/faces") && fs::exists(ascii_case / "system/controlDict"));
+  PDM3_CHECK(!fs::exists(ascii_case / "constant/polyMesh/cellZones"));
+  PDM3_CHECK(read_text(ascii_case / "constant/polyMesh/owner").find("nCells:2") != std::string::npos);
+  PDM3_CHECK(read_text(ascii_case / "constant/polyMesh/boundary").find("type            wall") != std::string::npos);
+  run_check_mesh(ascii_case);
+
+  block.region_names = {"left", "right"};
+  block.cell_region = {0, 1};
+  const fs::path binary_case = dir / "binary_case";
+  PDM3_CHECK(PDM::IO::write_openfoam(binary_case.string(), block, true, error));
+  PDM3_CHECK(read_text(binary_case / "constant/polyMesh/cellZones").find("right") != std::string::npos);
+  run_check_mesh(binary_case);
+  // replace the previous case; no temporary directory is left behind
+  PDM3_CHECK(PDM::IO::write_openfoam(binary_case.string(), block, true, error));
+  run_check_mesh(binary_case);
+  for(const fs::directory_entry& e : fs::directory_iterator(dir))
+    PDM3_CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+  // refuses to replace something that is not a case
+  fs::create_directories(dir / "not_a_case");
+  write_text(dir / "not_a_case" / "precious.txt", "keep");
+  PDM3_CHECK(!PDM::IO::write_openfoam((dir / "not_a_case").string(), block, false, error));
+  PDM3_CHECK(fs::exists(dir / "not_a_case" / "precious.txt"));
+
+  const fs::path vtu = dir / "block.vtu", vtp = dir / "block_boundary.vtp";
+  PDM3_CHECK(PDM::IO::write_vtu(vtu.string(), block, error, vtp.string()));
+  const std::string text = read_text(vtu);
+  PDM3_CHECK(text.find("Name=\"faceoffsets\"") != std::string::npos && text.find("42 42") != std::string::npos);
+  PDM3_CHECK(read_text(vtp).find("NumberOfPolys=\"10\"") != std::string::npos);
+}
+
+int main(int argc, char** argv)
+{
+  std::random_device device;
+  const fs::path dir = fs::temp_directory_path() / ("pdm3_test_io_" + std::to_string(device()));
+  fs::create_directories(dir);
+
+  test_unit_cube();
+  test_two_hexes();
+  test_wrong_orientation();
+  test_readers(dir);
+  if(argc > 1) test_shared_geometry(argv[1]);
+  else std::cout << "no geometry directory given: shared geometry tests skipped\n";
+  test_writers(dir);
+
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  std::cout << "test_io_and_quality: all checks passed\n";
+  return EXIT_SUCCESS;
+}
