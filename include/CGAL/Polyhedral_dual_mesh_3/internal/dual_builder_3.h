@@ -69,6 +69,10 @@ public:
 
   Progress progress = [](const std::string&, double) {};
   bool merge_pieces = false;     // one cell per site: concave cells are kept (--concave none)
+  /// Exact vertices closer than this (relative to the site spacing) cannot be told
+  /// apart once rounded to double: they become one output point, and a face that
+  /// shrinks below three points goes (near-cospherical sites give such faces).
+  double rounding_tolerance = 1e-9;
 
   void triangulate()
   {
@@ -139,17 +143,24 @@ public:
       return std::make_pair(faces_[a].patch, faces_[a].owner) < std::make_pair(faces_[b].patch, faces_[b].owner);
     });
     const std::vector<std::size_t> cell_map = dense_cells();
+    const std::vector<int> rep = merge_rounded_duplicates(rounding_tolerance * grid_cell_size());
     std::vector<std::ptrdiff_t> point_map(registry_.size(), -1);
     auto add_face = [&](const Raw_face& f) {
       std::vector<std::size_t> ids;
-      for(int v : f.vertices) {
+      for(int v0 : f.vertices) {
+        const int v = rep[v0];
+        if(!ids.empty() && point_map[v] == std::ptrdiff_t(ids.back())) continue;
         if(point_map[v] < 0) { point_map[v] = std::ptrdiff_t(m.points.size()); m.points.push_back(registry_.coordinates[v]); }
         ids.push_back(std::size_t(point_map[v]));
       }
+      while(ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
+      if(ids.size() < 3) return false;       // a face below the rounding resolution
       m.faces.push_back(ids);
       m.owner.push_back(cell_map[f.owner]);
+      return true;
     };
-    for(std::size_t i : internal) { add_face(faces_[i]); m.neighbour.push_back(cell_map[std::size_t(faces_[i].neighbour)]); }
+    for(std::size_t i : internal)
+      if(add_face(faces_[i])) m.neighbour.push_back(cell_map[std::size_t(faces_[i].neighbour)]);
     for(std::size_t p = 0; p < patch_names.size(); ++p) {
       Polyhedral_mesh_3::Patch patch;
       patch.name = patch_names[p];
@@ -422,6 +433,32 @@ private:
     }
     const EPoint A = registry_.exact_point(a), B = registry_.exact_point(b), V = registry_.exact_point(v);
     return CGAL::collinear(A, V, B) && CGAL::collinear_are_strictly_ordered_along_line(A, V, B);
+  }
+
+  std::vector<int> merge_rounded_duplicates(double tol) const
+  {
+    const std::size_t n = registry_.size();
+    std::vector<int> rep(n);
+    for(std::size_t i = 0; i < n; ++i) rep[i] = int(i);
+    std::unordered_map<std::uint64_t, std::vector<int> > grid;
+    auto key = [&](const std::array<double, 3>& p, int dx, int dy, int dz) {
+      const long x = long(std::floor(p[0] / tol)) + dx, y = long(std::floor(p[1] / tol)) + dy, z = long(std::floor(p[2] / tol)) + dz;
+      return (std::uint64_t(x & 0x1fffff) << 42) | (std::uint64_t(y & 0x1fffff) << 21) | std::uint64_t(z & 0x1fffff);
+    };
+    for(std::size_t i = 0; i < n; ++i) {
+      const auto& p = registry_.coordinates[i];
+      int found = -1;
+      for(int dx = -1; dx <= 1 && found < 0; ++dx) for(int dy = -1; dy <= 1 && found < 0; ++dy) for(int dz = -1; dz <= 1 && found < 0; ++dz) {
+        auto it = grid.find(key(p, dx, dy, dz));
+        if(it == grid.end()) continue;
+        for(int j : it->second) {
+          const auto& q = registry_.coordinates[std::size_t(j)];
+          if(std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol) { found = j; break; }
+        }
+      }
+      if(found >= 0) rep[i] = found; else grid[key(p, 0, 0, 0)].push_back(int(i));
+    }
+    return rep;
   }
 
   std::vector<std::size_t> dense_cells() const

@@ -1,0 +1,219 @@
+// polydual_mesh: polyhedral (dual) mesh of a solid for OpenFOAM and VTK.
+#include <CGAL/polyhedral_dual_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
+#include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace PDM = CGAL::Polyhedral_dual_meshes_3;
+
+namespace {
+
+const char* usage =
+  "usage: polydual_mesh INPUT... -o CASE_DIR [options]\n"
+  "\n"
+  "Meshes the solid bounded by the closed triangle surface(s) INPUT (.stl ASCII with one\n"
+  "'solid NAME' per patch or binary, .off, .obj) with convex polyhedral cells: restricted\n"
+  "Voronoi cells of a boundary-conforming Delaunay sample, cut along concave model edges.\n"
+  "\n"
+  "  -o, --output CASE_DIR   output OpenFOAM case directory (written atomically)\n"
+  "  --size H                target cell size (default: bounding-box diagonal / 20)\n"
+  "  --feature-angle DEG     accepted for compatibility; model faces are the planar\n"
+  "                          patches of the input (curved surfaces are not supported yet)\n"
+  "  --concave cut|none      cut: cut-along-concave-edge, every cell convex (default);\n"
+  "                          none: keep the concave cells at concave edges\n"
+  "  --points FILE.xyz       interior points to use instead of the lattice (x y z per line);\n"
+  "                          the boundary is still sampled as conformity needs\n"
+  "  --format LIST           openfoam, vtu or openfoam,vtu (default openfoam); VTU goes to\n"
+  "                          CASE_DIR/VTK/mesh.vtu (+ boundary.vtp)\n"
+  "  --binary                binary OpenFOAM files\n"
+  "  --threads N             accepted; this version runs on one thread\n"
+  "  --quiet                 no progress, only errors and the one-line summary\n"
+  "  -h, --help              this text\n"
+  "\n"
+  "Exit status: 0 success, 1 bad input, 2 bad usage, 3 meshing failed. Nothing is left\n"
+  "behind on failure.\n";
+
+struct Arguments
+{
+  std::vector<std::string> inputs;
+  std::string output, points, format = "openfoam";
+  PDM::Options options;
+  bool binary = false, quiet = false;
+};
+
+[[noreturn]] void usage_error(const std::string& what)
+{
+  std::cerr << "polydual_mesh: " << what << "\n(see polydual_mesh --help)\n";
+  std::exit(2);
+}
+
+double number(const std::string& flag, const char* text)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if(end == text || *end != '\0' || !std::isfinite(v)) usage_error(flag + " needs a number, got '" + text + "'");
+  return v;
+}
+
+Arguments parse(int argc, char** argv)
+{
+  Arguments a;
+  for(int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto value = [&]() -> const char* { if(i + 1 >= argc) usage_error(s + " needs a value"); return argv[++i]; };
+    if(s == "-h" || s == "--help") { std::cout << usage; std::exit(0); }
+    else if(s == "-o" || s == "--output") a.output = value();
+    else if(s == "--size") a.options.size = number(s, value());
+    else if(s == "--feature-angle") number(s, value());
+    else if(s == "--threads") number(s, value());
+    else if(s == "--concave") {
+      const std::string m = value();
+      if(m == "cut") a.options.concave = PDM::Concave_method::CUT;
+      else if(m == "none") a.options.concave = PDM::Concave_method::NONE;
+      else usage_error("--concave takes cut or none (cone and insert are not implemented yet), got '" + m + "'");
+    }
+    else if(s == "--points") a.points = value();
+    else if(s == "--format") a.format = value();
+    else if(s == "--binary") a.binary = true;
+    else if(s == "--quiet") a.quiet = true;
+    else if(!s.empty() && s[0] == '-') usage_error("unknown option " + s);
+    else a.inputs.push_back(s);
+  }
+  if(a.inputs.empty()) usage_error("no input surface");
+  if(a.output.empty()) usage_error("no output case directory (-o CASE_DIR)");
+  if(a.format != "openfoam" && a.format != "vtu" && a.format != "openfoam,vtu" && a.format != "vtu,openfoam")
+    usage_error("--format takes openfoam, vtu or openfoam,vtu");
+  if(a.options.size < 0) usage_error("--size must be positive");
+  return a;
+}
+
+bool read_points(const std::string& path, std::vector<std::array<double, 3> >& pts, std::string& error)
+{
+  std::ifstream in(path);
+  if(!in) { error = path + ": cannot open"; return false; }
+  std::string line;
+  for(std::size_t n = 1; std::getline(in, line); ++n) {
+    std::istringstream is(line);
+    std::array<double, 3> p;
+    if(line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    if(!(is >> p[0] >> p[1] >> p[2]) || !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      error = path + ":" + std::to_string(n) + ": expected three finite coordinates";
+      return false;
+    }
+    pts.push_back(p);
+  }
+  if(pts.empty()) { error = path + ": no points"; return false; }
+  return true;
+}
+
+double enclosed_volume(const PDM::Triangle_surface_3& s)
+{
+  double v = 0;
+  for(const auto& t : s.triangles) {
+    const auto &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
+    v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+  }
+  return v;
+}
+
+void check_size(const PDM::Triangle_surface_3& s, double h)
+{
+  if(h <= 0) return;
+  const double cells = enclosed_volume(s) / (h * h * h);
+  if(cells > 3e7) {
+    std::ostringstream os;
+    os << "--size " << h << " is too small for this model: about " << std::setprecision(3) << cells
+       << " cells (the limit is 3e7)";
+    throw std::invalid_argument(os.str());
+  }
+}
+
+bool write_outputs(const Arguments& a, const PDM::Polyhedral_mesh_3& mesh, std::string& error)
+{
+  namespace fs = std::filesystem;
+  const bool foam = a.format.find("openfoam") != std::string::npos;
+  const bool vtu = a.format.find("vtu") != std::string::npos;
+  if(foam && !PDM::IO::write_openfoam(a.output, mesh, a.binary, error)) return false;
+  if(vtu) {
+    std::error_code ec;
+    fs::create_directories(fs::path(a.output) / "VTK", ec);
+    if(ec) { error = a.output + ": " + ec.message(); return false; }
+    const std::string base = (fs::path(a.output) / "VTK").string();
+    if(!PDM::IO::write_vtu(base + "/mesh.vtu", mesh, error, base + "/boundary.vtp")) {
+      if(!foam) fs::remove_all(a.output, ec);
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Arguments a = parse(argc, argv);
+  std::string error;
+  PDM::Triangle_surface_3 surface;
+  bool flipped = false;
+  if(!PDM::IO::read_triangle_surfaces(a.inputs, surface, error, &flipped)) {
+    std::cerr << "polydual_mesh: " << error << "\n";
+    return 1;
+  }
+  if(!a.points.empty() && !read_points(a.points, a.options.points, error)) {
+    std::cerr << "polydual_mesh: " << error << "\n";
+    return 1;
+  }
+  if(!a.quiet) {
+    std::cerr << "read " << surface.triangles.size() << " triangles, " << surface.patch_names.size() << " patches"
+              << (flipped ? " (orientation flipped to outward)" : "") << "\n";
+    a.options.progress = [](const std::string& phase, double f) {
+      std::cerr << "\r" << phase << " " << std::setw(3) << int(100 * f) << "%" << (f >= 1 ? "\n" : "") << std::flush;
+    };
+  }
+  PDM::Polyhedral_mesh_3 mesh;
+  PDM::Report report;
+  try {
+    check_size(surface, a.options.size);
+    mesh = PDM::polyhedral_dual_mesh_3(surface, a.options, &report);
+  } catch(const std::invalid_argument& e) {
+    std::cerr << "polydual_mesh: " << e.what() << "\n";
+    return 1;
+  } catch(const std::exception& e) {
+    std::cerr << "\npolydual_mesh: meshing failed: " << e.what() << "\n";
+    return 3;
+  }
+  std::string problem;
+  if(!PDM::check_mesh_topology(mesh, problem)) {
+    std::cerr << "polydual_mesh: internal error, the mesh is not valid: " << problem << "\n";
+    return 3;
+  }
+  if(!write_outputs(a, mesh, error)) {
+    std::cerr << "polydual_mesh: " << error << "\n";
+    return 1;
+  }
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(mesh);
+  const double v = enclosed_volume(surface);
+  if(!a.quiet) {
+    std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
+              << report.concave_edges << " concave), " << report.model_vertices << " model vertices; "
+              << report.sites << " sites, " << report.tetrahedra << " Delaunay tetrahedra\n"
+              << "time: classify " << report.time_classify << " s, sample " << report.time_sample << " s, delaunay "
+              << report.time_delaunay << " s, cells " << report.time_cells << " s, assemble " << report.time_assemble << " s\n";
+    PDM::print_mesh_quality(std::cout, q, mesh);
+  }
+  std::cout << "polydual_mesh: " << a.output << ": cells=" << q.cells << " faces=" << q.faces << " points=" << q.points
+            << " maxNonOrtho=" << q.max_non_orthogonality << " maxSkewness=" << q.max_skewness
+            << " concaveCells=" << q.concave_cells << " volumeError=" << std::abs(q.total_volume - v) / v << "\n";
+  return 0;
+}

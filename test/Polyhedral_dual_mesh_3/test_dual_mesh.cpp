@@ -1,0 +1,640 @@
+// Tests of polyhedral_dual_mesh_3(): validity of the meshes of the shared models and of
+// surfaces built here (voxel solids, a rotated L, a prism with an oblique notch), the
+// concave-edge cut, cospherical user points, the meaning of Options::size, bad input,
+// and (when checkMesh is installed) OpenFOAM's verdict on the written cases.
+//
+// Usage: test_dual_mesh [path/to/shared/geometry]
+// Cases reading the shared geometry are skipped when the directory is absent.
+// Prints one line per case and "N passed, M failed" last; exits non-zero if M > 0.
+
+#include <CGAL/polyhedral_dual_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
+#include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace PDM = CGAL::Polyhedral_dual_meshes_3;
+namespace fs = std::filesystem;
+
+typedef std::array<double, 3> Vec;
+
+// ---------------------------------------------------------------------------
+// Checks that survive NDEBUG. A failed check prints the condition and aborts the
+// current case (the runner counts it as failed and goes on with the next case).
+// ---------------------------------------------------------------------------
+
+struct Check_failure : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+#define PDM3_CHECK(c) PDM3_CHECK_MSG(c, "")
+#define PDM3_CHECK_MSG(c, msg)                                                              \
+  do {                                                                                      \
+    if(!(c)) {                                                                              \
+      std::ostringstream pdm3_os;                                                           \
+      pdm3_os << "check failed: " #c " (line " << __LINE__ << ")";                          \
+      const std::string pdm3_m = (msg);                                                     \
+      if(!pdm3_m.empty()) pdm3_os << ": " << pdm3_m;                                        \
+      throw Check_failure(pdm3_os.str());                                                   \
+    }                                                                                       \
+  } while(0)
+
+std::string str(double x)
+{
+  std::ostringstream os;
+  os << std::setprecision(6) << x;
+  return os.str();
+}
+
+// ---------------------------------------------------------------------------
+// Vector helpers
+// ---------------------------------------------------------------------------
+
+Vec add(const Vec& a, const Vec& b) { return {{a[0] + b[0], a[1] + b[1], a[2] + b[2]}}; }
+Vec sub(const Vec& a, const Vec& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
+Vec mul(double s, const Vec& a) { return {{s * a[0], s * a[1], s * a[2]}}; }
+double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec cross(const Vec& a, const Vec& b)
+{ return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}}; }
+double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
+
+double bbox_diagonal(const std::vector<Vec>& pts)
+{
+  if(pts.empty()) return 0;
+  Vec lo = pts.front(), hi = pts.front();
+  for(const Vec& p : pts)
+    for(int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], p[i]); hi[i] = std::max(hi[i], p[i]); }
+  return norm(sub(hi, lo));
+}
+
+// ---------------------------------------------------------------------------
+// Input surfaces: volume and patch areas from the triangles
+// ---------------------------------------------------------------------------
+
+double enclosed_volume(const PDM::Triangle_surface_3& s)
+{
+  Vec c = {{0, 0, 0}};
+  for(const Vec& p : s.points) c = add(c, p);
+  c = mul(1.0 / double(s.points.size()), c);
+  double v = 0;
+  for(const auto& t : s.triangles)
+    v += dot(sub(s.points[t[0]], c), cross(sub(s.points[t[1]], c), sub(s.points[t[2]], c)));
+  return v / 6;
+}
+
+std::map<std::string, double> input_patch_areas(const PDM::Triangle_surface_3& s)
+{
+  std::map<std::string, double> a;
+  for(std::size_t t = 0; t < s.triangles.size(); ++t)
+  {
+    const auto& tr = s.triangles[t];
+    a[s.patch_names[s.triangle_patch[t]]] +=
+      0.5 * norm(cross(sub(s.points[tr[1]], s.points[tr[0]]), sub(s.points[tr[2]], s.points[tr[0]])));
+  }
+  return a;
+}
+
+/// Builds a Triangle_surface_3 with points merged by exact coordinates.
+struct Surface_builder
+{
+  PDM::Triangle_surface_3 s;
+  std::map<Vec, std::size_t> index;
+
+  std::size_t point(const Vec& p)
+  {
+    auto it = index.find(p);
+    if(it != index.end()) return it->second;
+    index.emplace(p, s.points.size());
+    s.points.push_back(p);
+    return s.points.size() - 1;
+  }
+  std::size_t patch(const std::string& name)
+  {
+    for(std::size_t i = 0; i < s.patch_names.size(); ++i)
+      if(s.patch_names[i] == name) return i;
+    s.patch_names.push_back(name);
+    return s.patch_names.size() - 1;
+  }
+  void triangle(const Vec& a, const Vec& b, const Vec& c, const std::string& patch_name)
+  {
+    s.triangles.push_back({{point(a), point(b), point(c)}});
+    s.triangle_patch.push_back(patch(patch_name));
+  }
+  /// Planar convex quad a b c d (counterclockwise seen from outside) as 2 triangles.
+  void quad(const Vec& a, const Vec& b, const Vec& c, const Vec& d, const std::string& patch_name)
+  {
+    triangle(a, b, c, patch_name);
+    triangle(a, c, d, patch_name);
+  }
+};
+
+/// Union of voxels [i,i+1]x[j,j+1]x[k,k+1] * h; faces between a filled and an empty voxel
+/// are split into 2 triangles, outward oriented. Faces with normal +z form patch "top",
+/// the others "walls".
+PDM::Triangle_surface_3 voxel_solid(const std::vector<std::array<int, 3> >& voxels, double h)
+{
+  auto filled = [&voxels](std::array<int, 3> v) {
+    return std::find(voxels.begin(), voxels.end(), v) != voxels.end();
+  };
+  Surface_builder b;
+  for(const auto& v : voxels)
+    for(int axis = 0; axis < 3; ++axis)
+      for(int side = 0; side < 2; ++side)
+      {
+        std::array<int, 3> n = v;
+        n[axis] += side ? 1 : -1;
+        if(filled(n)) continue;
+        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+        std::array<int, 3> base = v;
+        base[axis] += side;
+        auto corner = [&](int du, int dw) {
+          std::array<int, 3> c = base;
+          c[u] += du;
+          c[w] += dw;
+          return Vec{{h * c[0], h * c[1], h * c[2]}};
+        };
+        const std::string name = (axis == 2 && side == 1) ? "top" : "walls";
+        if(side) b.quad(corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1), name);
+        else b.quad(corner(0, 0), corner(0, 1), corner(1, 1), corner(1, 0), name);
+      }
+  return b.s;
+}
+
+/// Applies p -> scale * R p + t, R = Rz(c) Ry(b) Rx(a).
+void transform(PDM::Triangle_surface_3& s, double a, double b, double c, double scale, const Vec& t)
+{
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c),
+               sc = std::sin(c);
+  const double R[3][3] = {{cc * cb, cc * sb * sa - sc * ca, cc * sb * ca + sc * sa},
+                          {sc * cb, sc * sb * sa + cc * ca, sc * sb * ca - cc * sa},
+                          {-sb, cb * sa, cb * ca}};
+  for(Vec& p : s.points)
+  {
+    Vec q;
+    for(int i = 0; i < 3; ++i) q[i] = scale * (R[i][0] * p[0] + R[i][1] * p[1] + R[i][2] * p[2]) + t[i];
+    p = q;
+  }
+}
+
+/// Prism of height `height` over the counterclockwise polygon `poly`; the caps are fans
+/// from vertex `apex` (which must see the whole polygon). Patches "walls" (sides and
+/// bottom) and "top".
+PDM::Triangle_surface_3 prism(const std::vector<std::array<double, 2> >& poly, std::size_t apex, double height)
+{
+  Surface_builder b;
+  const std::size_t n = poly.size();
+  auto P = [&](std::size_t i, double z) { return Vec{{poly[i % n][0], poly[i % n][1], z}}; };
+  for(std::size_t k = 1; k + 1 < n; ++k)
+  {
+    const std::size_t i = apex + k, j = apex + k + 1;
+    b.triangle(P(apex, height), P(i, height), P(j, height), "top");
+    b.triangle(P(apex, 0), P(j, 0), P(i, 0), "walls");
+  }
+  for(std::size_t i = 0; i < n; ++i) b.quad(P(i, 0), P(i + 1, 0), P(i + 1, height), P(i, height), "walls");
+  return b.s;
+}
+
+// ---------------------------------------------------------------------------
+// Mesh checks
+// ---------------------------------------------------------------------------
+
+struct Mesh_stats
+{
+  std::size_t cells = 0, faces = 0, concave_cells = 0, box_cells = 0;
+  double volume = 0, volume_error = 0, max_patch_area_error = 0, max_closedness = 0, max_convexity = 0;
+  double min_cell_volume = std::numeric_limits<double>::max();
+  std::vector<std::string> errors;   ///< failed conditions, reported by require()
+};
+
+/// Fails the case if any condition recorded in `st` failed; else returns `line`.
+std::string require(const Mesh_stats& st, const std::string& line)
+{
+  std::string all;
+  for(const std::string& e : st.errors) all += (all.empty() ? "" : "; ") + e;
+  PDM3_CHECK_MSG(st.errors.empty(), line + " -- " + all);
+  return line;
+}
+
+/// Runs `f` (which may throw Check_failure) and records its failure in `st`.
+template <class F>
+void also(Mesh_stats& st, F f)
+{
+  try { f(); }
+  catch(const Check_failure& e) { st.errors.push_back(e.what()); }
+}
+
+/// Area vector of a polygon by the fan around its average point, and that point.
+void face_geometry(const PDM::Polyhedral_mesh_3& m, const std::vector<std::size_t>& f, Vec& centre, Vec& area)
+{
+  centre = {{0, 0, 0}};
+  for(std::size_t id : f) centre = add(centre, m.points[id]);
+  centre = mul(1.0 / double(f.size()), centre);
+  area = {{0, 0, 0}};
+  for(std::size_t i = 0; i < f.size(); ++i)
+    area = add(area, cross(sub(m.points[f[i]], centre), sub(m.points[f[(i + 1) % f.size()]], centre)));
+  area = mul(0.5, area);
+}
+
+/// Checks everything required of every mesh (`require_convex`: also every cell convex); the
+/// failed conditions are collected in the result's `errors`.
+Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surface_3& surface, bool require_convex)
+{
+  Mesh_stats st;
+  // Structural conditions abort at once; the others are all evaluated, then reported together.
+  std::vector<std::string> errors;
+#define PDM3_EXPECT_MSG(c, msg) do { if(!(c)) errors.push_back(std::string(#c " (line ") + std::to_string(__LINE__) + "): " + (msg)); } while(0)
+  PDM3_CHECK(m.number_of_cells > 0);
+  PDM3_CHECK(m.owner.size() == m.faces.size() && m.neighbour.size() <= m.faces.size());
+  PDM3_CHECK(m.cell_region.size() == m.number_of_cells);
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+  {
+    PDM3_CHECK(m.faces[f].size() >= 3 && m.owner[f] < m.number_of_cells);
+    PDM3_CHECK(f >= m.neighbour.size() || m.neighbour[f] < m.number_of_cells);
+    for(std::size_t id : m.faces[f]) PDM3_CHECK(id < m.points.size());
+  }
+  std::string problem;
+  PDM3_EXPECT_MSG(PDM::check_mesh_topology(m, problem), problem);
+  st.cells = m.number_of_cells;
+  st.faces = m.faces.size();
+
+  const double diag = bbox_diagonal(m.points);
+  const double eps = 1e-12 * diag;
+
+  // points unique (sweep over x-sorted points)
+  {
+    std::vector<std::size_t> order(m.points.size());
+    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&m](std::size_t a, std::size_t b) { return m.points[a] < m.points[b]; });
+    std::size_t close_pairs = 0;
+    for(std::size_t i = 0; i < order.size(); ++i)
+      for(std::size_t j = i + 1; j < order.size() && m.points[order[j]][0] - m.points[order[i]][0] <= eps; ++j)
+        if(norm(sub(m.points[order[j]], m.points[order[i]])) <= eps) ++close_pairs;
+    PDM3_EXPECT_MSG(close_pairs == 0, std::to_string(close_pairs) + " pairs of points closer than 1e-12 bbox");
+  }
+
+  // faces: no repeated point, no zero-length edge, no zero area
+  const std::size_t nf = m.faces.size(), ni = m.neighbour.size();
+  std::vector<Vec> fc(nf), fa(nf);
+  std::size_t short_edges = 0, zero_area = 0;
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const auto& F = m.faces[f];
+    for(std::size_t i = 0; i < F.size(); ++i)
+      if(norm(sub(m.points[F[i]], m.points[F[(i + 1) % F.size()]])) <= eps) ++short_edges;
+    face_geometry(m, F, fc[f], fa[f]);
+    if(norm(fa[f]) <= eps * eps) ++zero_area;
+  }
+  PDM3_EXPECT_MSG(short_edges == 0, std::to_string(short_edges) + " zero-length face edges");
+  PDM3_EXPECT_MSG(zero_area == 0, std::to_string(zero_area) + " zero-area faces");
+
+  // cells
+  std::vector<std::vector<std::size_t> > faces_of(m.number_of_cells);
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    faces_of[m.owner[f]].push_back(f);
+    if(f < ni) faces_of[m.neighbour[f]].push_back(f);
+  }
+  std::vector<Vec> cell_centre(m.number_of_cells);
+  std::vector<bool> cell_convex(m.number_of_cells, true);
+  std::size_t non_closed = 0, non_positive = 0, worst_closed_cell = 0, worst_convex_cell = 0;
+  std::vector<std::size_t> pts;
+  for(std::size_t c = 0; c < m.number_of_cells; ++c)
+  {
+    pts.clear();
+    for(std::size_t f : faces_of[c]) pts.insert(pts.end(), m.faces[f].begin(), m.faces[f].end());
+    std::sort(pts.begin(), pts.end());
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    std::vector<Vec> cp;
+    Vec centre = {{0, 0, 0}};
+    for(std::size_t id : pts) { cp.push_back(m.points[id]); centre = add(centre, m.points[id]); }
+    centre = mul(1.0 / double(pts.size()), centre);
+    cell_centre[c] = centre;
+    const double size = bbox_diagonal(cp);
+    if(faces_of[c].size() == 6 && pts.size() == 8) ++st.box_cells;
+
+    Vec sum = {{0, 0, 0}};
+    double sum_mag = 0, volume = 0;
+    const Vec origin = cp.front();
+    for(std::size_t f : faces_of[c])
+    {
+      const double sign = (m.owner[f] == c) ? 1.0 : -1.0;
+      sum = add(sum, mul(sign, fa[f]));
+      sum_mag += norm(fa[f]);
+      volume += sign * dot(sub(fc[f], origin), fa[f]) / 3;   // exact for the fan-triangulated faces
+    }
+    const double closedness = norm(sum) / sum_mag;
+    if(closedness > st.max_closedness) { st.max_closedness = closedness; worst_closed_cell = c; }
+    if(closedness > 1e-9) ++non_closed;
+    if(!(volume > 0)) ++non_positive;
+    st.min_cell_volume = std::min(st.min_cell_volume, volume);
+    st.volume += volume;
+
+    // convexity: every point of the cell on the inner side of every face plane
+    double worst = 0;
+    for(std::size_t f : faces_of[c])
+    {
+      const Vec n = mul(((m.owner[f] == c) ? 1.0 : -1.0) / norm(fa[f]), fa[f]);
+      for(const Vec& p : cp) worst = std::max(worst, dot(n, sub(p, fc[f])) / size);
+    }
+    if(worst > 1e-9) { cell_convex[c] = false; ++st.concave_cells; }
+    if(worst > st.max_convexity) { st.max_convexity = worst; worst_convex_cell = c; }
+  }
+  PDM3_EXPECT_MSG(non_closed == 0, std::to_string(non_closed) + " cells not closed, worst |sum A|/sum|A| = "
+                                    + str(st.max_closedness) + " (cell " + std::to_string(worst_closed_cell) + ")");
+  PDM3_EXPECT_MSG(non_positive == 0, std::to_string(non_positive) + " cells with volume <= 0, min " + str(st.min_cell_volume));
+  if(require_convex)
+    PDM3_EXPECT_MSG(st.concave_cells == 0, std::to_string(st.concave_cells) + " concave cells, worst distance / size "
+                                            + str(st.max_convexity) + " (cell " + std::to_string(worst_convex_cell) + ")");
+
+  // orientation: internal face normals point from the owner towards the neighbour
+  std::size_t bad_orientation = 0;
+  for(std::size_t f = 0; f < ni; ++f)
+    if(cell_convex[m.owner[f]] && cell_convex[m.neighbour[f]]
+       && !(dot(fa[f], sub(fc[f], cell_centre[m.owner[f]])) > 0 && dot(fa[f], sub(cell_centre[m.neighbour[f]], fc[f])) > 0))
+      ++bad_orientation;
+  for(std::size_t f = ni; f < nf; ++f)
+    if(cell_convex[m.owner[f]] && !(dot(fa[f], sub(fc[f], cell_centre[m.owner[f]])) > 0)) ++bad_orientation;
+  PDM3_EXPECT_MSG(bad_orientation == 0, std::to_string(bad_orientation) + " faces not pointing out of their owner");
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  PDM3_EXPECT_MSG(q.wrongly_oriented_faces == 0, std::to_string(q.wrongly_oriented_faces) + " wrongly oriented faces");
+  PDM3_EXPECT_MSG(q.negative_volume_cells == 0, std::to_string(q.negative_volume_cells) + " negative volume cells (quality)");
+
+  // volume
+  const double v_in = enclosed_volume(surface);
+  st.volume_error = std::abs(st.volume - v_in) / v_in;
+  PDM3_EXPECT_MSG(st.volume_error <= 1e-9, "mesh volume " + str(st.volume) + " vs surface " + str(v_in)
+                                            + ", relative error " + str(st.volume_error));
+  PDM3_EXPECT_MSG(std::abs(q.total_volume - v_in) <= 1e-9 * v_in, "quality total volume " + str(q.total_volume));
+
+  // patch areas
+  const std::map<std::string, double> areas = input_patch_areas(surface);
+  std::map<std::string, double> mesh_areas;
+  for(const auto& p : m.patches)
+  {
+    PDM3_EXPECT_MSG(areas.count(p.name) == 1, "mesh patch '" + p.name + "' is not an input patch");
+    for(std::size_t f = p.start; f < p.start + p.size; ++f) mesh_areas[p.name] += norm(fa[f]);
+  }
+  for(const auto& a : areas)
+  {
+    const double e = std::abs(mesh_areas[a.first] - a.second) / a.second;
+    st.max_patch_area_error = std::max(st.max_patch_area_error, e);
+    PDM3_EXPECT_MSG(e <= 1e-9, "patch '" + a.first + "' area " + str(mesh_areas[a.first]) + " vs input "
+                                + str(a.second) + ", relative error " + str(e));
+  }
+#undef PDM3_EXPECT_MSG
+  st.errors = errors;
+  return st;
+}
+
+// ---------------------------------------------------------------------------
+// OpenFOAM
+// ---------------------------------------------------------------------------
+
+bool have_check_mesh() { return fs::exists("/usr/bin/checkMesh"); }
+
+/// Writes `m` as an OpenFOAM case, runs checkMesh on it and requires "Mesh OK".
+void check_with_openfoam(const PDM::Polyhedral_mesh_3& m, const std::string& name)
+{
+  if(!have_check_mesh()) { std::cout << "    (checkMesh not installed: OpenFOAM check of " << name << " skipped)\n"; return; }
+  const fs::path dir = fs::temp_directory_path() / ("pdm3_test_dual_mesh_" + std::to_string(getpid()) + "_" + name);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  std::string error;
+  PDM3_CHECK_MSG(PDM::IO::write_openfoam(dir.string(), m, false, error), error);
+  const std::string log = (dir / "log").string();
+  const std::string cmd = "WM_PROJECT_DIR=/usr/share/openfoam checkMesh -case '" + dir.string() + "' > '" + log + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  const bool ok = text.str().find("Mesh OK") != std::string::npos;
+  if(!ok)
+  {
+    std::cout << "    checkMesh log of " << name << " (kept in " << dir << "):\n";
+    std::istringstream lines(text.str());
+    std::string line;
+    while(std::getline(lines, line))
+      if(line.find("***") != std::string::npos || line.find("Failed") != std::string::npos) std::cout << "    | " << line << "\n";
+  }
+  PDM3_CHECK_MSG(ok, "checkMesh of " + name + " (exit " + std::to_string(rc) + ") does not say Mesh OK");
+  std::cout << "    checkMesh " << name << ": Mesh OK\n";
+  fs::remove_all(dir, ec);
+}
+
+// ---------------------------------------------------------------------------
+// Runner
+// ---------------------------------------------------------------------------
+
+int passed = 0, failed = 0, skipped = 0;
+std::vector<std::string> failures;
+
+void run_case(const std::string& name, const std::function<std::string()>& body)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string line;
+  bool ok = false;
+  try { line = body(); ok = true; }
+  catch(const Check_failure& e) { line = e.what(); }
+  catch(const std::exception& e) { line = std::string("exception: ") + e.what(); }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if(ok) ++passed; else { ++failed; failures.push_back(name); }
+  std::cout << (ok ? "PASS " : "FAIL ") << name << ": " << line << "  [" << std::fixed << std::setprecision(1) << s
+            << " s]" << std::defaultfloat << std::endl;
+}
+
+void skip_case(const std::string& name, const std::string& why)
+{
+  ++skipped;
+  std::cout << "SKIP " << name << ": " << why << std::endl;
+}
+
+std::string describe(const Mesh_stats& st)
+{
+  std::ostringstream os;
+  os << "cells " << st.cells << ", volume error " << std::setprecision(3) << st.volume_error << ", patch area error "
+     << st.max_patch_area_error;
+  return os.str();
+}
+
+PDM::Polyhedral_mesh_3 mesh(const PDM::Triangle_surface_3& s, double size,
+                            PDM::Concave_method method = PDM::Concave_method::CUT, PDM::Report* report = nullptr,
+                            const std::vector<std::array<double, 3> >& points = {})
+{
+  PDM::Options o;
+  o.size = size;
+  o.concave = method;
+  o.points = points;
+  return PDM::polyhedral_dual_mesh_3(s, o, report);
+}
+
+int main(int argc, char** argv)
+{
+  const std::string geometry = argc > 1 ? argv[1] : "";
+  const bool have_geometry = !geometry.empty() && fs::is_directory(geometry);
+  const auto t_start = std::chrono::steady_clock::now();
+
+  auto read = [&geometry](const std::string& model) {
+    PDM::Triangle_surface_3 s;
+    std::string error;
+    const std::string path = geometry + "/" + model + "/" + model + ".stl";
+    PDM3_CHECK_MSG(PDM::IO::read_triangle_surface(path, s, error), error);
+    return s;
+  };
+
+  // cell counts at size 0.1, for the size-meaning cases (5)
+  std::map<std::string, std::size_t> cells_at_0_1;
+  auto size_meaning = [&cells_at_0_1](const std::string& model, const PDM::Triangle_surface_3& s) {
+    run_case("size meaning " + model + " 0.1", [&]() {
+      PDM3_CHECK_MSG(cells_at_0_1.count(model) == 1, "no mesh of " + model + " at size 0.1");
+      const double expected = enclosed_volume(s) / (0.1 * 0.1 * 0.1);
+      const std::size_t n = cells_at_0_1[model];
+      const std::string line = std::to_string(n) + " cells, volume / size^3 = " + str(expected) + ", ratio "
+                             + str(double(n) / expected);
+      PDM3_CHECK_MSG(n >= expected / 3 && n <= 3 * expected, line);
+      return line;
+    });
+  };
+
+  // (1) box
+  if(have_geometry && fs::exists(geometry + "/box/box.stl"))
+  {
+    const PDM::Triangle_surface_3 box = read("box");
+    for(double size : {0.1, 0.2})
+      run_case("box size " + str(size), [&, size]() {
+        const PDM::Polyhedral_mesh_3 m = mesh(box, size);
+        const Mesh_stats st = check_mesh(m, box, true);
+        if(size == 0.1) cells_at_0_1["box"] = st.cells;
+        return require(st, describe(st));
+      });
+    size_meaning("box", box);
+
+    // (4) cospherical user points: interior lattice of spacing 1/4 in the unit box
+    run_case("box size 0.25 + lattice points", [&box]() {
+      std::vector<std::array<double, 3> > pts;
+      for(int i = 1; i <= 3; ++i)
+        for(int j = 1; j <= 3; ++j)
+          for(int k = 1; k <= 3; ++k) pts.push_back({{i / 4.0, j / 4.0, k / 4.0}});
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(box, 0.25, PDM::Concave_method::CUT, &r, pts);
+      Mesh_stats st = check_mesh(m, box, true);   // includes: no zero-area face, no duplicate point
+      std::size_t repeated = 0;
+      for(const auto& f : m.faces)
+      {
+        std::vector<std::size_t> sorted = f;
+        std::sort(sorted.begin(), sorted.end());
+        if(std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) ++repeated;
+      }
+      if(repeated) st.errors.push_back(std::to_string(repeated) + " faces repeat a point");
+      std::ostringstream os;
+      os << describe(st) << "; " << r.sites << " sites (" << r.boundary_sites << " boundary, "
+         << r.sites - r.boundary_sites << " of the 27 lattice points kept), " << st.box_cells << " of " << st.cells
+         << " cells are hexahedra (6 faces, 8 points)"
+         << (st.box_cells == st.cells ? ": all cells are boxes" : ": not all cells are boxes (not required)");
+      return require(st, os.str());
+    });
+  }
+  else
+    skip_case("box", "no " + geometry + "/box/box.stl");
+
+  // (2) cavityClipped: CUT convex, NONE concave, same volume; OpenFOAM at 0.1
+  if(have_geometry && fs::exists(geometry + "/cavityClipped/cavityClipped.stl"))
+  {
+    const PDM::Triangle_surface_3 cavity = read("cavityClipped");
+    for(double size : {0.1, 0.08})
+    {
+      run_case("cavityClipped size " + str(size) + " CUT", [&, size]() {
+        PDM::Report r;
+        const PDM::Polyhedral_mesh_3 m = mesh(cavity, size, PDM::Concave_method::CUT, &r);
+        Mesh_stats st = check_mesh(m, cavity, true);
+        if(size == 0.1)
+        {
+          cells_at_0_1["cavityClipped"] = st.cells;
+          also(st, [&]() { check_with_openfoam(m, "cavityClipped"); });
+        }
+        return require(st, describe(st) + ", concave model edges " + std::to_string(r.concave_edges));
+      });
+      run_case("cavityClipped size " + str(size) + " NONE", [&, size]() {
+        const PDM::Polyhedral_mesh_3 m = mesh(cavity, size, PDM::Concave_method::NONE);
+        Mesh_stats st = check_mesh(m, cavity, false);
+        if(st.concave_cells == 0) st.errors.push_back("no concave cell without the cut");
+        return require(st, describe(st) + ", concave cells " + std::to_string(st.concave_cells) + " (expected > 0)");
+      });
+    }
+    size_meaning("cavityClipped", cavity);
+  }
+  else
+    skip_case("cavityClipped", "no " + geometry + "/cavityClipped/cavityClipped.stl");
+
+  // (3) surfaces built here
+  const PDM::Triangle_surface_3 octant =
+    voxel_solid({{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{1, 1, 0}}, {{0, 0, 1}}, {{1, 0, 1}}, {{0, 1, 1}}}, 0.5);
+  PDM::Triangle_surface_3 rotated_l = voxel_solid({{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}}, 1.0);
+  transform(rotated_l, 0.3, 0.5, 0.7, 0.8, {{0.1, -0.2, 0.3}});
+  const PDM::Triangle_surface_3 notch = prism({{{0, 0}}, {{3, 0}}, {{3, 2}}, {{1.5, 0.8}}, {{0, 2}}}, 3, 1.0);
+
+  struct Built
+  {
+    std::string name;
+    const PDM::Triangle_surface_3* surface;
+    double size;
+    std::size_t concave_edges;   // of the model
+  };
+  for(const Built& b : {Built{"octantRemovedCube", &octant, 0.1, 3}, Built{"rotatedL", &rotated_l, 0.12, 1},
+                        Built{"notchPrism", &notch, 0.17, 1}})
+    run_case(b.name + " size " + str(b.size), [&b]() {
+      PDM3_CHECK(enclosed_volume(*b.surface) > 0);
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(*b.surface, b.size, PDM::Concave_method::CUT, &r);
+      Mesh_stats st = check_mesh(m, *b.surface, true);
+      if(r.concave_edges != b.concave_edges)
+        st.errors.push_back("report: " + std::to_string(r.concave_edges) + " concave model edges, expected "
+                            + std::to_string(b.concave_edges));
+      also(st, [&]() { check_with_openfoam(m, b.name); });
+      return require(st, describe(st) + ", concave model edges " + std::to_string(r.concave_edges));
+    });
+
+  // (6) bad sizes
+  for(double size : {-1.0, std::numeric_limits<double>::quiet_NaN()})
+    run_case("bad size " + str(size), [&octant, size]() {
+      bool thrown = false;
+      std::string other;
+      try { mesh(octant, size); }
+      catch(const std::invalid_argument&) { thrown = true; }
+      catch(const std::exception& e) { other = e.what(); }
+      PDM3_CHECK_MSG(thrown, other.empty() ? "no exception (the mesher ran with some default size)"
+                                           : "not std::invalid_argument: " + other);
+      return std::string("std::invalid_argument thrown");
+    });
+
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  std::cout << "total time " << std::fixed << std::setprecision(1) << total << " s" << std::defaultfloat << "\n";
+  if(!failures.empty())
+  {
+    std::cout << "failed cases:";
+    for(const std::string& f : failures) std::cout << " [" << f << "]";
+    std::cout << "\n";
+  }
+  if(skipped) std::cout << skipped << " skipped\n";
+  std::cout << passed << " passed, " << failed << " failed" << std::endl;
+  return failed > 0 ? EXIT_FAILURE : EXIT_SUCCESS;
+}
