@@ -28,8 +28,9 @@ const char* usage =
   "\n"
   "  -o, --output CASE_DIR   output OpenFOAM case directory (written atomically)\n"
   "  --size H                target cell size (default: bounding-box diagonal / 20)\n"
-  "  --feature-angle DEG     accepted for compatibility; model faces are the planar\n"
-  "                          patches of the input (curved surfaces are not supported yet)\n"
+  "  --feature-angle DEG     model faces are the planar patches of the input; two faces\n"
+  "                          meeting at less than DEG (default 30) mean a curved surface,\n"
+  "                          which this version refuses\n"
   "  --concave cut|none      cut: cut-along-concave-edge, every cell convex (default);\n"
   "                          none: keep the concave cells at concave edges\n"
   "  --points FILE.xyz       interior points to use instead of the lattice (x y z per line);\n"
@@ -75,7 +76,7 @@ Arguments parse(int argc, char** argv)
     if(s == "-h" || s == "--help") { std::cout << usage; std::exit(0); }
     else if(s == "-o" || s == "--output") a.output = value();
     else if(s == "--size") a.options.size = number(s, value());
-    else if(s == "--feature-angle") number(s, value());
+    else if(s == "--feature-angle") a.options.feature_angle = number(s, value());
     else if(s == "--threads") number(s, value());
     else if(s == "--concave") {
       const std::string m = value();

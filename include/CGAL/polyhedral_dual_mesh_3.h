@@ -45,6 +45,7 @@ enum class Concave_method
 struct Options
 {
   double size = 0;                       ///< target cell size H; 0: bounding-box diagonal / 20
+  double feature_angle = 30;             ///< degrees; planar model faces meeting at less than this are refused
   Concave_method concave = Concave_method::CUT;
   std::vector<std::array<double, 3> > points;  ///< user interior points (replace the lattice if not empty)
   std::function<void(const std::string&, double)> progress;  ///< phase name, fraction done
@@ -151,6 +152,7 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   timer.start();
   progress("classify", 0);
   Domain_3<EK> domain(surface);
+  domain.feature_angle = options.feature_angle;
   domain.classify();
   Surface_queries queries(domain);
   phase(r.time_classify);

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -76,6 +77,7 @@ public:
   std::vector<std::size_t> corners;         // input vertex of each corner
   std::vector<std::vector<std::size_t> > vertex_triangles;
   double coplanar_angle = 1e-6;             // radians: rounding tolerance for flat faces
+  double feature_angle = 30;                // degrees: model edges flatter than this mean a curved surface
 
   explicit Domain_3(const Triangle_surface_3& s) : surface(s) {}
 
@@ -86,6 +88,7 @@ public:
     build_edge_map();
     build_model_faces();
     build_model_edges();
+    refuse_curved_faces();
   }
 
   Plane_label model_label(int f) const { Plane_label l; l.kind = Plane_label::MODEL; l.id = f; return l; }
@@ -133,6 +136,22 @@ private:
   // undirected edge -> (triangle where it runs i->j with i<j, triangle where it runs j->i)
   std::map<std::pair<std::size_t, std::size_t>, std::array<std::size_t, 2> > edge_triangles_;
 
+  // Model faces must be planar in this version: a model edge whose faces meet
+  // at less than the feature angle is a facet edge of a curved surface.
+  void refuse_curved_faces() const
+  {
+    std::size_t flat = 0;
+    for(const Model_edge& e : edges) {
+      const Vec &a = faces[e.face[0]].unit_normal, &b = faces[e.face[1]].unit_normal;
+      const double c = std::max(-1.0, std::min(1.0, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]));
+      if(std::acos(c) * 180 / 3.14159265358979323846 < feature_angle) ++flat;
+    }
+    if(flat > 0)
+      throw std::invalid_argument(std::to_string(flat) + " model edges bend by less than the feature angle (" +
+                                  std::to_string(feature_angle) + " deg): the surface is curved, and only "
+                                  "planar model faces are supported in this version");
+  }
+
   void build_vertex_triangles()
   {
     vertex_triangles.assign(surface.points.size(), {});
@@ -147,6 +166,9 @@ private:
         std::size_t a = surface.triangles[t][k], b = surface.triangles[t][(k + 1) % 3];
         auto key = std::make_pair(std::min(a, b), std::max(a, b));
         auto it = edge_triangles_.emplace(key, std::array<std::size_t, 2>{{std::size_t(-1), std::size_t(-1)}}).first;
+        if(it->second[a < b ? 0 : 1] != std::size_t(-1))
+          throw std::invalid_argument("the surface has internal surfaces (edges shared by more than two triangles): "
+                                      "several regions are not supported yet");
         it->second[a < b ? 0 : 1] = t;
       }
     for(const auto& e : edge_triangles_)

@@ -116,7 +116,8 @@ public:
     const std::size_t n = sites_.size();
     for(std::size_t s = 0; s < n; ++s) {
       if(s % 2000 == 0) progress("cells", double(s) / n);
-      for(std::size_t p = 0; p < pieces_[s].size(); ++p) build_cell(s, p, box);
+      if(is_fast(s)) build_voronoi_cell(s);
+      else for(std::size_t p = 0; p < pieces_[s].size(); ++p) build_cell(s, p, box);
     }
     progress("cells", 1.0);
   }
@@ -238,12 +239,70 @@ private:
 
   int class_vertex(Cell_handle c)
   {
-    const IK::Point_3 cc = dt_.dual(c);
+    auto approx = [c, this]() { const IK::Point_3 cc = dt_.dual(c); return std::array<double, 3>{{cc.x(), cc.y(), cc.z()}}; };
     auto exact = [c, this]() {
       return EK().construct_circumcenter_3_object()(epoint(c->vertex(0)->info()), epoint(c->vertex(1)->info()),
                                                      epoint(c->vertex(2)->info()), epoint(c->vertex(3)->info()));
     };
-    return registry_.class_vertex(cell_class_[c->info()], {{cc.x(), cc.y(), cc.z()}}, exact);
+    return registry_.class_vertex(cell_class_[c->info()], approx, exact);
+  }
+
+  // An interior site none of whose neighbours is split: its cell is its
+  // Voronoi cell, read off the triangulation without any construction.
+  bool is_fast(std::size_t s) const
+  {
+    if(sites_[s].kind != Site::INTERIOR || pieces_[s].size() != 1 || !pieces_[s][0].empty()) return false;
+    std::vector<Vertex_handle> nbs;
+    dt_.adjacent_vertices(handle_[s], std::back_inserter(nbs));
+    for(Vertex_handle w : nbs)
+      if(dt_.is_infinite(w) || pieces_[w->info()].size() != 1) return false;
+    return true;
+  }
+
+  void build_voronoi_cell(std::size_t s)
+  {
+    const Vertex_handle v = handle_[s];
+    const std::size_t c1 = cell_id(s, 0);
+    std::vector<typename DT::Edge> edges;
+    dt_.finite_incident_edges(v, std::back_inserter(edges));
+    for(const auto& e : edges) {
+      const Vertex_handle a = e.first->vertex(e.second), b = e.first->vertex(e.third);
+      const Vertex_handle w = (a == v) ? b : a;
+      const std::size_t c2 = cell_id(w->info(), 0);
+      if(c2 < c1) continue;
+      Raw_face rf{voronoi_polygon(e, v, w), c1, std::ptrdiff_t(c2), 0};
+      if(rf.vertices.size() >= 3) faces_.push_back(std::move(rf));
+    }
+  }
+
+  // The Voronoi face of Delaunay edge (v,w), oriented from v towards w; cospherical
+  // neighbours around the edge are one vertex.
+  std::vector<int> voronoi_polygon(const typename DT::Edge& e, Vertex_handle v, Vertex_handle w)
+  {
+    std::vector<Cell_handle> cells;
+    auto cc = dt_.incident_cells(e), done = cc;
+    do { cells.push_back(cc); } while(++cc != done);
+    std::vector<int> ids;
+    for(Cell_handle c : cells) {
+      const int id = class_vertex(c);
+      if(ids.empty() || ids.back() != id) ids.push_back(id);
+    }
+    while(ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
+    if(ids.size() < 3) return {};
+    if(!turns_positively(cells[0], cells[1], v, w)) std::reverse(ids.begin(), ids.end());
+    return ids;
+  }
+
+  // Do the cells c0, c1 (consecutive around edge vw) turn positively about v->w?
+  bool turns_positively(Cell_handle c0, Cell_handle c1, Vertex_handle v, Vertex_handle w) const
+  {
+    Vertex_handle p, r;
+    for(int i = 0; i < 4; ++i) {
+      Vertex_handle x = c0->vertex(i);
+      if(x == v || x == w) continue;
+      if(c1->has_vertex(x)) p = x; else r = x;
+    }
+    return CGAL::orientation(v->point(), w->point(), r->point(), p->point()) == POSITIVE;
   }
 
   Cell_handle incident_cell_with_circumcenter(std::size_t site, const EPoint& p) const

@@ -42,12 +42,12 @@ public:
 
   /// `approx` is used as output coordinate of a new class vertex; `exact` is
   /// computed only when asked for (T-vertex tests).
-  template <class ExactFn>
-  int class_vertex(std::size_t cls, const std::array<double, 3>& approx, const ExactFn& exact)
+  template <class ApproxFn, class ExactFn>
+  int class_vertex(std::size_t cls, const ApproxFn& approx, const ExactFn& exact)
   {
     auto it = class_id_.find(cls);
     if(it != class_id_.end()) return it->second;
-    const int id = new_vertex(approx, false);
+    const int id = new_vertex(approx(), false);
     class_id_.emplace(cls, id);
     exact_of_class_.emplace(id, exact);
     return id;
