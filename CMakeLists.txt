@@ -91,6 +91,9 @@ add_library(Polyhedral_dual_mesh_3::Polyhedral_dual_mesh_3 ALIAS Polyhedral_dual
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 add_subdirectory(examples/Polyhedral_dual_mesh_3)
+# benchmark (not a test): bench/run.sh builds and runs it
+add_executable(bench_box EXCLUDE_FROM_ALL bench/bench_box.cpp)
+target_link_libraries(bench_box PRIVATE Polyhedral_dual_mesh_3)
 if(BUILD_TESTING)
   add_subdirectory(test/Polyhedral_dual_mesh_3)
 endif()

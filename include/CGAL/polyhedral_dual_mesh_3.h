@@ -57,7 +57,7 @@ struct Report
 {
   std::size_t model_faces = 0, model_edges = 0, concave_edges = 0, model_vertices = 0;
   std::size_t sites = 0, boundary_sites = 0, tetrahedra = 0, cells = 0, t_vertices = 0, empty_cells = 0;
-  double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cells = 0, time_assemble = 0;
+  double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
 };
 
 namespace internal {
@@ -175,8 +175,9 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   builder.progress = progress;
   builder.merge_pieces = (options.concave == Concave_method::NONE);
   builder.triangulate();
-  builder.group_cospherical_cells();
   phase(r.time_delaunay);
+  builder.group_cospherical_cells();
+  phase(r.time_cospherical);
 
   builder.build_cells(enlarged_bbox(surface));
   r.t_vertices = builder.insert_t_vertices();

@@ -214,6 +214,39 @@ PDM::Triangle_surface_3 prism(const std::vector<std::array<double, 2> >& poly, s
   return b.s;
 }
 
+/// The reader's validation of a surface built here (closed, manifold, outward, no
+/// self-intersection): written as ASCII STL, one solid per patch, and read back.
+void validate_surface(const PDM::Triangle_surface_3& s, const std::string& name)
+{
+  const fs::path path = fs::temp_directory_path() / ("pdm3_test_dual_mesh_" + std::to_string(getpid()) + "_" + name + ".stl");
+  {
+    std::ofstream out(path);
+    out << std::setprecision(17);
+    for(std::size_t p = 0; p < s.patch_names.size(); ++p)
+    {
+      out << "solid " << s.patch_names[p] << "\n";
+      for(std::size_t t = 0; t < s.triangles.size(); ++t)
+      {
+        if(s.triangle_patch[t] != p) continue;
+        out << " facet normal 0 0 0\n  outer loop\n";
+        for(std::size_t v : s.triangles[t])
+          out << "   vertex " << s.points[v][0] << " " << s.points[v][1] << " " << s.points[v][2] << "\n";
+        out << "  endloop\n endfacet\n";
+      }
+      out << "endsolid " << s.patch_names[p] << "\n";
+    }
+  }
+  PDM::Triangle_surface_3 back;
+  std::string error;
+  bool flipped = true;
+  const bool ok = PDM::IO::read_triangle_surface(path.string(), back, error, &flipped);
+  std::error_code ec;
+  fs::remove(path, ec);
+  PDM3_CHECK_MSG(ok, "input surface " + name + " rejected: " + error);
+  PDM3_CHECK_MSG(!flipped, "input surface " + name + " is not outward oriented");
+  PDM3_CHECK(back.triangles.size() == s.triangles.size() && back.points.size() == s.points.size());
+}
+
 // ---------------------------------------------------------------------------
 // Mesh checks
 // ---------------------------------------------------------------------------
@@ -223,6 +256,7 @@ struct Mesh_stats
   std::size_t cells = 0, faces = 0, concave_cells = 0, box_cells = 0;
   double volume = 0, volume_error = 0, max_patch_area_error = 0, max_closedness = 0, max_convexity = 0;
   double min_cell_volume = std::numeric_limits<double>::max();
+  std::size_t wrongly_oriented_faces = 0, concave_negative_pyramids = 0;
   std::vector<std::string> errors;   ///< failed conditions, reported by require()
 };
 
@@ -366,17 +400,52 @@ Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surfa
     PDM3_EXPECT_MSG(st.concave_cells == 0, std::to_string(st.concave_cells) + " concave cells, worst distance / size "
                                             + str(st.max_convexity) + " (cell " + std::to_string(worst_convex_cell) + ")");
 
-  // orientation: internal face normals point from the owner towards the neighbour
-  std::size_t bad_orientation = 0;
-  for(std::size_t f = 0; f < ni; ++f)
-    if(cell_convex[m.owner[f]] && cell_convex[m.neighbour[f]]
-       && !(dot(fa[f], sub(fc[f], cell_centre[m.owner[f]])) > 0 && dot(fa[f], sub(cell_centre[m.neighbour[f]], fc[f])) > 0))
-      ++bad_orientation;
-  for(std::size_t f = ni; f < nf; ++f)
-    if(cell_convex[m.owner[f]] && !(dot(fa[f], sub(fc[f], cell_centre[m.owner[f]])) > 0)) ++bad_orientation;
-  PDM3_EXPECT_MSG(bad_orientation == 0, std::to_string(bad_orientation) + " faces not pointing out of their owner");
+  // orientation. Inside one cell the faces are consistently oriented (each edge used once
+  // in each direction: check_mesh_topology) and outward (positive volume). Between cells:
+  // the normal of an internal face points from the owner centre to the neighbour centre
+  // side, and a boundary face points away from its owner's centre (face pyramids as in
+  // checkMesh, around the centroid of the cell). A concave cell may have a negative face
+  // pyramid without being wrongly oriented: required only where both cells are convex.
+  std::vector<Vec> centroid(m.number_of_cells, Vec{{0, 0, 0}});
+  std::vector<double> six_volume(m.number_of_cells, 0.);
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const auto& F = m.faces[f];
+    for(int side = 0; side < (f < ni ? 2 : 1); ++side)
+    {
+      const std::size_t c = side == 0 ? m.owner[f] : m.neighbour[f];
+      const double sign = side == 0 ? 1.0 : -1.0;
+      const Vec& o = cell_centre[c];
+      for(std::size_t i = 0; i < F.size(); ++i)
+      {
+        const Vec& p = m.points[F[i]];
+        const Vec& r = m.points[F[(i + 1) % F.size()]];
+        const double v = sign * dot(sub(fc[f], o), cross(sub(p, o), sub(r, o)));
+        six_volume[c] += v;
+        centroid[c] = add(centroid[c], mul(v / 4, add(add(o, fc[f]), add(p, r))));
+      }
+    }
+  }
+  for(std::size_t c = 0; c < m.number_of_cells; ++c) centroid[c] = mul(1.0 / six_volume[c], centroid[c]);
+  std::size_t bad_orientation = 0, concave_negative_pyramids = 0;
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const bool internal = f < ni;
+    const bool convex = cell_convex[m.owner[f]] && (!internal || cell_convex[m.neighbour[f]]);
+    const bool ok = dot(fa[f], sub(fc[f], centroid[m.owner[f]])) > 0
+                 && (!internal || dot(fa[f], sub(centroid[m.neighbour[f]], fc[f])) > 0);
+    if(!ok) ++(convex ? bad_orientation : concave_negative_pyramids);
+  }
+  st.concave_negative_pyramids = concave_negative_pyramids;
+  PDM3_EXPECT_MSG(bad_orientation == 0, std::to_string(bad_orientation) + " faces of convex cells not pointing from owner to neighbour");
   const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
-  PDM3_EXPECT_MSG(q.wrongly_oriented_faces == 0, std::to_string(q.wrongly_oriented_faces) + " wrongly oriented faces");
+  st.wrongly_oriented_faces = q.wrongly_oriented_faces;
+  if(require_convex)
+    PDM3_EXPECT_MSG(q.wrongly_oriented_faces == 0, std::to_string(q.wrongly_oriented_faces) + " wrongly oriented faces (compute_mesh_quality)");
+  else   // only faces of concave cells may fail the pyramid test
+    PDM3_EXPECT_MSG(q.wrongly_oriented_faces <= concave_negative_pyramids,
+                    std::to_string(q.wrongly_oriented_faces) + " wrongly oriented faces (compute_mesh_quality), only "
+                    + std::to_string(concave_negative_pyramids) + " negative pyramids at concave cells");
   PDM3_EXPECT_MSG(q.negative_volume_cells == 0, std::to_string(q.negative_volume_cells) + " negative volume cells (quality)");
 
   // volume
@@ -577,7 +646,10 @@ int main(int argc, char** argv)
         const PDM::Polyhedral_mesh_3 m = mesh(cavity, size, PDM::Concave_method::NONE);
         Mesh_stats st = check_mesh(m, cavity, false);
         if(st.concave_cells == 0) st.errors.push_back("no concave cell without the cut");
-        return require(st, describe(st) + ", concave cells " + std::to_string(st.concave_cells) + " (expected > 0)");
+        return require(st, describe(st) + ", concave cells " + std::to_string(st.concave_cells)
+                             + " (expected > 0), negative face pyramids at concave cells "
+                             + std::to_string(st.concave_negative_pyramids) + " (checkMesh-style wrongly oriented faces "
+                             + std::to_string(st.wrongly_oriented_faces) + ")");
       });
     }
     size_meaning("cavityClipped", cavity);
@@ -603,6 +675,7 @@ int main(int argc, char** argv)
                         Built{"notchPrism", &notch, 0.17, 1}})
     run_case(b.name + " size " + str(b.size), [&b]() {
       PDM3_CHECK(enclosed_volume(*b.surface) > 0);
+      validate_surface(*b.surface, b.name);
       PDM::Report r;
       const PDM::Polyhedral_mesh_3 m = mesh(*b.surface, b.size, PDM::Concave_method::CUT, &r);
       Mesh_stats st = check_mesh(m, *b.surface, true);
