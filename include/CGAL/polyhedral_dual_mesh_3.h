@@ -146,8 +146,10 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   Real_timer timer;
   auto phase = [&](double& t) { t = timer.time(); timer.reset(); };
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
+  if(!(options.size >= 0) || !std::isfinite(options.size))
+    throw std::invalid_argument("the cell size must be a positive number (0 for the default)");
   const double h = options.size > 0 ? options.size : default_size(surface);
-  if(!(h > 0) || !std::isfinite(h)) throw std::invalid_argument("the cell size must be a positive number");
+  if(!(h > 0)) throw std::invalid_argument("the cell size must be a positive number");
 
   timer.start();
   progress("classify", 0);

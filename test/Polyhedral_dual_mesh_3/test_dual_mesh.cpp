@@ -621,6 +621,21 @@ int main(int argc, char** argv)
          << (st.box_cells == st.cells ? ": all cells are boxes" : ": not all cells are boxes (not required)");
       return require(st, os.str());
     });
+
+    // the same at scale: interior lattice of spacing 0.1 (729 points, 8 cospherical per lattice cube)
+    run_case("box size 0.1 + lattice points", [&box]() {
+      std::vector<std::array<double, 3> > pts;
+      for(int i = 1; i <= 9; ++i)
+        for(int j = 1; j <= 9; ++j)
+          for(int k = 1; k <= 9; ++k) pts.push_back({{i / 10.0, j / 10.0, k / 10.0}});
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(box, 0.1, PDM::Concave_method::CUT, &r, pts);
+      const Mesh_stats st = check_mesh(m, box, true);
+      std::ostringstream os;
+      os << describe(st) << "; " << r.sites - r.boundary_sites << " of the 729 lattice points kept, " << st.box_cells
+         << " of " << st.cells << " cells are hexahedra";
+      return require(st, os.str());
+    });
   }
   else
     skip_case("box", "no " + geometry + "/box/box.stl");
@@ -672,7 +687,8 @@ int main(int argc, char** argv)
     std::size_t concave_edges;   // of the model
   };
   for(const Built& b : {Built{"octantRemovedCube", &octant, 0.1, 3}, Built{"rotatedL", &rotated_l, 0.12, 1},
-                        Built{"notchPrism", &notch, 0.17, 1}})
+                        Built{"notchPrism", &notch, 0.17, 1}, Built{"octantRemovedCube", &octant, 0.065, 3},
+                        Built{"rotatedL", &rotated_l, 0.08, 1}, Built{"notchPrism", &notch, 0.11, 1}})
     run_case(b.name + " size " + str(b.size), [&b]() {
       PDM3_CHECK(enclosed_volume(*b.surface) > 0);
       validate_surface(*b.surface, b.name);
@@ -682,7 +698,7 @@ int main(int argc, char** argv)
       if(r.concave_edges != b.concave_edges)
         st.errors.push_back("report: " + std::to_string(r.concave_edges) + " concave model edges, expected "
                             + std::to_string(b.concave_edges));
-      also(st, [&]() { check_with_openfoam(m, b.name); });
+      also(st, [&]() { check_with_openfoam(m, b.name + "_" + str(b.size)); });
       return require(st, describe(st) + ", concave model edges " + std::to_string(r.concave_edges));
     });
 

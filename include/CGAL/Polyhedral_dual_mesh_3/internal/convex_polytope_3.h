@@ -110,6 +110,8 @@ public:
     if(!any_pos) return UNCHANGED;
     if(!any_neg) { faces.clear(); return EMPTY; }
     const int hp = add_plane(h, label);
+    if(mark_new)   // vertices on a marked plane may end inside a neighbour's edge too
+      for(std::size_t v = 0; v < side.size(); ++v) if(side[v] == 0) vertices[v].marked = true;
     Edge_faces edge_face = edge_face_map();
     std::map<std::pair<int, int>, int> cut_vertex;
     std::vector<Face> kept;
@@ -187,7 +189,7 @@ private:
     Vertex v;
     v.point = intersect_planes(planes[plane_f], planes[g->second], planes[hp], a, b);
     v.planes = {{plane_f, g->second, hp}};
-    v.marked = mark_new;
+    v.marked = mark_new || labels[plane_f].kind == Plane_label::CUT || labels[g->second].kind == Plane_label::CUT;
     vertices.push_back(v);
     const int id = int(vertices.size()) - 1;
     cut_vertex.emplace(key, id);

@@ -218,6 +218,13 @@ private:
   // ---- vertex naming -------------------------------------------------------
   int resolve(const Polytope& P, int v, std::size_t site)
   {
+    const int id = resolve_unmarked(P, v, site);
+    if(P.vertices[v].marked) registry_.marked[std::size_t(id)] = 1;
+    return id;
+  }
+
+  int resolve_unmarked(const Polytope& P, int v, std::size_t site)
+  {
     const auto& vx = P.vertices[v];
     std::size_t nb[3];
     bool voronoi = true;
@@ -501,8 +508,9 @@ private:
     for(std::size_t i = 0; i < n; ++i) rep[i] = int(i);
     std::unordered_map<std::uint64_t, std::vector<int> > grid;
     auto key = [&](const std::array<double, 3>& p, int dx, int dy, int dz) {
-      const long x = long(std::floor(p[0] / tol)) + dx, y = long(std::floor(p[1] / tol)) + dy, z = long(std::floor(p[2] / tol)) + dz;
-      return (std::uint64_t(x & 0x1fffff) << 42) | (std::uint64_t(y & 0x1fffff) << 21) | std::uint64_t(z & 0x1fffff);
+      const std::int64_t x = std::int64_t(std::floor(p[0] / tol)) + dx, y = std::int64_t(std::floor(p[1] / tol)) + dy,
+                         z = std::int64_t(std::floor(p[2] / tol)) + dz;
+      return std::uint64_t(x) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(z) * 0x165667B19E3779F9ull;
     };
     for(std::size_t i = 0; i < n; ++i) {
       const auto& p = registry_.coordinates[i];
