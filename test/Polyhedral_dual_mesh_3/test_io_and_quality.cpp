@@ -6,6 +6,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -362,6 +363,137 @@ void test_readers(const fs::path& dir)
   expect_failure(dir / "overlap.stl", "self-intersects");
 }
 
+// ---------------------------------------------------------------------------
+// TetGen .smesh / .poly
+// ---------------------------------------------------------------------------
+
+/// Unit cube with quad facets, 0-based; facets 2 and 4 run against the others (TetGen
+/// facets have no orientation). One region seed, attribute 7.
+const char* const tetgen_cube_poly =
+  "# unit cube\n"
+  "8 3 0 0\n"
+  "0 0 0 0\n1 1 0 0\n2 1 1 0\n3 0 1 0\n4 0 0 1\n5 1 0 1\n6 1 1 1\n7 0 1 1\n"
+  "6 1\n"
+  "1 0 1   # bottom: 1 polygon, 0 holes, marker 1\n"
+  "4 0 1 2 3\n"
+  "1 0 2\n"
+  "4 4 5 6 7\n"
+  "1 0 3\n4 0 1 5 4\n"
+  "1 0 3\n4 5 6 2 1\n"
+  "1 0 3\n4 2 3 7 6\n"
+  "1 0 3\n4 0 4 7 3\n"
+  "\n# no volume holes\n0\n"
+  "1\n1 0.5 0.5 0.5 7 0.01\n";
+
+/// L-shaped prism (three unit squares, height 1). The top facet is the L hexagon with a
+/// square hole (an inner polygon plus a hole point), closed by a separate plug facet.
+const char* const tetgen_l_prism_poly =
+  "16 3 0 1\n"
+  "1 0 0 0\n2 2 0 0\n3 2 1 0\n4 1 1 0\n5 1 2 0\n6 0 2 0\n"
+  "7 0 0 1\n8 2 0 1\n9 2 1 1\n10 1 1 1\n11 1 2 1\n12 0 2 1\n"
+  "13 0.25 0.25 1\n14 0.75 0.25 1\n15 0.75 0.75 1\n16 0.25 0.75 1\n"
+  "9 1\n"
+  "3 0 1\n6 1 2 3 4 5 6\n2 1 3\n1 4\n"            // non-convex, with a segment and a point
+  "2 1 2\n6 7 8 9 10 11 12\n4 13 14 15 16\n1 0.5 0.5 1\n"
+  "1 0 3\n4 13 14 15 16\n"
+  "1 0 4\n4 1 2 8 7\n1 0 4\n4 2 3 9 8\n1 0 4\n4 3 4 10 9\n"
+  "1 0 4\n4 4 5 11 10\n1 0 4\n4 5 6 12 11\n1 0 4\n4 6 1 7 12\n"
+  "0\n";
+
+void test_tetgen_readers(const fs::path& dir)
+{
+  PDM::Triangle_surface_3 s;
+  write_text(dir / "tgCube.poly", tetgen_cube_poly);
+  PDM3_CHECK(read_ok(dir / "tgCube.poly", s));
+  PDM3_CHECK(s.points.size() == 8 && s.triangles.size() == 12 && near(surface_volume(s), 1));
+  PDM3_CHECK(s.patch_names.size() == 3 && triangles_in_patch(s, "patch3") == 8);
+  PDM3_CHECK(s.region_seeds.size() == 1 && s.region_seeds[0].name == "region7");
+  PDM3_CHECK(s.region_seeds[0].point == (Point{{0.5, 0.5, 0.5}}));
+
+  write_text(dir / "tgCube.names", "# marker name\n1 floor\n2 lid\n3 walls\nregion 7 fluid\n");
+  PDM3_CHECK(read_ok(dir / "tgCube.poly", s));
+  PDM3_CHECK(triangles_in_patch(s, "floor") == 2 && triangles_in_patch(s, "lid") == 2
+             && triangles_in_patch(s, "walls") == 8 && s.region_seeds[0].name == "fluid");
+  write_text(dir / "tgCube.names", "1 floor\n2\n");
+  expect_failure(dir / "tgCube.poly", "tgCube.names: line 2");
+  fs::remove(dir / "tgCube.names");
+
+  // nodes 4, 5, 6 repeat nodes 1, 2, 3: the slanted facet, given through the copies and
+  // the wrong way round, is oriented once the copies are merged
+  write_text(dir / "tgCopies.smesh", "7 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n4 1 0 0\n5 0 1 0\n6 0 0 1\n"
+                                     "4 0\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 4 6 5\n0\n");
+  PDM3_CHECK(read_ok(dir / "tgCopies.smesh", s));
+  PDM3_CHECK(s.points.size() == 4 && s.triangles.size() == 4 && near(surface_volume(s), 1. / 6));
+  PDM3_CHECK(s.patch_names.size() == 1 && s.patch_names[0] == "patch0");
+
+  // .smesh with the nodes in the sibling .node file (node count 0), 1-based
+  write_text(dir / "tgNodes.node", "8 3 0 0\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n"
+                                   "5 0 0 1\n6 1 0 1\n7 1 1 1\n8 0 1 1\n");
+  write_text(dir / "tgNodes.smesh", "0 3 0 0\n6 1\n4 1 2 3 4 1\n4 5 8 7 6 1\n4 1 5 6 2 2\n"
+                                    "4 2 6 7 3 2\n4 3 7 8 4 2\n4 4 8 5 1 2\n0\n");
+  PDM3_CHECK(read_ok(dir / "tgNodes.smesh", s));
+  PDM3_CHECK(s.triangles.size() == 12 && near(surface_volume(s), 1) && s.region_seeds.empty());
+  PDM3_CHECK(triangles_in_patch(s, "patch1") == 4 && triangles_in_patch(s, "patch2") == 8);
+
+  write_text(dir / "tgL.poly", tetgen_l_prism_poly);
+  PDM3_CHECK(read_ok(dir / "tgL.poly", s));
+  PDM3_CHECK(s.points.size() == 16 && s.triangles.size() == 28 && near(surface_volume(s), 3));
+  PDM3_CHECK(triangles_in_patch(s, "patch1") == 4 && triangles_in_patch(s, "patch2") == 10
+             && triangles_in_patch(s, "patch3") == 2);
+
+  // malformed: node index 9 of 8 nodes (0-based) in the polygon on line 21
+  std::string bad = tetgen_cube_poly;
+  bad.replace(bad.find("4 2 3 7 6"), 9, "4 2 3 9 6");
+  write_text(dir / "tgBadIndex.poly", bad);
+  expect_failure(dir / "tgBadIndex.poly", "line 21: invalid or out-of-range node index '9'");
+  write_text(dir / "tgBadId.smesh", "3 3 0 0\n1 0 0 0\n2 1 0 0\n4 0 1 0\n1 0\n3 1 2 3\n");
+  expect_failure(dir / "tgBadId.smesh", "line 4: node id 4 out of sequence");
+  write_text(dir / "tgNoNodes.smesh", "0 3 0 0\n1 0\n3 1 2 3\n");
+  expect_failure(dir / "tgNoNodes.smesh", "tgNoNodes.node");
+}
+
+/// Whether `a` and `b` hold the same oriented triangles (by coordinates) in equally named patches.
+bool same_triangles(const PDM::Triangle_surface_3& a, const PDM::Triangle_surface_3& b)
+{
+  typedef std::pair<std::string, Triangle> Key;
+  auto keys = [](const PDM::Triangle_surface_3& s) {
+    std::vector<Key> k;
+    for(std::size_t t = 0; t < s.triangles.size(); ++t)
+    {
+      Triangle tr = {{s.points[s.triangles[t][0]], s.points[s.triangles[t][1]], s.points[s.triangles[t][2]]}};
+      std::rotate(tr.begin(), std::min_element(tr.begin(), tr.end()), tr.end());
+      k.push_back(Key(s.patch_names[s.triangle_patch[t]], tr));
+    }
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  return keys(a) == keys(b);
+}
+
+void test_shared_tetgen(const fs::path& geometry, const fs::path& dir)
+{
+  PDM::Triangle_surface_3 stl, s;
+  PDM3_CHECK(read_ok(geometry / "box" / "box.stl", stl));
+  PDM3_CHECK(read_ok(geometry / "box" / "box.smesh", s));
+  PDM3_CHECK(s.triangles.size() == stl.triangles.size() && s.points.size() == stl.points.size());
+  PDM3_CHECK(s.patch_names.size() == 2 && triangles_in_patch(s, "patch1") == 410 && triangles_in_patch(s, "patch2") == 2012);
+  PDM3_CHECK(s.region_seeds.size() == 1 && s.region_seeds[0].name == "region3");
+
+  PDM3_CHECK(read_ok(geometry / "mergedChecks" / "mergedChecks.stl", stl));
+  PDM3_CHECK(read_ok(geometry / "mergedChecks" / "mergedChecks.smesh", s));
+  PDM3_CHECK(s.triangles.size() == stl.triangles.size() && s.triangles.size() == 4946);
+  PDM3_CHECK(s.patch_names.size() == 4 && triangles_in_patch(s, "patch4") == 396);
+  PDM3_CHECK(s.region_seeds.size() == 2 && s.region_seeds[0].name == "region5" && s.region_seeds[1].name == "region6");
+
+  // with the gmsh physical names (msh2surf.py: facet marker = physical tag) the smesh gives the STL
+  fs::copy_file(geometry / "mergedChecks" / "mergedChecks.smesh", dir / "mergedChecks.smesh",
+                fs::copy_options::overwrite_existing);
+  write_text(dir / "mergedChecks.names", "1 top\n2 bottom\n3 sides\n4 interface\nregion 5 check1\nregion 6 check2\n");
+  PDM3_CHECK(read_ok(dir / "mergedChecks.smesh", s));
+  PDM3_CHECK(same_triangles(s, stl));
+  PDM3_CHECK(s.region_seeds.size() == 2 && s.region_seeds[0].name == "check1" && s.region_seeds[1].name == "check2");
+}
+
 void test_shared_geometry(const fs::path& geometry)
 {
   PDM::Triangle_surface_3 s;
@@ -437,7 +569,8 @@ int main(int argc, char** argv)
   test_two_hexes();
   test_wrong_orientation();
   test_readers(dir);
-  if(argc > 1) test_shared_geometry(argv[1]);
+  test_tetgen_readers(dir);
+  if(argc > 1) { test_shared_geometry(argv[1]); test_shared_tetgen(argv[1], dir); }
   else std::cout << "no geometry directory given: shared geometry tests skipped\n";
   test_writers(dir);
 

@@ -517,13 +517,25 @@ inline bool parse_obj(const std::string& content, const std::string& stem,
   return true;
 }
 
+// ---------------------------------------------------------------------------
+// TetGen .smesh / .poly: defined in IO/read_tetgen.h, included at the end of this file
+// ---------------------------------------------------------------------------
+
+inline bool parse_tetgen(const std::string& path, const std::string& content, bool poly,
+                         Triangle_soup& soup, std::string& problem);
+
+inline bool is_known_extension(const std::string& ext)
+{
+  return ext == ".stl" || ext == ".off" || ext == ".obj" || ext == ".smesh" || ext == ".poly";
+}
+
 /// Reads one file into `soup` (no merging, no validation).
 inline bool read_triangle_soup(const std::string& path, Triangle_soup& soup, std::string& error)
 {
   const std::string ext = lower_extension(path);
-  if(ext != ".stl" && ext != ".off" && ext != ".obj")
+  if(!is_known_extension(ext))
   {
-    error = path + ": unknown file extension '" + ext + "' (expected .stl, .off or .obj)";
+    error = path + ": unknown file extension '" + ext + "' (expected .stl, .off, .obj, .smesh or .poly)";
     return false;
   }
   std::string content, problem;
@@ -533,7 +545,8 @@ inline bool read_triangle_soup(const std::string& path, Triangle_soup& soup, std
     const std::string stem = file_stem(path);
     if(ext == ".stl") ok = parse_stl(content, stem, soup, problem);
     else if(ext == ".off") ok = parse_off(content, stem, soup, problem);
-    else ok = parse_obj(content, stem, soup, problem);
+    else if(ext == ".obj") ok = parse_obj(content, stem, soup, problem);
+    else ok = parse_tetgen(path, content, ext == ".poly", soup, problem);
   }
   if(!ok) error = path + ": " + problem;
   return ok;
@@ -1001,9 +1014,10 @@ inline std::string describe_inputs(const std::vector<std::string>& paths)
 
 /*!
 \ingroup PkgPolyhedralDualMesh3IO
-\brief Reads several triangle surface files (`.stl`, `.off`, `.obj`, case-insensitive)
-into one surface, keeping patch names (equal names from different files share a patch)
-and merging vertices with exactly equal coordinates across files.
+\brief Reads several surface files (`.stl`, `.off`, `.obj`, TetGen `.smesh` and `.poly`,
+case-insensitive) into one surface, keeping patch names (equal names from different files
+share a patch) and region seeds, and merging vertices with exactly equal coordinates
+across files.
 
 The result is checked: not empty, no degenerate triangles, closed, edge- and
 vertex-manifold, consistently oriented and free of self-intersections. It is then
@@ -1024,6 +1038,7 @@ inline bool read_triangle_surfaces(const std::vector<std::string>& paths, Triang
   surface.triangles.swap(soup.surface.triangles);
   surface.triangle_patch.swap(soup.surface.triangle_patch);
   surface.patch_names.swap(soup.surface.patch_names);
+  surface.region_seeds.swap(soup.surface.region_seeds);
   internal::merge_duplicate_points(surface);
   internal::remove_empty_patches(surface);
 
@@ -1047,6 +1062,15 @@ ASCII STL: each `solid NAME` section is a patch (named after the file stem if
 `NAME` is empty). Binary STL (file size = 84 + 50 n), OFF and OBJ: one patch named
 after the file stem; OBJ `g` / `o` records start a patch of that name. Polygons are
 fan-triangulated.
+
+TetGen `.smesh` / `.poly` (piecewise linear complex; nodes in the file or, if its node
+count is 0, in the sibling `.node` file): each facet is a patch `patch<marker>` and each
+region line a region seed `region<attribute>`, unless `<stem>.names` (or `<stem>.patches`)
+next to the file renames them with lines `<marker> <name>` and `region <attribute> <name>`.
+Facets are triangulated in their plane (non-convex polygons, points and segments inside
+a facet and facet holes are supported) and, having no orientation in TetGen, made
+consistently oriented before the checks. Volume holes are read but not used. See
+`IO/read_tetgen.h` for the format.
 */
 inline bool read_triangle_surface(const std::string& path, Triangle_surface_3& out,
                                   std::string& error, bool* flipped = nullptr)
@@ -1057,5 +1081,8 @@ inline bool read_triangle_surface(const std::string& path, Triangle_surface_3& o
 } // namespace IO
 } // namespace Polyhedral_dual_meshes_3
 } // namespace CGAL
+
+// Defines internal::parse_tetgen(), declared above; it uses the helpers of this file.
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_tetgen.h>
 
 #endif // CGAL_POLYHEDRAL_DUAL_MESH_3_IO_READ_TRIANGLE_SURFACE_H
