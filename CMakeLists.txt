@@ -71,8 +71,9 @@ if(PDM3_TETGEN_INCLUDE_DIR AND PDM3_TETGEN_LIBRARY AND NOT TARGET PDM3::TetGen)
     INTERFACE_INCLUDE_DIRECTORIES "${PDM3_TETGEN_INCLUDE_DIR}"
     INTERFACE_COMPILE_DEFINITIONS "TETLIBRARY;CGAL_PDM3_HAS_TETGEN")
   message(STATUS "Polyhedral_dual_mesh_3: TetGen found (${PDM3_TETGEN_LIBRARY})")
-else()
-  message(STATUS "NOTICE: TetGen not found; the TetGen point source will not be available")
+elseif(NOT TARGET PDM3::TetGen)
+  message(FATAL_ERROR "TetGen not found (Debian: apt-get install libtet1.5-dev): the general pipeline "
+                      "(curved surfaces, several regions) tetrahedralizes the surface with it")
 endif()
 
 # ----------------------------------------------------------------------------

@@ -6,6 +6,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,14 +24,18 @@ const char* usage =
   "usage: polydual_mesh INPUT... -o CASE_DIR [options]\n"
   "\n"
   "Meshes the solid bounded by the closed triangle surface(s) INPUT (.stl ASCII with one\n"
-  "'solid NAME' per patch or binary, .off, .obj) with convex polyhedral cells: restricted\n"
-  "Voronoi cells of a boundary-conforming Delaunay sample, cut along concave model edges.\n"
+  "'solid NAME' per patch or binary, .off, .obj, TetGen .smesh/.poly with facet markers\n"
+  "and region seeds) with polyhedral cells: restricted Voronoi cells of a sample of the\n"
+  "model, made convex by exact plane cuts along concave model edges. Planar single-region\n"
+  "models take the planar pipeline (every cell convex); curved surfaces and several regions\n"
+  "(internal surfaces -> faceZones, regions -> cellZones) take the general pipeline (cells\n"
+  "glued from exact pieces Voronoi cell x tetrahedron of a TetGen tetrahedralization).\n"
   "\n"
   "  -o, --output CASE_DIR   output OpenFOAM case directory (written atomically)\n"
   "  --size H                target cell size (default: bounding-box diagonal / 20)\n"
-  "  --feature-angle DEG     model faces are the planar patches of the input; two faces\n"
-  "                          meeting at less than DEG (default 30) mean a curved surface,\n"
-  "                          which this version refuses\n"
+  "  --feature-angle DEG     where the surface bends by more than DEG (default 30), or where\n"
+  "                          patches or regions meet, there is a model edge\n"
+  "  --pipeline auto|planar|general   force a pipeline (default auto)\n"
   "  --concave cut|none      cut: cut-along-concave-edge, every cell convex (default);\n"
   "                          none: keep the concave cells at concave edges\n"
   "  --points FILE.xyz       interior points to use instead of the lattice (x y z per line);\n"
@@ -84,6 +89,13 @@ Arguments parse(int argc, char** argv)
       else if(m == "none") a.options.concave = PDM::Concave_method::NONE;
       else usage_error("--concave takes cut or none (cone and insert are not implemented yet), got '" + m + "'");
     }
+    else if(s == "--pipeline") {
+      const std::string m = value();
+      if(m == "auto") a.options.pipeline = PDM::Pipeline::AUTOMATIC;
+      else if(m == "planar") a.options.pipeline = PDM::Pipeline::PLANAR;
+      else if(m == "general") a.options.pipeline = PDM::Pipeline::GENERAL;
+      else usage_error("--pipeline takes auto, planar or general, got '" + m + "'");
+    }
     else if(s == "--points") a.points = value();
     else if(s == "--format") a.format = value();
     else if(s == "--binary") a.binary = true;
@@ -118,10 +130,14 @@ bool read_points(const std::string& path, std::vector<std::array<double, 3> >& p
   return true;
 }
 
-double enclosed_volume(const PDM::Triangle_surface_3& s)
+// The volume the outer surface encloses; triangles of internal surfaces (named
+// by `internal`, the mesh's face zones) do not bound it.
+double enclosed_volume(const PDM::Triangle_surface_3& s, const std::vector<std::string>& internal = {})
 {
   double v = 0;
-  for(const auto& t : s.triangles) {
+  for(std::size_t i = 0; i < s.triangles.size(); ++i) {
+    const auto& t = s.triangles[i];
+    if(std::find(internal.begin(), internal.end(), s.patch_names[s.triangle_patch[i]]) != internal.end()) continue;
     const auto &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
     v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
   }
@@ -197,6 +213,23 @@ int main(int argc, char** argv)
   std::string problem;
   if(!PDM::check_mesh_topology(mesh, problem)) {
     std::cerr << "polydual_mesh: internal error, the mesh is not valid: " << problem << "\n";
+    if(std::getenv("PDM3_DEBUG_FACE")) {
+      const std::size_t f = std::size_t(std::atol(std::getenv("PDM3_DEBUG_FACE")));
+      std::cerr << "owner " << mesh.owner[f] << " neighbour " << (f < mesh.neighbour.size() ? long(mesh.neighbour[f]) : -1L) << ":";
+      for(std::size_t v : mesh.faces[f]) std::cerr << " " << v << "(" << mesh.points[v][0] << "," << mesh.points[v][1] << "," << mesh.points[v][2] << ")";
+      std::cerr << "\n";
+    }
+    if(std::getenv("PDM3_DEBUG_CELL")) {
+      const std::size_t c = std::size_t(std::atol(std::getenv("PDM3_DEBUG_CELL")));
+      for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        const bool own = mesh.owner[f] == c, nei = f < mesh.neighbour.size() && mesh.neighbour[f] == c;
+        if(!own && !nei) continue;
+        std::cerr << "face " << f << (own ? " own" : " nei") << " other " << (f < mesh.neighbour.size() ? long(own ? mesh.neighbour[f] : mesh.owner[f]) : -1L) << ":";
+        for(std::size_t v : mesh.faces[f]) std::cerr << " " << v;
+        std::cerr << "\n";
+      }
+      for(std::size_t v : {std::size_t(std::atol(std::getenv("PDM3_DEBUG_CELL"))) , std::size_t(0)}) (void)v;
+    }
     return 3;
   }
   if(!write_outputs(a, mesh, error)) {
@@ -204,7 +237,9 @@ int main(int argc, char** argv)
     return 1;
   }
   const PDM::Mesh_quality q = PDM::compute_mesh_quality(mesh);
-  const double v = enclosed_volume(surface);
+  std::vector<std::string> internal;
+  for(const auto& z : mesh.face_zones) internal.push_back(z.name);
+  const double v = enclosed_volume(surface, internal);
   if(!a.quiet) {
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
               << report.concave_edges << " concave), " << report.model_vertices << " model vertices; "

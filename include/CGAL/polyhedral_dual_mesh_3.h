@@ -16,7 +16,11 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/dual_builder_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/protection_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/restricted_dual_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/surface_sampler_3.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Real_timer.h>
@@ -41,14 +45,25 @@ enum class Concave_method
 };
 
 /// \ingroup PkgPolyhedralDualMesh3Functions
+/// Which pipeline meshes the model.
+enum class Pipeline
+{
+  AUTOMATIC,   ///< planar faces and one region: PLANAR, else GENERAL
+  PLANAR,      ///< model faces are planes: cells cut from the local cone at each site, corners merged
+  GENERAL      ///< any triangle surface, curved or with several regions: cells glued from exact
+               ///< pieces (Voronoi cell ∩ tetrahedron of a TetGen tetrahedralization of the surface)
+};
+
+/// \ingroup PkgPolyhedralDualMesh3Functions
 /// Options of `polyhedral_dual_mesh_3()`.
 struct Options
 {
   double size = 0;                       ///< target cell size H; 0: bounding-box diagonal / 20
-  double feature_angle = 30;             ///< degrees; planar model faces meeting at less than this are refused
+  double feature_angle = 30;             ///< degrees: where the surface bends more, there is a model (feature) edge
   Concave_method concave = Concave_method::CUT;
   std::vector<std::array<double, 3> > points;  ///< user interior points (replace the lattice if not empty)
   std::function<void(const std::string&, double)> progress;  ///< phase name, fraction done
+  Pipeline pipeline = Pipeline::AUTOMATIC;
 };
 
 /// \ingroup PkgPolyhedralDualMesh3Functions
@@ -57,6 +72,8 @@ struct Report
 {
   std::size_t model_faces = 0, model_edges = 0, concave_edges = 0, model_vertices = 0;
   std::size_t sites = 0, boundary_sites = 0, tetrahedra = 0, cells = 0, t_vertices = 0, empty_cells = 0;
+  std::size_t regions = 1, background_tetrahedra = 0, cut_sites = 0;
+  bool general_pipeline = false;
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
 };
 
@@ -125,37 +142,14 @@ inline Bbox_3 enlarged_bbox(const Triangle_surface_3& s)
 
 } // namespace internal
 
-/*!
-\ingroup PkgPolyhedralDualMesh3Functions
-\brief Meshes the solid bounded by `surface` with convex polyhedral cells: the
-restricted Voronoi cells of a boundary-conforming Delaunay sample of spacing
-`options.size`, cut along the concave model edges (Algorithm IV).
+namespace internal {
 
-\tparam EK an exact-constructions kernel for the plane cuts (default `Epeck`)
-\pre `surface` is closed, manifold, outward oriented and free of self-intersections
-(as `IO::read_triangle_surface()` guarantees).
-\throws std::invalid_argument for an impossible size, std::runtime_error when the
-sampling is not boundary-conforming somewhere (the message says where).
-*/
-template <class EK = Exact_predicates_exact_constructions_kernel>
-Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Options& options = Options(),
-                                         Report* report = nullptr)
+template <class EK>
+Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Options& options, double h,
+                                  Domain_3<EK>& domain, Report& r, Real_timer& timer)
 {
-  using namespace internal;
-  Report r;
-  Real_timer timer;
   auto phase = [&](double& t) { t = timer.time(); timer.reset(); };
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
-  if(!(options.size >= 0) || !std::isfinite(options.size))
-    throw std::invalid_argument("the cell size must be a positive number (0 for the default)");
-  const double h = options.size > 0 ? options.size : default_size(surface);
-  if(!(h > 0)) throw std::invalid_argument("the cell size must be a positive number");
-
-  timer.start();
-  progress("classify", 0);
-  Domain_3<EK> domain(surface);
-  domain.feature_angle = options.feature_angle;
-  domain.classify();
   Surface_queries queries(domain);
   phase(r.time_classify);
 
@@ -196,8 +190,154 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   r.model_vertices = domain.corners.size();
   r.sites = sites.size();
   r.tetrahedra = builder.triangulation().number_of_finite_cells();
-  r.cells = mesh.number_of_cells;
   r.empty_cells = builder.number_of_empty_cells();
+  return mesh;
+}
+
+// Output patches: input patches with boundary triangles; face zones: input
+// patches with triangles between two regions.
+inline void patches_and_zones(const Triangle_surface_3& s, const Background_mesh_3& bg, std::vector<int>& tri_patch,
+                              std::vector<int>& tri_zone, std::vector<std::string>& patch_names,
+                              std::vector<std::string>& zone_names)
+{
+  std::vector<int> patch_id(s.patch_names.size(), -1), zone_id(s.patch_names.size(), -1);
+  tri_patch.assign(s.triangles.size(), -1);
+  tri_zone.assign(s.triangles.size(), -1);
+  for(std::size_t t = 0; t < s.triangles.size(); ++t) {
+    const std::size_t p = s.triangle_patch[t];
+    const bool internal = bg.triangle_regions[t][0] >= 0 && bg.triangle_regions[t][1] >= 0;
+    std::vector<int>& id = internal ? zone_id : patch_id;
+    std::vector<std::string>& names = internal ? zone_names : patch_names;
+    if(id[p] < 0) { id[p] = int(names.size()); names.push_back(s.patch_names[p]); }
+    (internal ? tri_zone : tri_patch)[t] = id[p];
+  }
+}
+
+inline std::vector<std::string> region_names(const Triangle_surface_3& s, const Background_mesh_3& bg)
+{
+  std::vector<std::string> names;
+  for(int r = 0; r < bg.number_of_regions; ++r) names.push_back("region" + std::to_string(r));
+  for(const auto& seed : s.region_seeds) {
+    const int t = bg.locate(seed.point);
+    if(t < 0) throw std::invalid_argument("the seed of region " + seed.name + " lies outside the model");
+    names[std::size_t(bg.region[std::size_t(t)])] = seed.name;
+  }
+  return names;
+}
+
+template <class EK>
+Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Options& options, double h,
+                                   Report& r, Real_timer& timer)
+{
+  auto phase = [&](double& t) { t = timer.time(); timer.reset(); };
+  auto progress = options.progress ? options.progress : [](const std::string&, double) {};
+  r.general_pipeline = true;
+  progress("tetgen", 0);
+  Background_mesh_3 bg(surface);
+  bg.build();
+  Surface_features_3 features(surface, bg, options.feature_angle);
+  features.build();
+  phase(r.time_classify);
+
+  progress("sample", 0);
+  Surface_sampler_3 sampler(surface, features, bg, h);
+  std::vector<Site> sites;
+  sampler.sample_boundary(sites);
+  r.boundary_sites = sites.size();
+  if(options.points.empty()) sampler.sample_interior(sites);
+  else sampler.filter_user_points(options.points, sites);
+  remove_duplicate_sites(sites);
+  phase(r.time_sample);
+
+  std::vector<int> tri_patch, tri_zone;
+  std::vector<std::string> patch_names, zone_names;
+  patches_and_zones(surface, bg, tri_patch, tri_zone, patch_names, zone_names);
+  progress("delaunay", 0);
+  Restricted_dual_3<EK> builder(surface, bg, features, sites, tri_patch, tri_zone);
+  builder.progress = progress;
+  builder.cut_concave = (options.concave == Concave_method::CUT);
+  builder.triangulate_sites();
+  phase(r.time_delaunay);
+  builder.group_cospherical_cells();
+  phase(r.time_cospherical);
+
+  builder.build([&](const std::array<double, 3>& p) { return sampler.distance_to_surface(p); });
+  r.t_vertices = builder.insert_t_vertices();
+  phase(r.time_cells);
+
+  Polyhedral_mesh_3 mesh = builder.assemble(patch_names, zone_names);
+  mesh.region_names = region_names(surface, bg);
+  const std::vector<std::size_t> dense = builder.dense_cells();
+  mesh.cell_region.assign(mesh.number_of_cells, 0);
+  for(std::size_t c = 0; c < dense.size(); ++c) mesh.cell_region[dense[c]] = builder.cell_regions()[c];
+  phase(r.time_assemble);
+
+  std::size_t concave = 0;
+  for(const auto& c : features.concave) concave += (c.a >= 0);
+  r.model_faces = std::size_t(features.number_of_patches);
+  r.model_edges = features.chains.size();
+  r.concave_edges = concave;
+  r.model_vertices = features.corners.size();
+  r.sites = sites.size();
+  r.tetrahedra = builder.triangulation().number_of_finite_cells();
+  r.background_tetrahedra = bg.tets.size();
+  r.regions = std::size_t(bg.number_of_regions);
+  r.cut_sites = builder.number_of_cut_cells();
+  return mesh;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgPolyhedralDualMesh3Functions
+\brief Meshes the solid bounded by `surface` with polyhedral cells: the
+restricted Voronoi cells of a sample of spacing `options.size`, cut along the
+concave model edges (Algorithm IV).
+
+Models with planar faces and one region take the planar pipeline (cells cut
+from the local cone of the model at each site; every cell convex). Curved
+surfaces and models with several regions (internal surfaces) take the general
+pipeline: TetGen tetrahedralizes the surface as it is, and each cell is glued
+from the exact convex pieces (Voronoi cell ∩ tetrahedron) of one site, region
+and connected component; cells at concave feature edges are cut by the edge's
+bisecting plane.
+
+\tparam EK an exact-constructions kernel for the plane cuts (default `Epeck`)
+\pre `surface` is closed, free of self-intersections, and outward oriented
+where it bounds the outside (as `IO::read_triangle_surface()` guarantees).
+\throws std::invalid_argument for an impossible size, std::runtime_error when the
+model cannot be meshed (the message says why).
+*/
+template <class EK = Exact_predicates_exact_constructions_kernel>
+Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Options& options = Options(),
+                                         Report* report = nullptr)
+{
+  using namespace internal;
+  Report r;
+  Real_timer timer;
+  if(!(options.size >= 0) || !std::isfinite(options.size))
+    throw std::invalid_argument("the cell size must be a positive number (0 for the default)");
+  const double h = options.size > 0 ? options.size : default_size(surface);
+  if(!(h > 0)) throw std::invalid_argument("the cell size must be a positive number");
+  auto progress = options.progress ? options.progress : [](const std::string&, double) {};
+
+  timer.start();
+  progress("classify", 0);
+  Polyhedral_mesh_3 mesh;
+  bool planar = options.pipeline != Pipeline::GENERAL;
+  if(planar) {
+    Domain_3<EK> domain(surface);
+    domain.feature_angle = options.feature_angle;
+    try {
+      domain.classify();
+    } catch(const Needs_general_pipeline&) {
+      if(options.pipeline == Pipeline::PLANAR) throw;
+      planar = false;
+    }
+    if(planar) mesh = planar_pipeline<EK>(surface, options, h, domain, r, timer);
+  }
+  if(!planar) mesh = general_pipeline<EK>(surface, options, h, r, timer);
+  r.cells = mesh.number_of_cells;
   if(report) *report = r;
   return mesh;
 }

@@ -291,7 +291,8 @@ void face_geometry(const PDM::Polyhedral_mesh_3& m, const std::vector<std::size_
 
 /// Checks everything required of every mesh (`require_convex`: also every cell convex); the
 /// failed conditions are collected in the result's `errors`.
-Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surface_3& surface, bool require_convex)
+Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surface_3& surface, bool require_convex,
+                      double tolerance = 1e-9)
 {
   Mesh_stats st;
   // Structural conditions abort at once; the others are all evaluated, then reported together.
@@ -451,9 +452,9 @@ Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surfa
   // volume
   const double v_in = enclosed_volume(surface);
   st.volume_error = std::abs(st.volume - v_in) / v_in;
-  PDM3_EXPECT_MSG(st.volume_error <= 1e-9, "mesh volume " + str(st.volume) + " vs surface " + str(v_in)
+  PDM3_EXPECT_MSG(st.volume_error <= tolerance, "mesh volume " + str(st.volume) + " vs surface " + str(v_in)
                                             + ", relative error " + str(st.volume_error));
-  PDM3_EXPECT_MSG(std::abs(q.total_volume - v_in) <= 1e-9 * v_in, "quality total volume " + str(q.total_volume));
+  PDM3_EXPECT_MSG(std::abs(q.total_volume - v_in) <= tolerance * v_in, "quality total volume " + str(q.total_volume));
 
   // patch areas
   const std::map<std::string, double> areas = input_patch_areas(surface);
@@ -467,7 +468,7 @@ Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surfa
   {
     const double e = std::abs(mesh_areas[a.first] - a.second) / a.second;
     st.max_patch_area_error = std::max(st.max_patch_area_error, e);
-    PDM3_EXPECT_MSG(e <= 1e-9, "patch '" + a.first + "' area " + str(mesh_areas[a.first]) + " vs input "
+    PDM3_EXPECT_MSG(e <= tolerance, "patch '" + a.first + "' area " + str(mesh_areas[a.first]) + " vs input "
                                 + str(a.second) + ", relative error " + str(e));
   }
 #undef PDM3_EXPECT_MSG
@@ -547,9 +548,11 @@ std::string describe(const Mesh_stats& st)
 
 PDM::Polyhedral_mesh_3 mesh(const PDM::Triangle_surface_3& s, double size,
                             PDM::Concave_method method = PDM::Concave_method::CUT, PDM::Report* report = nullptr,
-                            const std::vector<std::array<double, 3> >& points = {})
+                            const std::vector<std::array<double, 3> >& points = {},
+                            PDM::Pipeline pipeline = PDM::Pipeline::AUTOMATIC)
 {
   PDM::Options o;
+  o.pipeline = pipeline;
   o.size = size;
   o.concave = method;
   o.points = points;
@@ -671,6 +674,70 @@ int main(int argc, char** argv)
   }
   else
     skip_case("cavityClipped", "no " + geometry + "/cavityClipped/cavityClipped.stl");
+
+  // (2b) the general pipeline (TetGen pieces): exact on planar models, valid on curved ones
+  if(have_geometry && fs::exists(geometry + "/cavityClipped/cavityClipped.stl"))
+  {
+    const PDM::Triangle_surface_3 cavity = read("cavityClipped");
+    run_case("cavityClipped size 0.1 general pipeline", [&]() {
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(cavity, 0.1, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::GENERAL);
+      PDM3_CHECK(r.general_pipeline);
+      Mesh_stats st = check_mesh(m, cavity, false);
+      also(st, [&]() { check_with_openfoam(m, "cavityClippedGeneral"); });
+      return require(st, describe(st) + ", " + std::to_string(r.cut_sites) + " sites cut at the concave edge");
+    });
+  }
+  if(have_geometry && fs::exists(geometry + "/octantCutSphere/octantCutSphere.stl"))
+  {
+    const PDM::Triangle_surface_3 sphere = read("octantCutSphere");
+    run_case("octantCutSphere default size (curved)", [&]() {
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(sphere, 0);
+      PDM3_CHECK(m.number_of_cells > 500);
+      // glued curved boundary faces are not planar: volume and areas to the faceting of the cells' faces
+      Mesh_stats st = check_mesh(m, sphere, false, 2e-2);
+      also(st, [&]() { check_with_openfoam(m, "octantCutSphere"); });
+      return require(st, describe(st));
+    });
+  }
+  if(have_geometry && fs::exists(geometry + "/mergedChecks/mergedChecks.stl"))
+  {
+    const PDM::Triangle_surface_3 checks = read("mergedChecks");
+    run_case("mergedChecks size 0.25 (two regions)", [&]() {
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(checks, 0.25, PDM::Concave_method::CUT, &r);
+      const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+      PDM3_CHECK_MSG(m.region_names.size() == 2, std::to_string(m.region_names.size()) + " regions");
+      PDM3_CHECK_MSG(q.non_closed_cells == 0 && q.negative_volume_cells == 0,
+                     std::to_string(q.non_closed_cells) + " open cells, " + std::to_string(q.negative_volume_cells) + " negative");
+      // every cell in one region; each L-block has volume 3
+      std::vector<double> region_volume(2, 0);
+      std::vector<Vec> centre(m.faces.size()), area(m.faces.size());
+      for(std::size_t f = 0; f < m.faces.size(); ++f) face_geometry(m, m.faces[f], centre[f], area[f]);
+      for(std::size_t f = 0; f < m.faces.size(); ++f) {
+        const double v = (centre[f][0] * area[f][0] + centre[f][1] * area[f][1] + centre[f][2] * area[f][2]) / 3;
+        region_volume[std::size_t(m.cell_region[m.owner[f]])] += v;
+        if(f < m.neighbour.size()) region_volume[std::size_t(m.cell_region[m.neighbour[f]])] -= v;
+      }
+      for(double v : region_volume) PDM3_CHECK_MSG(std::abs(v - 3) < 1e-9, "region volume " + str(v) + ", expected 3");
+      // the interface is a faceZone of internal faces between the two regions, of the input's area
+      PDM3_CHECK_MSG(m.face_zones.size() == 1 && m.face_zones[0].name == "interface", "no interface faceZone");
+      double zone_area = 0;
+      for(std::size_t f : m.face_zones[0].faces) {
+        PDM3_CHECK(f < m.neighbour.size());
+        PDM3_CHECK(m.cell_region[m.owner[f]] != m.cell_region[m.neighbour[f]]);
+        zone_area += norm(area[f]);
+      }
+      const double input_area = input_patch_areas(checks).at("interface");
+      PDM3_CHECK_MSG(std::abs(zone_area - input_area) < 1e-9 * input_area, "interface area " + str(zone_area) + " vs " + str(input_area));
+      std::ostringstream os;
+      os << m.number_of_cells << " cells, region volumes " << str(region_volume[0]) << " " << str(region_volume[1])
+         << ", interface " << m.face_zones[0].faces.size() << " faces of area " << str(zone_area) << " (input " << str(input_area)
+         << "), max non-orthogonality " << str(q.max_non_orthogonality) << ", max skewness " << str(q.max_skewness);
+      return os.str();
+    });
+  }
 
   // (3) surfaces built here
   const PDM::Triangle_surface_3 octant =

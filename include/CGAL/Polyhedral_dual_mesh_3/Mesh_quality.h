@@ -282,6 +282,14 @@ inline void check_faces(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, M
     const double cosine = face_orthogonality(g, f, mesh.owner[f], mesh.neighbour[f]);
     const double angle = std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180.0 / 3.14159265358979323846;
     q.max_non_orthogonality = std::max(q.max_non_orthogonality, angle);
+#ifdef CGAL_PDM3_DEBUG_QUALITY
+    if(angle > 70) {
+      std::cerr << "non-ortho " << angle << " face " << f << " cells " << mesh.owner[f] << " " << mesh.neighbour[f]
+                << " centres (" << g.cell_centres[mesh.owner[f]][0] << "," << g.cell_centres[mesh.owner[f]][1] << "," << g.cell_centres[mesh.owner[f]][2]
+                << ") (" << g.cell_centres[mesh.neighbour[f]][0] << "," << g.cell_centres[mesh.neighbour[f]][1] << "," << g.cell_centres[mesh.neighbour[f]][2]
+                << ") vol " << g.cell_volumes[mesh.owner[f]] << " " << g.cell_volumes[mesh.neighbour[f]] << " fc " << g.face_centres[f][0] << "," << g.face_centres[f][1] << "," << g.face_centres[f][2] << "\n";
+    }
+#endif
     sum_angle += angle;
     const double v1 = std::abs(g.cell_volumes[mesh.owner[f]]), v2 = std::abs(g.cell_volumes[mesh.neighbour[f]]);
     const double smaller = std::min(v1, v2), larger = std::max(v1, v2);

@@ -29,7 +29,10 @@ namespace Polyhedral_dual_meshes_3 {
   by owner, then by neighbour, with `owner[i] < neighbour[i]`;
 - boundary faces follow, grouped by patch: patch `p` holds faces
   `patches[p].start` to `patches[p].start + patches[p].size - 1`;
-- `cell_region[c]` is the region of cell `c`, an index into `region_names`.
+- `cell_region[c]` is the region of cell `c`, an index into `region_names`;
+- `face_zones` name the internal faces that lie on an internal surface of the
+  input (OpenFOAM faceZones); `flip[k]` is 1 when face `faces[k]` points against
+  the input triangles' orientation.
 */
 struct Polyhedral_mesh_3
 {
@@ -44,7 +47,15 @@ struct Polyhedral_mesh_3
   std::vector<std::vector<std::size_t> > faces;
   std::vector<std::size_t> owner;
   std::vector<std::size_t> neighbour;
+  struct Face_zone
+  {
+    std::string name;
+    std::vector<std::size_t> faces;
+    std::vector<char> flip;
+  };
+
   std::vector<Patch> patches;
+  std::vector<Face_zone> face_zones;
   std::size_t number_of_cells = 0;
   std::vector<int> cell_region;
   std::vector<std::string> region_names;

@@ -159,6 +159,21 @@ inline void write_cell_zones(std::ostream& os, const Polyhedral_mesh_3& mesh)
   os << ")";
 }
 
+/// faceZones: the internal faces on each internal surface, with their flip map.
+inline void write_face_zones(std::ostream& os, const Polyhedral_mesh_3& mesh)
+{
+  os << mesh.face_zones.size() << "\n(\n";
+  for(const Polyhedral_mesh_3::Face_zone& z : mesh.face_zones)
+  {
+    os << z.name << "\n{\n    type faceZone;\nfaceLabels      List<label> " << z.faces.size() << "\n(\n";
+    for(std::size_t f : z.faces) os << f << "\n";
+    os << ")\n;\nflipMap         List<bool> " << z.flip.size() << "\n(\n";
+    for(char b : z.flip) os << (b ? 1 : 0) << "\n";
+    os << ")\n;\n}\n\n";
+  }
+  os << ")";
+}
+
 inline const char* control_dict_body()
 {
   return "application     checkMesh;\nstartFrom       startTime;\nstartTime       0;\nstopAt          endTime;\n"
@@ -235,7 +250,10 @@ inline bool write_poly_mesh(const std::filesystem::path& dir, const Polyhedral_m
                          [&](std::ostream& os) { write_boundary(os, mesh); }, error)
       && (mesh.region_names.size() <= 1
           || write_foam_file(dir / "cellZones", foam_header("regIOobject", loc, "cellZones", false),
-                             [&](std::ostream& os) { write_cell_zones(os, mesh); }, error));
+                             [&](std::ostream& os) { write_cell_zones(os, mesh); }, error))
+      && (mesh.face_zones.empty()
+          || write_foam_file(dir / "faceZones", foam_header("regIOobject", loc, "faceZones", false),
+                             [&](std::ostream& os) { write_face_zones(os, mesh); }, error));
 }
 
 inline bool write_system_files(const std::filesystem::path& dir, std::string& error)

@@ -99,6 +99,24 @@ public:
     return p;
   }
 
+  /// The tetrahedron (p0,p1,p2,p3), positively oriented; face k is opposite
+  /// vertex k and carries `labels[k]`.
+  static Convex_polytope_3 tetrahedron(const std::array<Point_3, 4>& p, const std::array<Plane_label, 4>& l)
+  {
+    static const int F[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    Convex_polytope_3 t;
+    for(int k = 0; k < 4; ++k) t.add_plane(Plane_3(p[F[k][0]], p[F[k][1]], p[F[k][2]]), l[k]);
+    for(int v = 0; v < 4; ++v) {
+      Vertex x;
+      x.point = p[v];
+      int n = 0;
+      for(int k = 0; k < 4; ++k) if(k != v) x.planes[n++] = k;
+      t.vertices.push_back(x);
+    }
+    for(int k = 0; k < 4; ++k) t.faces.push_back({k, {F[k][0], F[k][1], F[k][2]}});
+    return t;
+  }
+
   enum Clip_result { UNCHANGED, CUT, EMPTY };
 
   /// Keeps the part of the polytope on the negative side of `h` (boundary included).

@@ -28,6 +28,13 @@ namespace Polyhedral_dual_meshes_3 {
 namespace internal {
 
 /// One half-space of a local cone: the negative side of `plane`.
+/// Thrown when a model is outside what the planar-face pipeline handles (curved
+/// faces, several regions); the general pipeline takes it then.
+struct Needs_general_pipeline : std::invalid_argument
+{
+  using std::invalid_argument::invalid_argument;
+};
+
 template <class EK>
 struct Constraint
 {
@@ -147,7 +154,7 @@ private:
       if(std::acos(c) * 180 / 3.14159265358979323846 < feature_angle) ++flat;
     }
     if(flat > 0)
-      throw std::invalid_argument(std::to_string(flat) + " model edges bend by less than the feature angle (" +
+      throw Needs_general_pipeline(std::to_string(flat) + " model edges bend by less than the feature angle (" +
                                   std::to_string(feature_angle) + " deg): the surface is curved, and only "
                                   "planar model faces are supported in this version");
   }
@@ -167,7 +174,7 @@ private:
         auto key = std::make_pair(std::min(a, b), std::max(a, b));
         auto it = edge_triangles_.emplace(key, std::array<std::size_t, 2>{{std::size_t(-1), std::size_t(-1)}}).first;
         if(it->second[a < b ? 0 : 1] != std::size_t(-1))
-          throw std::invalid_argument("the surface has internal surfaces (edges shared by more than two triangles): "
+          throw Needs_general_pipeline("the surface has internal surfaces (edges shared by more than two triangles): "
                                       "several regions are not supported yet");
         it->second[a < b ? 0 : 1] = t;
       }

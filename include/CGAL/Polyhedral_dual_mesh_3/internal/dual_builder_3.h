@@ -14,14 +14,8 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/convex_polytope_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
-#include <CGAL/Polyhedral_dual_mesh_3/internal/vertex_registry_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/voronoi_dual_base_3.h>
 
-#include <CGAL/Cartesian_converter.h>
-#include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Delaunay_triangulation_cell_base_3.h>
-#include <CGAL/Triangulation_cell_base_with_info_3.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
-#include <CGAL/Union_find.h>
 
 #include <algorithm>
 #include <functional>
@@ -35,80 +29,35 @@ namespace CGAL {
 namespace Polyhedral_dual_meshes_3 {
 namespace internal {
 
-/// A mesh face before numbering: owner, neighbour (-1 on the boundary) or patch.
-struct Raw_face
-{
-  std::vector<int> vertices;
-  std::size_t owner;
-  std::ptrdiff_t neighbour;
-  std::size_t patch;
-};
-
-/// Builds the restricted Voronoi cells of the sites: each site's Voronoi cell
-/// (from CGAL's Delaunay triangulation, exact predicates) cut by exact planes
-/// to the convex pieces of the domain's local cone at the site.
+/// Builds the restricted Voronoi cells of the sites on a model with planar
+/// faces: each site's Voronoi cell (from CGAL's Delaunay triangulation, exact
+/// predicates) cut by exact planes to the convex pieces of the domain's local
+/// cone at the site.
 template <class EK>
-class Dual_builder_3
+class Dual_builder_3 : public Voronoi_dual_base_3<EK>
 {
+  typedef Voronoi_dual_base_3<EK> Base;
 public:
-  typedef Exact_predicates_inexact_constructions_kernel IK;
-  typedef Triangulation_vertex_base_with_info_3<std::size_t, IK> Vb;
-  typedef Triangulation_cell_base_with_info_3<std::size_t, IK, Delaunay_triangulation_cell_base_3<IK> > Cb;
-  typedef Triangulation_data_structure_3<Vb, Cb> Tds;
-  typedef Delaunay_triangulation_3<IK, Tds> DT;
-  typedef typename DT::Vertex_handle Vertex_handle;
-  typedef typename DT::Cell_handle Cell_handle;
-  typedef typename EK::Point_3 EPoint;
-  typedef typename EK::Plane_3 EPlane;
-  typedef Convex_polytope_3<EK> Polytope;
-  typedef std::function<void(const std::string&, double)> Progress;
+  typedef typename Base::DT DT;
+  typedef typename Base::Vertex_handle Vertex_handle;
+  typedef typename Base::Cell_handle Cell_handle;
+  typedef typename Base::EPoint EPoint;
+  typedef typename Base::Polytope Polytope;
+  using Base::progress;
 
   Dual_builder_3(const Domain_3<EK>& d, const std::vector<Site>& sites,
                  const std::vector<std::vector<Cone<EK> > >& pieces)
-    : d_(d), sites_(sites), pieces_(pieces) {}
+    : Base(sites), d_(d), pieces_(pieces) {}
 
-  Progress progress = [](const std::string&, double) {};
   bool merge_pieces = false;     // one cell per site: concave cells are kept (--concave none)
-  /// Exact vertices closer than this (relative to the site spacing) cannot be told
-  /// apart once rounded to double: they become one output point, and a face that
-  /// shrinks below three points goes (near-cospherical sites give such faces).
-  double rounding_tolerance = 1e-9;
 
   void triangulate()
   {
-    std::vector<std::pair<IK::Point_3, std::size_t> > pts;
-    for(std::size_t i = 0; i < sites_.size(); ++i)
-      pts.emplace_back(IK::Point_3(sites_[i].point[0], sites_[i].point[1], sites_[i].point[2]), i);
-    dt_.insert(pts.begin(), pts.end());
-    handle_.assign(sites_.size(), Vertex_handle());
-    for(auto v : dt_.finite_vertex_handles()) handle_[v->info()] = v;
-    for(std::size_t i = 0; i < sites_.size(); ++i)
-      if(handle_[i] == Vertex_handle()) throw std::logic_error("duplicate site");
+    this->triangulate_sites();
     cell_begin_.assign(sites_.size() + 1, 0);
     for(std::size_t i = 0; i < sites_.size(); ++i) cell_begin_[i + 1] = cell_begin_[i] + (merge_pieces ? 1 : pieces_[i].size());
+    this->n_cells_ = cell_begin_.back();
   }
-
-  /// Cells sharing a circumsphere are one Voronoi vertex (exact in-sphere test).
-  void group_cospherical_cells()
-  {
-    std::size_t n = 0;
-    for(auto c : dt_.all_cell_handles()) c->info() = n++;
-    Union_find<std::size_t> uf;
-    std::vector<typename Union_find<std::size_t>::handle> h;
-    h.reserve(n);
-    for(std::size_t i = 0; i < n; ++i) h.push_back(uf.make_set(i));
-    for(auto c : dt_.finite_cell_handles())
-      for(int i = 0; i < 4; ++i) {
-        Cell_handle nb = c->neighbor(i);
-        if(dt_.is_infinite(nb) || nb->info() < c->info()) continue;
-        const IK::Point_3& p = nb->vertex(nb->index(c))->point();
-        if(dt_.side_of_sphere(c, p) == ON_BOUNDARY) uf.unify_sets(h[c->info()], h[nb->info()]);
-      }
-    cell_class_.assign(n, 0);
-    for(std::size_t i = 0; i < n; ++i) cell_class_[i] = *uf.find(h[i]);
-  }
-
-  std::size_t number_of_cells() const { return cell_begin_.back(); }
 
   void build_cells(const Bbox_3& box)
   {
@@ -122,94 +71,25 @@ public:
     progress("cells", 1.0);
   }
 
-  /// Where a cut ends inside the edge of a neighbouring face, that face gets the
-  /// cut's vertex too, so that every cell closes edge by edge (exact tests).
-  std::size_t insert_t_vertices()
-  {
-    Marked_grid grid(registry_, grid_cell_size());
-    std::size_t inserted = 0;
-    for(Raw_face& f : faces_) inserted += insert_t_vertices(f, grid);
-    return inserted;
-  }
-
-  Polyhedral_mesh_3 assemble(const std::vector<std::string>& patch_names) const
-  {
-    Polyhedral_mesh_3 m;
-    std::vector<std::size_t> internal, boundary;
-    for(std::size_t i = 0; i < faces_.size(); ++i) (faces_[i].neighbour >= 0 ? internal : boundary).push_back(i);
-    std::sort(internal.begin(), internal.end(), [&](std::size_t a, std::size_t b) {
-      return std::make_pair(faces_[a].owner, faces_[a].neighbour) < std::make_pair(faces_[b].owner, faces_[b].neighbour);
-    });
-    std::stable_sort(boundary.begin(), boundary.end(), [&](std::size_t a, std::size_t b) {
-      return std::make_pair(faces_[a].patch, faces_[a].owner) < std::make_pair(faces_[b].patch, faces_[b].owner);
-    });
-    const std::vector<std::size_t> cell_map = dense_cells();
-    const std::vector<int> rep = merge_rounded_duplicates(rounding_tolerance * grid_cell_size());
-    std::vector<std::ptrdiff_t> point_map(registry_.size(), -1);
-    auto add_face = [&](const Raw_face& f) {
-      std::vector<std::size_t> ids;
-      for(int v0 : f.vertices) {
-        const int v = rep[v0];
-        if(!ids.empty() && point_map[v] == std::ptrdiff_t(ids.back())) continue;
-        if(point_map[v] < 0) { point_map[v] = std::ptrdiff_t(m.points.size()); m.points.push_back(registry_.coordinates[v]); }
-        ids.push_back(std::size_t(point_map[v]));
-      }
-      while(ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
-      if(ids.size() < 3) return false;       // a face below the rounding resolution
-      m.faces.push_back(ids);
-      m.owner.push_back(cell_map[f.owner]);
-      return true;
-    };
-    for(std::size_t i : internal)
-      if(add_face(faces_[i])) m.neighbour.push_back(cell_map[std::size_t(faces_[i].neighbour)]);
-    for(std::size_t p = 0; p < patch_names.size(); ++p) {
-      Polyhedral_mesh_3::Patch patch;
-      patch.name = patch_names[p];
-      patch.start = m.faces.size();
-      for(std::size_t i : boundary) if(faces_[i].patch == p) add_face(faces_[i]);
-      patch.size = m.faces.size() - patch.start;
-      m.patches.push_back(patch);
-    }
-    m.number_of_cells = *std::max_element(cell_map.begin(), cell_map.end()) + 1;
-    return m;
-  }
-
-  const std::vector<Raw_face>& faces() const { return faces_; }
-  const DT& triangulation() const { return dt_; }
   std::size_t number_of_empty_cells() const { return empty_cells_; }
 
 private:
+  using Base::sites_;
+  using Base::dt_;
+  using Base::handle_;
+  using Base::registry_;
+  using Base::faces_;
   const Domain_3<EK>& d_;
-  const std::vector<Site>& sites_;
   const std::vector<std::vector<Cone<EK> > >& pieces_;
-  DT dt_;
-  std::vector<Vertex_handle> handle_;
   std::vector<std::size_t> cell_begin_;
-  std::vector<std::size_t> cell_class_;
-  std::unordered_map<std::size_t, EPoint> site_epoint_;
-  Vertex_registry_3<EK> registry_;
-  std::vector<Raw_face> faces_;
   std::size_t empty_cells_ = 0;
-  std::vector<std::size_t> cell_map_;       // dense renumbering after empty cells are dropped
-
-  EPoint epoint(std::size_t s) const
-  { const auto& p = sites_[s].point; return EPoint(p[0], p[1], p[2]); }
 
   std::size_t cell_id(std::size_t site, std::size_t piece) const { return cell_begin_[site] + (merge_pieces ? 0 : piece); }
 
   Polytope voronoi_piece(std::size_t s, std::size_t p, const Bbox_3& box) const
   {
     Polytope P = Polytope::box(box);
-    const EPoint v = epoint(s);
-    std::vector<Vertex_handle> nbs;
-    dt_.finite_adjacent_vertices(handle_[s], std::back_inserter(nbs));
-    std::sort(nbs.begin(), nbs.end(), [&](Vertex_handle a, Vertex_handle b) {
-      return CGAL::squared_distance(a->point(), handle_[s]->point()) < CGAL::squared_distance(b->point(), handle_[s]->point());
-    });
-    for(Vertex_handle w : nbs) {
-      Plane_label l; l.kind = Plane_label::NEIGHBOR; l.id = std::int64_t(w->info());
-      if(P.clip(EK().construct_bisector_3_object()(epoint(w->info()), v), l) == Polytope::EMPTY) return P;
-    }
+    if(!this->clip_to_voronoi_cell(P, s, this->neighbours_nearest_first(s))) return P;
     for(const auto& c : pieces_[s][p])
       if(P.clip(c.plane, c.label, c.label.kind == Plane_label::CUT) == Polytope::EMPTY) return P;
     return P;
@@ -218,40 +98,12 @@ private:
   // ---- vertex naming -------------------------------------------------------
   int resolve(const Polytope& P, int v, std::size_t site)
   {
-    const int id = resolve_unmarked(P, v, site);
+    for(int k = 0; k < 3; ++k)
+      if(P.labels[P.vertices[v].planes[k]].kind == Plane_label::BOX) throw_unbounded(site);
+    int id = this->voronoi_vertex_id(P, v, site);
+    if(id < 0) id = registry_.exact_vertex(P.vertices[v].point, P.vertices[v].marked);
     if(P.vertices[v].marked) registry_.marked[std::size_t(id)] = 1;
     return id;
-  }
-
-  int resolve_unmarked(const Polytope& P, int v, std::size_t site)
-  {
-    const auto& vx = P.vertices[v];
-    std::size_t nb[3];
-    bool voronoi = true;
-    for(int k = 0; k < 3; ++k) {
-      const Plane_label& l = P.labels[vx.planes[k]];
-      if(l.kind == Plane_label::BOX) throw_unbounded(site);
-      if(l.kind != Plane_label::NEIGHBOR) voronoi = false; else nb[k] = std::size_t(l.id);
-    }
-    if(voronoi) {
-      Cell_handle c;
-      int i0, i1, i2, i3;
-      if(dt_.is_cell(handle_[site], handle_[nb[0]], handle_[nb[1]], handle_[nb[2]], c, i0, i1, i2, i3))
-        return class_vertex(c);
-      Cell_handle m = incident_cell_with_circumcenter(site, vx.point);
-      if(m != Cell_handle()) return class_vertex(m);
-    }
-    return registry_.exact_vertex(vx.point, vx.marked);
-  }
-
-  int class_vertex(Cell_handle c)
-  {
-    auto approx = [c, this]() { const IK::Point_3 cc = dt_.dual(c); return std::array<double, 3>{{cc.x(), cc.y(), cc.z()}}; };
-    auto exact = [c, this]() {
-      return EK().construct_circumcenter_3_object()(epoint(c->vertex(0)->info()), epoint(c->vertex(1)->info()),
-                                                     epoint(c->vertex(2)->info()), epoint(c->vertex(3)->info()));
-    };
-    return registry_.class_vertex(cell_class_[c->info()], approx, exact);
   }
 
   // An interior site none of whose neighbours is split: its cell is its
@@ -268,60 +120,11 @@ private:
 
   void build_voronoi_cell(std::size_t s)
   {
-    const Vertex_handle v = handle_[s];
     const std::size_t c1 = cell_id(s, 0);
-    std::vector<typename DT::Edge> edges;
-    dt_.finite_incident_edges(v, std::back_inserter(edges));
-    for(const auto& e : edges) {
-      const Vertex_handle a = e.first->vertex(e.second), b = e.first->vertex(e.third);
-      const Vertex_handle w = (a == v) ? b : a;
-      const std::size_t c2 = cell_id(w->info(), 0);
-      if(c2 < c1) continue;
-      Raw_face rf{voronoi_polygon(e, v, w), c1, std::ptrdiff_t(c2), 0};
-      if(rf.vertices.size() >= 3) faces_.push_back(std::move(rf));
-    }
-  }
-
-  // The Voronoi face of Delaunay edge (v,w), oriented from v towards w; cospherical
-  // neighbours around the edge are one vertex.
-  std::vector<int> voronoi_polygon(const typename DT::Edge& e, Vertex_handle v, Vertex_handle w)
-  {
-    std::vector<Cell_handle> cells;
-    auto cc = dt_.incident_cells(e), done = cc;
-    do { cells.push_back(cc); } while(++cc != done);
-    std::vector<int> ids;
-    for(Cell_handle c : cells) {
-      const int id = class_vertex(c);
-      if(ids.empty() || ids.back() != id) ids.push_back(id);
-    }
-    while(ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
-    if(ids.size() < 3) return {};
-    if(!turns_positively(cells[0], cells[1], v, w)) std::reverse(ids.begin(), ids.end());
-    return ids;
-  }
-
-  // Do the cells c0, c1 (consecutive around edge vw) turn positively about v->w?
-  bool turns_positively(Cell_handle c0, Cell_handle c1, Vertex_handle v, Vertex_handle w) const
-  {
-    Vertex_handle p, r;
-    for(int i = 0; i < 4; ++i) {
-      Vertex_handle x = c0->vertex(i);
-      if(x == v || x == w) continue;
-      if(c1->has_vertex(x)) p = x; else r = x;
-    }
-    return CGAL::orientation(v->point(), w->point(), r->point(), p->point()) == POSITIVE;
-  }
-
-  Cell_handle incident_cell_with_circumcenter(std::size_t site, const EPoint& p) const
-  {
-    std::vector<Cell_handle> cells;
-    dt_.finite_incident_cells(handle_[site], std::back_inserter(cells));
-    for(Cell_handle c : cells) {
-      const EPoint cc = EK().construct_circumcenter_3_object()(epoint(c->vertex(0)->info()), epoint(c->vertex(1)->info()),
-                                                              epoint(c->vertex(2)->info()), epoint(c->vertex(3)->info()));
-      if(cc == p) return c;
-    }
-    return Cell_handle();
+    this->emit_voronoi_cell(s, c1, [&](std::size_t w) {
+      const std::size_t c2 = cell_id(w, 0);
+      return c2 < c1 ? std::ptrdiff_t(-1) : std::ptrdiff_t(c2);
+    });
   }
 
   [[noreturn]] void throw_unbounded(std::size_t s) const
@@ -341,15 +144,6 @@ private:
     std::vector<int> ids(P.vertices.size(), -1);
     auto id_of = [&](int v) { if(ids[v] < 0) ids[v] = resolve(P, v, s); return ids[v]; };
     const std::size_t c1 = cell_id(s, p);
-#ifdef CGAL_PDM3_DEBUG_CELLS
-    std::cerr << "cell " << c1 << " site " << s << " kind " << int(sites_[s].kind) << " ref " << sites_[s].ref << " at "
-              << sites_[s].point[0] << " " << sites_[s].point[1] << " " << sites_[s].point[2] << " faces:";
-    for(const auto& f : P.faces) std::cerr << " " << int(P.labels[f.plane].kind) << ":" << P.labels[f.plane].id;
-    std::cerr << "\n";
-    for(const auto& f : P.faces) { std::cerr << "  face " << int(P.labels[f.plane].kind) << ":" << P.labels[f.plane].id << " :";
-      for(int v : f.vertices) std::cerr << " (" << CGAL::to_double(P.vertices[v].point.x()) << "," << CGAL::to_double(P.vertices[v].point.y()) << "," << CGAL::to_double(P.vertices[v].point.z()) << ")";
-      std::cerr << "\n"; }
-#endif
     for(const auto& f : P.faces) {
       const Plane_label& l = P.labels[f.plane];
       if(l.kind == Plane_label::BOX) throw_unbounded(s);
@@ -358,7 +152,7 @@ private:
         for(int v : f.vertices) rf.vertices.push_back(id_of(v));
         faces_.push_back(std::move(rf));
       } else if(l.kind == Plane_label::NEIGHBOR) {
-        emit_neighbor_faces(P, f, s, std::size_t(l.id), c1, id_of);
+        emit_neighbor_faces(P, f, std::size_t(l.id), c1, id_of);
       } else {
         emit_cut_faces(P, f, s, p, l, c1, id_of);
       }
@@ -366,10 +160,9 @@ private:
   }
 
   template <class IdOf>
-  void emit_neighbor_faces(const Polytope& P, const typename Polytope::Face& f, std::size_t s, std::size_t w,
+  void emit_neighbor_faces(const Polytope& P, const typename Polytope::Face& f, std::size_t w,
                            std::size_t c1, IdOf& id_of)
   {
-    (void)s;
     const auto& wp = pieces_[w];
     for(std::size_t q = 0; q < wp.size(); ++q) {
       const std::size_t c2 = cell_id(w, q);
@@ -417,125 +210,6 @@ private:
     for(std::size_t k = 0; k < poly.size(); ++k)
       rf.vertices.push_back(tags[k] >= 0 ? id_of(tags[k]) : registry_.exact_vertex(poly[k], true));
     faces_.push_back(std::move(rf));
-  }
-
-  // ---- T-vertices -----------------------------------------------------------
-  class Marked_grid
-  {
-  public:
-    Marked_grid(const Vertex_registry_3<EK>& r, double h) : r_(r), h_(h)
-    {
-      for(std::size_t v = 0; v < r.size(); ++v)
-        if(r.marked[v]) cells_[key(r.coordinates[v])].push_back(int(v));
-    }
-    template <class Fn>
-    void for_each_near(const std::array<double, 3>& a, const std::array<double, 3>& b, const Fn& fn) const
-    {
-      if(cells_.empty()) return;
-      long lo[3], hi[3];
-      for(int i = 0; i < 3; ++i) {
-        lo[i] = long(std::floor(std::min(a[i], b[i]) / h_)) - 1;
-        hi[i] = long(std::floor(std::max(a[i], b[i]) / h_)) + 1;
-      }
-      for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z) {
-        auto it = cells_.find(pack(x, y, z));
-        if(it != cells_.end()) for(int v : it->second) fn(v);
-      }
-    }
-  private:
-    const Vertex_registry_3<EK>& r_;
-    double h_;
-    std::unordered_map<std::uint64_t, std::vector<int> > cells_;
-    static std::uint64_t pack(long x, long y, long z)
-    { return (std::uint64_t(x & 0x1fffff) << 42) | (std::uint64_t(y & 0x1fffff) << 21) | std::uint64_t(z & 0x1fffff); }
-    std::uint64_t key(const std::array<double, 3>& p) const
-    { return pack(long(std::floor(p[0] / h_)), long(std::floor(p[1] / h_)), long(std::floor(p[2] / h_))); }
-  };
-
-  double grid_cell_size() const
-  {
-    const double n = std::max<double>(1.0, double(sites_.size()));
-    const Bbox_3 b = dt_.finite_vertices_begin()->point().bbox();
-    double vol = 0;
-    Bbox_3 all = b;
-    for(auto v : dt_.finite_vertex_handles()) all += v->point().bbox();
-    vol = (all.xmax() - all.xmin()) * (all.ymax() - all.ymin()) * (all.zmax() - all.zmin());
-    return std::max(1e-300, std::cbrt(vol / n));
-  }
-
-  std::size_t insert_t_vertices(Raw_face& f, const Marked_grid& grid)
-  {
-    std::vector<int> out;
-    std::size_t inserted = 0;
-    const std::size_t n = f.vertices.size();
-    for(std::size_t k = 0; k < n; ++k) {
-      const int a = f.vertices[k], b = f.vertices[(k + 1) % n];
-      out.push_back(a);
-      std::vector<int> on_edge;
-      grid.for_each_near(registry_.coordinates[a], registry_.coordinates[b], [&](int v) {
-        if(v != a && v != b && strictly_inside_edge(a, v, b)) on_edge.push_back(v);
-      });
-      if(on_edge.empty()) continue;
-      const EPoint A = registry_.exact_point(a);
-      std::sort(on_edge.begin(), on_edge.end());
-      on_edge.erase(std::unique(on_edge.begin(), on_edge.end()), on_edge.end());
-      std::sort(on_edge.begin(), on_edge.end(), [&](int u, int w) {
-        return CGAL::has_smaller_distance_to_point(A, registry_.exact_point(u), registry_.exact_point(w));
-      });
-      out.insert(out.end(), on_edge.begin(), on_edge.end());
-      inserted += on_edge.size();
-    }
-    f.vertices.swap(out);
-    return inserted;
-  }
-
-  bool strictly_inside_edge(int a, int v, int b)
-  {
-    const auto &pa = registry_.coordinates[a], &pb = registry_.coordinates[b], &pv = registry_.coordinates[v];
-    for(int i = 0; i < 3; ++i) {   // cheap reject: outside the edge's box (with slack for rounding)
-      const double lo = std::min(pa[i], pb[i]), hi = std::max(pa[i], pb[i]);
-      const double slack = 1e-9 * (hi - lo) + 1e-12 * (std::abs(lo) + std::abs(hi)) + 1e-300;
-      if(pv[i] < lo - slack || pv[i] > hi + slack) return false;
-    }
-    const EPoint A = registry_.exact_point(a), B = registry_.exact_point(b), V = registry_.exact_point(v);
-    return CGAL::collinear(A, V, B) && CGAL::collinear_are_strictly_ordered_along_line(A, V, B);
-  }
-
-  std::vector<int> merge_rounded_duplicates(double tol) const
-  {
-    const std::size_t n = registry_.size();
-    std::vector<int> rep(n);
-    for(std::size_t i = 0; i < n; ++i) rep[i] = int(i);
-    std::unordered_map<std::uint64_t, std::vector<int> > grid;
-    auto key = [&](const std::array<double, 3>& p, int dx, int dy, int dz) {
-      const std::int64_t x = std::int64_t(std::floor(p[0] / tol)) + dx, y = std::int64_t(std::floor(p[1] / tol)) + dy,
-                         z = std::int64_t(std::floor(p[2] / tol)) + dz;
-      return std::uint64_t(x) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(z) * 0x165667B19E3779F9ull;
-    };
-    for(std::size_t i = 0; i < n; ++i) {
-      const auto& p = registry_.coordinates[i];
-      int found = -1;
-      for(int dx = -1; dx <= 1 && found < 0; ++dx) for(int dy = -1; dy <= 1 && found < 0; ++dy) for(int dz = -1; dz <= 1 && found < 0; ++dz) {
-        auto it = grid.find(key(p, dx, dy, dz));
-        if(it == grid.end()) continue;
-        for(int j : it->second) {
-          const auto& q = registry_.coordinates[std::size_t(j)];
-          if(std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol) { found = j; break; }
-        }
-      }
-      if(found >= 0) rep[i] = found; else grid[key(p, 0, 0, 0)].push_back(int(i));
-    }
-    return rep;
-  }
-
-  std::vector<std::size_t> dense_cells() const
-  {
-    std::vector<char> used(number_of_cells(), 0);
-    for(const Raw_face& f : faces_) { used[f.owner] = 1; if(f.neighbour >= 0) used[std::size_t(f.neighbour)] = 1; }
-    std::vector<std::size_t> map(used.size(), 0);
-    std::size_t n = 0;
-    for(std::size_t c = 0; c < used.size(); ++c) { map[c] = n; n += used[c]; }
-    return map;
   }
 
 public:

@@ -1,0 +1,248 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_BACKGROUND_MESH_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_BACKGROUND_MESH_3_H
+
+#include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <tetgen.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+/// A constrained tetrahedralization of the input surface (TetGen, the surface
+/// kept as it is): it cuts every region into convex pieces, so that a
+/// restricted Voronoi cell is the union of (Voronoi cell ∩ tetrahedron). Tets
+/// are grouped into regions (components not separated by input triangles).
+class Background_mesh_3
+{
+public:
+  typedef Exact_predicates_inexact_constructions_kernel IK;
+  typedef std::array<double, 3> Vec;
+
+  std::vector<Vec> points;                         // input points first, then TetGen's Steiner points
+  std::vector<std::array<int, 4> > tets;           // positively oriented
+  std::vector<std::array<int, 4> > neighbour;      // across the facet opposite vertex k, -1 outside
+  std::vector<std::array<int, 4> > facet_triangle; // input triangle of that facet, or -1
+  std::vector<int> region;                         // per tet
+  std::vector<std::array<int, 2> > triangle_regions;  // per input triangle: region on its negative side (inside of
+                                                      // its own orientation), region on its positive side; -1 outside
+  int number_of_regions = 0;
+
+  explicit Background_mesh_3(const Triangle_surface_3& s) : surface_(s) {}
+
+  void build()
+  {
+    tetrahedralize_surface();
+    classify_facets();
+    flood_regions();
+    build_locator();
+  }
+
+  /// The facet of tet t opposite vertex k, counterclockwise seen from outside t
+  /// (so that t lies on the negative side of its plane).
+  std::array<int, 3> facet(int t, int k) const
+  {
+    static const int F[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    return {{tets[t][F[k][0]], tets[t][F[k][1]], tets[t][F[k][2]]}};
+  }
+
+  Bbox_3 tet_bbox(int t) const
+  {
+    Bbox_3 b;
+    for(int v : tets[t]) b += Bbox_3(points[v][0], points[v][1], points[v][2], points[v][0], points[v][1], points[v][2]);
+    return b;
+  }
+
+  /// Tets whose bounding box meets `b`.
+  template <class Fn>
+  void for_each_tet_in(const Bbox_3& b, const Fn& fn) const
+  {
+    std::vector<int> seen;
+    const long lo[3] = {cell(b.xmin(), 0), cell(b.ymin(), 1), cell(b.zmin(), 2)};
+    const long hi[3] = {cell(b.xmax(), 0), cell(b.ymax(), 1), cell(b.zmax(), 2)};
+    for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z)
+      for(int t : grid_[std::size_t((x * n_[1] + y) * n_[2] + z)])
+        if(CGAL::do_overlap(tet_bbox(t), b)) seen.push_back(t);
+    std::sort(seen.begin(), seen.end());
+    seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+    for(int t : seen) fn(t);
+  }
+
+  /// The tet containing p (closed), -1 if p is outside every region (exact orientation tests).
+  int locate(const Vec& p) const
+  {
+    int found = -1;
+    for_each_tet_in(Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]), [&](int t) {
+      if(found >= 0) return;
+      const IK::Point_3 q(p[0], p[1], p[2]);
+      bool in = true;
+      for(int k = 0; k < 4 && in; ++k) {
+        const auto f = facet(t, k);
+        in = CGAL::orientation(P(f[0]), P(f[1]), P(f[2]), q) != POSITIVE;
+      }
+      if(in) found = t;
+    });
+    return found;
+  }
+
+  IK::Point_3 P(int v) const { return IK::Point_3(points[v][0], points[v][1], points[v][2]); }
+
+private:
+  const Triangle_surface_3& surface_;
+  Bbox_3 box_;
+  long n_[3] = {1, 1, 1};
+  double cell_size_ = 1;
+  std::vector<std::vector<int> > grid_;
+
+  void tetrahedralize_surface()
+  {
+    tetgenio in, out;
+    in.firstnumber = 0;
+    in.numberofpoints = int(surface_.points.size());
+    in.pointlist = new REAL[3 * surface_.points.size()];
+    for(std::size_t i = 0; i < surface_.points.size(); ++i)
+      for(int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = surface_.points[i][k];
+    in.numberoffacets = int(surface_.triangles.size());
+    in.facetlist = new tetgenio::facet[surface_.triangles.size()];
+    for(std::size_t t = 0; t < surface_.triangles.size(); ++t) {
+      tetgenio::facet& f = in.facetlist[t];
+      tetgenio::init(&f);
+      f.numberofpolygons = 1;
+      f.polygonlist = new tetgenio::polygon[1];
+      tetgenio::init(&f.polygonlist[0]);
+      f.polygonlist[0].numberofvertices = 3;
+      f.polygonlist[0].vertexlist = new int[3];
+      for(int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = int(surface_.triangles[t][k]);
+    }
+    char switches[] = "pYQnz";
+    try {
+      tetrahedralize(switches, &in, &out);
+    } catch(...) {
+      throw std::runtime_error("TetGen could not tetrahedralize the surface (it may self-intersect or be too thin)");
+    }
+    for(int i = 0; i < out.numberofpoints; ++i)
+      points.push_back({{out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]}});
+    if(points.size() < surface_.points.size())
+      throw std::runtime_error("TetGen dropped input points (duplicate or degenerate input)");
+    for(std::size_t i = 0; i < surface_.points.size(); ++i)
+      if(points[i] != surface_.points[i]) throw std::runtime_error("TetGen moved an input point");
+    for(int t = 0; t < out.numberoftetrahedra; ++t) {
+      std::array<int, 4> T, N;
+      for(int k = 0; k < 4; ++k) { T[k] = out.tetrahedronlist[4 * t + k]; N[k] = out.neighborlist[4 * t + k]; }
+      if(CGAL::orientation(P(T[0]), P(T[1]), P(T[2]), P(T[3])) == NEGATIVE) { std::swap(T[0], T[1]); std::swap(N[0], N[1]); }
+      tets.push_back(T);
+      neighbour.push_back(N);
+    }
+    if(tets.empty()) throw std::runtime_error("TetGen produced no tetrahedra: the surface encloses no volume");
+  }
+
+  static std::uint64_t key(int a, int b, int c)
+  {
+    int v[3] = {a, b, c};
+    std::sort(v, v + 3);
+    return (std::uint64_t(v[0]) << 42) ^ (std::uint64_t(v[1]) << 21) ^ std::uint64_t(v[2]);
+  }
+
+  void classify_facets()
+  {
+    std::unordered_map<std::uint64_t, int> tri;
+    for(std::size_t t = 0; t < surface_.triangles.size(); ++t) {
+      const auto& T = surface_.triangles[t];
+      tri[key(int(T[0]), int(T[1]), int(T[2]))] = int(t);
+    }
+    facet_triangle.assign(tets.size(), {{-1, -1, -1, -1}});
+    std::vector<int> seen(surface_.triangles.size(), 0);
+    for(std::size_t t = 0; t < tets.size(); ++t)
+      for(int k = 0; k < 4; ++k) {
+        const auto f = facet(int(t), k);
+        auto it = tri.find(key(f[0], f[1], f[2]));
+        if(it != tri.end()) { facet_triangle[t][k] = it->second; ++seen[std::size_t(it->second)]; }
+        else if(neighbour[t][k] < 0) throw std::runtime_error("TetGen changed the surface (a boundary facet is not an input triangle)");
+      }
+    for(std::size_t t = 0; t < seen.size(); ++t)
+      if(seen[t] == 0) throw std::runtime_error("TetGen changed the surface (an input triangle is not a facet)");
+  }
+
+  void flood_regions()
+  {
+    region.assign(tets.size(), -1);
+    for(std::size_t seed = 0; seed < tets.size(); ++seed) {
+      if(region[seed] >= 0) continue;
+      std::vector<int> stack(1, int(seed));
+      region[seed] = number_of_regions;
+      while(!stack.empty()) {
+        const int t = stack.back(); stack.pop_back();
+        for(int k = 0; k < 4; ++k) {
+          const int n = neighbour[t][k];
+          if(n < 0 || facet_triangle[t][k] >= 0 || region[n] >= 0) continue;
+          region[n] = number_of_regions;
+          stack.push_back(n);
+        }
+      }
+      ++number_of_regions;
+    }
+    triangle_regions.assign(surface_.triangles.size(), {{-1, -1}});
+    for(std::size_t t = 0; t < tets.size(); ++t)
+      for(int k = 0; k < 4; ++k) {
+        const int tri = facet_triangle[t][k];
+        if(tri < 0) continue;
+        const auto& T = surface_.triangles[std::size_t(tri)];
+        // the tet lies on the negative side of the triangle's plane iff its opposite vertex does
+        const bool negative = CGAL::orientation(P(int(T[0])), P(int(T[1])), P(int(T[2])), P(tets[t][k])) == NEGATIVE;
+        triangle_regions[std::size_t(tri)][negative ? 0 : 1] = region[t];
+      }
+  }
+
+  long cell(double x, int a) const
+  {
+    const double lo = a == 0 ? box_.xmin() : a == 1 ? box_.ymin() : box_.zmin();
+    return std::max(0L, std::min(n_[a] - 1, long(std::floor((x - lo) / cell_size_))));
+  }
+
+  void build_locator()
+  {
+    for(const Vec& p : points) box_ += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+    const double ext[3] = {box_.xmax() - box_.xmin(), box_.ymax() - box_.ymin(), box_.zmax() - box_.zmin()};
+    const double vol = std::max(1e-300, std::max(ext[0], 1e-9) * std::max(ext[1], 1e-9) * std::max(ext[2], 1e-9));
+    cell_size_ = std::max(1e-300, std::cbrt(vol / std::max<double>(1.0, double(tets.size()))));
+    for(int a = 0; a < 3; ++a) n_[a] = std::max(1L, std::min(400L, long(std::ceil(ext[a] / cell_size_))));
+    cell_size_ = std::max({ext[0] / double(n_[0]), ext[1] / double(n_[1]), ext[2] / double(n_[2]), 1e-300});
+    for(int a = 0; a < 3; ++a) n_[a] = std::max(1L, long(std::ceil(ext[a] / cell_size_)) + 1);
+    grid_.assign(std::size_t(n_[0] * n_[1] * n_[2]), {});
+    for(std::size_t t = 0; t < tets.size(); ++t) {
+      const Bbox_3 b = tet_bbox(int(t));
+      for(long x = cell(b.xmin(), 0); x <= cell(b.xmax(), 0); ++x)
+        for(long y = cell(b.ymin(), 1); y <= cell(b.ymax(), 1); ++y)
+          for(long z = cell(b.zmin(), 2); z <= cell(b.zmax(), 2); ++z)
+            grid_[std::size_t((x * n_[1] + y) * n_[2] + z)].push_back(int(t));
+    }
+  }
+};
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_BACKGROUND_MESH_3_H

@@ -1,0 +1,668 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_RESTRICTED_DUAL_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_RESTRICTED_DUAL_3_H
+
+#include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/voronoi_dual_base_3.h>
+
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Union_find.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+/// The restricted Voronoi cells of the sites in any solid given by a triangle
+/// surface (curved faces, several regions): a cell is the union of the exact
+/// convex pieces (Voronoi cell ∩ background tetrahedron), one cell per site,
+/// region and connected component; cells at concave feature edges are further
+/// cut by the edge's bisecting plane (cut-along-concave-edge). Interior sites
+/// whose Voronoi cell stays clear of the surface are read off the triangulation.
+template <class EK>
+class Restricted_dual_3 : public Voronoi_dual_base_3<EK>
+{
+  typedef Voronoi_dual_base_3<EK> Base;
+public:
+  typedef typename Base::IK IK;
+  typedef typename Base::Vertex_handle Vertex_handle;
+  typedef typename Base::Cell_handle Cell_handle;
+  typedef typename Base::EPoint EPoint;
+  typedef typename Base::EPlane EPlane;
+  typedef typename Base::Polytope Polytope;
+  using Base::progress;
+
+  bool cut_concave = true;
+
+  Restricted_dual_3(const Triangle_surface_3& s, const Background_mesh_3& bg, const Surface_features_3& f,
+                    const std::vector<Site>& sites, const std::vector<int>& triangle_patch_out,
+                    const std::vector<int>& triangle_zone)
+    : Base(sites), s_(s), bg_(bg), f_(f), patch_out_(triangle_patch_out), zone_(triangle_zone) {}
+
+  template <class DistanceFn>
+  void build(const DistanceFn& distance_to_surface)
+  {
+    classify_sites(distance_to_surface);
+    build_pieces();
+    group_cells();
+    emit_piece_faces();
+    emit_fast_cells();
+    absorb_small_cells();
+    merge_coplanar_faces();
+  }
+
+  /// A cell smaller than this fraction of its largest neighbour (a sliver cut off
+  /// by a cut plane or a background facet) joins the neighbour it shares most area
+  /// with, in the same region; 0 keeps every cell.
+  double small_cell_ratio = 0.05;
+  /// Boundary pieces of one cell on one smooth patch become one face if no piece
+  /// turns more than this from the face's mean normal.
+  double max_warp_degrees = 20;
+
+  /// Region of each cell id.
+  const std::vector<int>& cell_regions() const { return cell_region_; }
+  std::size_t number_of_cut_cells() const { return cut_sites_; }
+  std::size_t number_of_absorbed_cells() const { return absorbed_; }
+
+private:
+  using Base::sites_;
+  using Base::dt_;
+  using Base::handle_;
+  using Base::registry_;
+  using Base::faces_;
+
+  struct Cut { EPlane plane; int region; std::array<double, 3> a, b; };
+  struct Piece
+  {
+    std::size_t site;
+    int tet;
+    std::uint32_t sign;          // bit k: on the positive side of the site's cut k
+    Polytope poly;
+    std::size_t cell = 0;
+  };
+
+  const Triangle_surface_3& s_;
+  const Background_mesh_3& bg_;
+  const Surface_features_3& f_;
+  const std::vector<int>& patch_out_;   // per triangle: output boundary patch (-1 if internal)
+  const std::vector<int>& zone_;        // per triangle: face zone (-1 if boundary)
+  std::vector<char> fast_;
+  std::vector<std::vector<Cut> > cuts_;
+  std::vector<Piece> pieces_;
+  std::vector<std::size_t> first_piece_;     // per site, into pieces_ (sorted by site)
+  std::vector<std::size_t> fast_cell_;       // per site, the cell id of a fast site
+  std::vector<int> cell_region_;
+  std::vector<std::int64_t> face_key_;       // plane of each raw face, for merging
+  std::vector<int> triangle_plane_;          // coplanar class of each triangle
+  std::size_t cut_sites_ = 0;
+  std::size_t absorbed_ = 0;
+
+  enum Key_kind : std::int64_t { K_NEIGHBOR = 0, K_TRIANGLE = 1, K_CUT = 2, K_PATCH = 3 };
+  static std::int64_t make_key(Key_kind k, std::int64_t id) { return id * 4 + std::int64_t(k); }
+
+  // ---- sites -----------------------------------------------------------------
+  template <class DistanceFn>
+  void classify_sites(const DistanceFn& distance_to_surface)
+  {
+    const std::size_t n = sites_.size();
+    std::vector<char> far(n, 0);
+    std::vector<double> radius(n, 0);
+    for(std::size_t s = 0; s < n; ++s) {
+      std::vector<Cell_handle> cells;
+      dt_.incident_cells(handle_[s], std::back_inserter(cells));
+      double r2 = 0;
+      bool bounded = true;
+      for(Cell_handle c : cells) {
+        if(dt_.is_infinite(c)) { bounded = false; break; }
+        r2 = std::max(r2, CGAL::squared_distance(dt_.dual(c), handle_[s]->point()));
+      }
+      radius[s] = bounded ? std::sqrt(r2) : 1e300;
+      if(bounded && sites_[s].kind == Site::INTERIOR)
+        far[s] = distance_to_surface(sites_[s].point) > radius[s] * (1 + 1e-6) + 1e-9 * this->spacing_;
+    }
+    find_cuts(far, radius);
+    fast_.assign(n, 0);
+    for(std::size_t s = 0; s < n; ++s) {
+      if(!far[s]) continue;
+      bool ok = true;
+      std::vector<Vertex_handle> nbs;
+      dt_.adjacent_vertices(handle_[s], std::back_inserter(nbs));
+      for(Vertex_handle w : nbs) ok = ok && !dt_.is_infinite(w) && cuts_[w->info()].empty();
+      fast_[s] = ok;
+    }
+  }
+
+  // Cut planes of the sites near concave feature segments: through the segment
+  // nearest the site, along the bisecting direction of its wedge.
+  void find_cuts(const std::vector<char>& far, const std::vector<double>& radius)
+  {
+    cuts_.assign(sites_.size(), {});
+    if(!cut_concave || f_.concave.empty()) return;
+    typedef typename std::vector<typename IK::Segment_3>::const_iterator Seg_it;
+    typedef AABB_tree<AABB_traits<IK, AABB_segment_primitive<IK, Seg_it> > > Tree;
+    std::vector<typename IK::Segment_3> segs;
+    auto P = [&](int v) { return typename IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); };
+    for(const auto& c : f_.concave) segs.emplace_back(P(c.a), P(c.b));
+    Tree tree(segs.cbegin(), segs.cend());
+    for(std::size_t s = 0; s < sites_.size(); ++s) {
+      if(far[s]) continue;
+      const auto& p = sites_[s].point;
+      const double r = std::min(radius[s], 4 * this->spacing_);
+      std::vector<Seg_it> hits;
+      tree.all_intersected_primitives(Bbox_3(p[0] - r, p[1] - r, p[2] - r, p[0] + r, p[1] + r, p[2] + r), std::back_inserter(hits));
+      std::map<std::pair<int, int>, std::pair<double, std::size_t> > best;   // (chain, region) -> nearest segment
+      for(Seg_it it : hits) {
+        const std::size_t i = std::size_t(it - segs.begin());
+        const double d = CGAL::squared_distance(handle_[s]->point(), segs[i]);
+        if(d > r * r) continue;
+        const auto k = std::make_pair(f_.concave[i].chain, f_.concave[i].region);
+        auto b = best.find(k);
+        if(b == best.end() || d < b->second.first) best[k] = {d, i};
+      }
+      for(const auto& b : best) {
+        const auto& c = f_.concave[b.second.second];
+        const EPoint a(s_.points[c.a][0], s_.points[c.a][1], s_.points[c.a][2]);
+        const EPoint e(s_.points[c.b][0], s_.points[c.b][1], s_.points[c.b][2]);
+        const EPoint d(s_.points[c.a][0] + c.direction[0], s_.points[c.a][1] + c.direction[1], s_.points[c.a][2] + c.direction[2]);
+        if(CGAL::collinear(a, e, d)) continue;
+        cuts_[s].push_back({EPlane(a, e, d), c.region, s_.points[c.a], s_.points[c.b]});
+        if(cuts_[s].size() == 31) break;
+      }
+    }
+  }
+
+  // ---- pieces ----------------------------------------------------------------
+  Polytope tet_polytope(int t) const
+  {
+    std::array<EPoint, 4> p;
+    std::array<Plane_label, 4> l;
+    for(int k = 0; k < 4; ++k) {
+      const auto& q = bg_.points[std::size_t(bg_.tets[t][k])];
+      p[k] = EPoint(q[0], q[1], q[2]);
+      l[k].kind = Plane_label::MODEL;
+      l[k].id = 4 * std::int64_t(t) + k;
+    }
+    return Polytope::tetrahedron(p, l);
+  }
+
+  Bbox_3 voronoi_bbox(std::size_t s) const
+  {
+    std::vector<Cell_handle> cells;
+    dt_.incident_cells(handle_[s], std::back_inserter(cells));
+    Bbox_3 b = handle_[s]->point().bbox();
+    for(Cell_handle c : cells) {
+      if(dt_.is_infinite(c)) return bg_box();
+      b += dt_.dual(c).bbox();
+    }
+    const double m = 1e-6 * this->spacing_;
+    return Bbox_3(b.xmin() - m, b.ymin() - m, b.zmin() - m, b.xmax() + m, b.ymax() + m, b.zmax() + m);
+  }
+
+  Bbox_3 bg_box() const
+  {
+    Bbox_3 b;
+    for(const auto& p : bg_.points) b += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+    return b;
+  }
+
+  // Does segment ab (a cut's concave segment) reach into P? Only decides whether a
+  // cut is worth making, never the cells' combinatorics.
+  void build_pieces()
+  {
+    const std::size_t n = sites_.size();
+    first_piece_.assign(n + 1, 0);
+    for(std::size_t s = 0; s < n; ++s) {
+      if(s % 500 == 0) progress("restricted cells", double(s) / n);
+      first_piece_[s] = pieces_.size();
+      if(fast_[s]) continue;
+      const std::vector<std::size_t> nbs = this->neighbours_nearest_first(s);
+      std::vector<std::pair<int, Polytope> > uncut;
+      bg_.for_each_tet_in(voronoi_bbox(s), [&](int t) {
+        Polytope P = tet_polytope(t);
+        if(this->clip_to_voronoi_cell(P, s, nbs)) uncut.emplace_back(t, std::move(P));
+      });
+      keep_cuts_through_cell(s, uncut);
+      for(auto& tp : uncut) split_by_cuts(s, tp.first, std::move(tp.second));
+      if(!cuts_[s].empty()) ++cut_sites_;
+    }
+    first_piece_[n] = pieces_.size();
+    progress("restricted cells", 1.0);
+  }
+
+  // A cut is made only where its concave segment passes through the cell (a
+  // choice of cut, decided in floating point; the cut itself is exact).
+  void keep_cuts_through_cell(std::size_t s, const std::vector<std::pair<int, Polytope> >& pieces)
+  {
+    std::vector<Cut> kept;
+    for(const Cut& c : cuts_[s]) {
+      bool through = false;
+      for(const auto& tp : pieces)
+        through = through || (bg_.region[std::size_t(tp.first)] == c.region && segment_meets(tp.second, c.a, c.b));
+      if(through) kept.push_back(c);
+    }
+    cuts_[s].swap(kept);
+  }
+
+  bool segment_meets(const Polytope& P, const std::array<double, 3>& a, const std::array<double, 3>& b) const
+  {
+    double t0 = 0, t1 = 1;
+    const double tol = 1e-9 * this->spacing_;
+    for(const auto& f : P.faces) {
+      const EPlane& h = P.planes[std::size_t(f.plane)];
+      const double n[3] = {CGAL::to_double(h.a()), CGAL::to_double(h.b()), CGAL::to_double(h.c())}, d = CGAL::to_double(h.d());
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      const double fa = (n[0] * a[0] + n[1] * a[1] + n[2] * a[2] + d) / len - tol;
+      const double fb = (n[0] * b[0] + n[1] * b[1] + n[2] * b[2] + d) / len - tol;
+      if(fa > 0 && fb > 0) return false;
+      if(fa > 0) t0 = std::max(t0, fa / (fa - fb));
+      else if(fb > 0) t1 = std::min(t1, fa / (fa - fb));
+      if(t0 > t1) return false;
+    }
+    return true;
+  }
+
+  void split_by_cuts(std::size_t s, int t, Polytope P)
+  {
+    std::vector<std::pair<std::uint32_t, Polytope> > parts{{0u, std::move(P)}};
+    for(std::size_t k = 0; k < cuts_[s].size(); ++k) {
+      if(cuts_[s][k].region != bg_.region[std::size_t(t)]) continue;
+      Plane_label l; l.kind = Plane_label::CUT; l.id = std::int64_t(k);
+      std::vector<std::pair<std::uint32_t, Polytope> > next;
+      for(auto& part : parts) {
+        Polytope neg = part.second;
+        Polytope pos = std::move(part.second);
+        const bool has_neg = neg.clip(cuts_[s][k].plane, l, true) != Polytope::EMPTY;
+        const bool has_pos = pos.clip(cuts_[s][k].plane.opposite(), l, true) != Polytope::EMPTY;
+        if(has_neg) next.push_back({part.first, std::move(neg)});
+        if(has_pos) next.push_back({part.first | (1u << k), std::move(pos)});
+      }
+      parts.swap(next);
+    }
+    for(auto& part : parts) pieces_.push_back({s, t, part.first, std::move(part.second), 0});
+  }
+
+  // The piece of site s in tet t with the given sign, or -1.
+  std::ptrdiff_t find_piece(std::size_t s, int t, std::uint32_t sign) const
+  {
+    for(std::size_t i = first_piece_[s]; i < first_piece_[s + 1]; ++i)
+      if(pieces_[i].tet == t && pieces_[i].sign == sign) return std::ptrdiff_t(i);
+    return -1;
+  }
+
+  // Pieces of one site, region and sign that share an internal facet are one cell.
+  void group_cells()
+  {
+    Union_find<std::size_t> uf;
+    std::vector<typename Union_find<std::size_t>::handle> h;
+    h.reserve(pieces_.size());
+    for(std::size_t i = 0; i < pieces_.size(); ++i) h.push_back(uf.make_set(i));
+    for(std::size_t i = 0; i < pieces_.size(); ++i)
+      for(const auto& f : pieces_[i].poly.faces) {
+        const Plane_label& l = pieces_[i].poly.labels[f.plane];
+        if(l.kind != Plane_label::MODEL) continue;
+        const int t = int(l.id / 4), k = int(l.id % 4);
+        if(bg_.facet_triangle[t][k] >= 0) continue;
+        const std::ptrdiff_t j = find_piece(pieces_[i].site, bg_.neighbour[t][k], pieces_[i].sign);
+        if(j >= 0) uf.unify_sets(h[i], h[std::size_t(j)]);
+      }
+    std::unordered_map<std::size_t, std::size_t> id;
+    std::size_t next = 0;
+    for(std::size_t i = 0; i < pieces_.size(); ++i) {
+      auto it = id.emplace(*uf.find(h[i]), next);
+      if(it.second) { ++next; cell_region_.push_back(bg_.region[std::size_t(pieces_[i].tet)]); }
+      pieces_[i].cell = it.first->second;
+    }
+    fast_cell_.assign(sites_.size(), 0);
+    for(std::size_t s = 0; s < sites_.size(); ++s) {
+      if(!fast_[s]) continue;
+      fast_cell_[s] = next++;
+      cell_region_.push_back(bg_.region[std::size_t(std::max(0, bg_.locate(sites_[s].point)))]);
+    }
+    this->n_cells_ = next;
+  }
+
+  // ---- faces -----------------------------------------------------------------
+  int resolve(const Polytope& P, int v, std::size_t site)
+  {
+    int id = this->voronoi_vertex_id(P, v, site);
+    const auto& vx = P.vertices[v];
+    bool mark = vx.marked;
+    for(int k = 0; k < 3; ++k) {   // crossings of internal background facets may sit inside a fast face's edge
+      const Plane_label& l = P.labels[vx.planes[k]];
+      if(l.kind == Plane_label::MODEL && bg_.facet_triangle[std::size_t(l.id / 4)][std::size_t(l.id % 4)] < 0) mark = true;
+    }
+    if(id < 0) id = registry_.exact_vertex(vx.point, mark);
+    if(mark) registry_.marked[std::size_t(id)] = 1;
+    return id;
+  }
+
+  void emit_piece_faces()
+  {
+    triangle_planes();
+    for(std::size_t i = 0; i < pieces_.size(); ++i) {
+      if(i % 2000 == 0) progress("faces", double(i) / pieces_.size());
+      emit_faces_of(i);
+    }
+    progress("faces", 1.0);
+  }
+
+  void emit_faces_of(std::size_t i)
+  {
+    const Piece& A = pieces_[i];
+    const Polytope& P = A.poly;
+    std::vector<int> ids(P.vertices.size(), -1);
+    auto id_of = [&](int v) { if(ids[v] < 0) ids[v] = resolve(P, v, A.site); return ids[v]; };
+    for(const auto& f : P.faces) {
+      const Plane_label& l = P.labels[f.plane];
+      if(l.kind == Plane_label::NEIGHBOR) {
+        const std::size_t w = std::size_t(l.id);
+        if(fast_[w]) add_face(f, id_of, A.cell, std::ptrdiff_t(fast_cell_[w]), 0, make_key(K_NEIGHBOR, key_pair(A.site, w)));
+        else if(A.site < w) emit_shared(A, f, id_of, w, A.tet, Plane_label(), make_key(K_NEIGHBOR, key_pair(A.site, w)));
+      } else if(l.kind == Plane_label::CUT) {
+        if(A.sign & (1u << l.id)) continue;     // emitted from the negative side
+        emit_shared(A, f, id_of, A.site, A.tet, l, make_key(K_CUT, std::int64_t(A.site) * 32 + l.id));
+      } else if(l.kind == Plane_label::MODEL) {
+        const int t = int(l.id / 4), k = int(l.id % 4);
+        const int tri = bg_.facet_triangle[t][k];
+        if(tri < 0) continue;                   // inside the cell
+        const std::int64_t key = make_key(K_TRIANGLE, triangle_plane_[std::size_t(tri)]);
+        const int nt = bg_.neighbour[t][k];
+        if(nt < 0) add_face(f, id_of, A.cell, -1, std::size_t(patch_out_[std::size_t(tri)]), key);
+        else if(t < nt) emit_shared(A, f, id_of, A.site, nt, Plane_label(), key, tri);
+      } else {
+        throw std::logic_error("Restricted_dual_3: unexpected plane");
+      }
+    }
+  }
+
+  static std::int64_t key_pair(std::size_t a, std::size_t b)
+  { return std::int64_t(std::min(a, b)) * std::int64_t(1 << 30) * 4 + std::int64_t(std::max(a, b)); }
+
+  template <class IdOf>
+  void add_face(const typename Polytope::Face& f, IdOf& id_of, std::size_t c1, std::ptrdiff_t c2, std::size_t patch,
+                std::int64_t key, int zone = -1, bool flip = false)
+  {
+    Raw_face rf{{}, c1, c2, patch, zone, flip};
+    for(int v : f.vertices) rf.vertices.push_back(id_of(v));
+    faces_.push_back(std::move(rf));
+    face_key_.push_back(key);
+  }
+
+  // Face f of piece A, shared with the pieces of site w in tet t: clipped to each
+  // of them (they differ by their cuts), emitted once. `skip`: the cut f lies on.
+  template <class IdOf>
+  void emit_shared(const Piece& A, const typename Polytope::Face& f, IdOf& id_of, std::size_t w, int t,
+                   const Plane_label& skip, std::int64_t key, int tri = -1)
+  {
+    int zone = -1;
+    bool flip = false;
+    if(tri >= 0) {
+      zone = zone_[std::size_t(tri)];
+      flip = bg_.triangle_regions[std::size_t(tri)][0] != bg_.region[std::size_t(A.tet)];
+    }
+    for(std::size_t j = first_piece_[w]; j < first_piece_[w + 1]; ++j) {
+      const Piece& B = pieces_[j];
+      if(B.tet != t || &B == &A) continue;
+      if(skip.kind == Plane_label::CUT && B.sign != (A.sign | (1u << skip.id))) continue;
+      std::vector<EPoint> poly;
+      for(int v : f.vertices) poly.push_back(A.poly.vertices[v].point);
+      std::vector<int> tags(f.vertices.begin(), f.vertices.end());
+      bool ok = true;
+      for(std::size_t k = 0; k < cuts_[w].size() && ok; ++k) {
+        if(cuts_[w][k].region != bg_.region[std::size_t(t)]) continue;
+        if(skip.kind == Plane_label::CUT && std::int64_t(k) == skip.id) continue;
+        const bool pos = B.sign & (1u << k);
+        ok = clip_polygon<EK>(poly, pos ? cuts_[w][k].plane.opposite() : cuts_[w][k].plane, &tags);
+      }
+      if(!ok || poly.size() < 3) continue;
+      Raw_face rf{{}, A.cell, std::ptrdiff_t(B.cell), 0, zone, flip};
+      for(std::size_t k = 0; k < poly.size(); ++k)
+        rf.vertices.push_back(tags[k] >= 0 ? id_of(tags[k]) : registry_.exact_vertex(poly[k], true));
+      faces_.push_back(std::move(rf));
+      face_key_.push_back(key);
+    }
+  }
+
+  void emit_fast_cells()
+  {
+    for(std::size_t s = 0; s < sites_.size(); ++s) {
+      if(!fast_[s]) continue;
+      this->emit_voronoi_cell(s, fast_cell_[s], [&](std::size_t w) {
+        if(!fast_[w] || w < s) return std::ptrdiff_t(-1);
+        return std::ptrdiff_t(fast_cell_[w]);
+      });
+      face_key_.resize(faces_.size(), -1);
+    }
+  }
+
+  // Triangles of one output patch that are exactly coplanar and adjacent share a key.
+  void triangle_planes()
+  {
+    const std::size_t n = s_.triangles.size();
+    Union_find<std::size_t> uf;
+    std::vector<typename Union_find<std::size_t>::handle> h;
+    for(std::size_t t = 0; t < n; ++t) h.push_back(uf.make_set(t));
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t> > edges;
+    for(std::size_t t = 0; t < n; ++t)
+      for(int k = 0; k < 3; ++k) {
+        std::size_t a = s_.triangles[t][k], b = s_.triangles[t][(k + 1) % 3];
+        edges[{std::min(a, b), std::max(a, b)}].push_back(t);
+      }
+    auto P = [&](std::size_t v) { return typename IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); };
+    for(const auto& e : edges) {
+      if(e.second.size() != 2) continue;
+      const std::size_t t0 = e.second[0], t1 = e.second[1];
+      if(s_.triangle_patch[t0] != s_.triangle_patch[t1] || bg_.triangle_regions[t0] != bg_.triangle_regions[t1]) continue;
+      const auto& T0 = s_.triangles[t0];
+      bool coplanar = true;
+      for(std::size_t v : s_.triangles[t1]) coplanar = coplanar && CGAL::coplanar(P(T0[0]), P(T0[1]), P(T0[2]), P(v));
+      if(coplanar) uf.unify_sets(h[t0], h[t1]);
+    }
+    triangle_plane_.assign(n, 0);
+    for(std::size_t t = 0; t < n; ++t) triangle_plane_[t] = int(*uf.find(h[t]));
+  }
+
+  // ---- small cells -------------------------------------------------------------
+  typedef std::array<double, 3> Vec;
+
+  Vec area_vector(const Raw_face& f, const Vec& o) const
+  {
+    Vec a{{0, 0, 0}};
+    const auto& c = registry_.coordinates;
+    const Vec p0{{c[f.vertices[0]][0] - o[0], c[f.vertices[0]][1] - o[1], c[f.vertices[0]][2] - o[2]}};
+    for(std::size_t k = 1; k + 1 < f.vertices.size(); ++k) {
+      const auto &p = c[f.vertices[k]], &q = c[f.vertices[k + 1]];
+      const Vec u{{p[0] - o[0] - p0[0], p[1] - o[1] - p0[1], p[2] - o[2] - p0[2]}};
+      const Vec w{{q[0] - o[0] - p0[0], q[1] - o[1] - p0[1], q[2] - o[2] - p0[2]}};
+      a[0] += 0.5 * (u[1] * w[2] - u[2] * w[1]); a[1] += 0.5 * (u[2] * w[0] - u[0] * w[2]); a[2] += 0.5 * (u[0] * w[1] - u[1] * w[0]);
+    }
+    return a;
+  }
+
+  void absorb_small_cells()
+  {
+    if(!(small_cell_ratio > 0) || faces_.empty()) return;
+    const Vec o = registry_.coordinates[faces_[0].vertices[0]];
+    std::vector<double> volume(this->n_cells_, 0);
+    std::vector<std::map<std::size_t, double> > shared(this->n_cells_);
+    for(const Raw_face& f : faces_) {
+      const Vec a = area_vector(f, o);
+      const auto& p = registry_.coordinates[f.vertices[0]];
+      const double v = ((p[0] - o[0]) * a[0] + (p[1] - o[1]) * a[1] + (p[2] - o[2]) * a[2]) / 3;
+      volume[f.owner] += v;
+      if(f.neighbour < 0) continue;
+      volume[std::size_t(f.neighbour)] -= v;
+      const double area = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+      if(cell_region_[f.owner] != cell_region_[std::size_t(f.neighbour)]) continue;
+      shared[f.owner][std::size_t(f.neighbour)] += area;
+      shared[std::size_t(f.neighbour)][f.owner] += area;
+    }
+    std::vector<std::size_t> root(this->n_cells_);
+    for(std::size_t c = 0; c < root.size(); ++c) root[c] = c;
+    auto find = [&](std::size_t c) { while(root[c] != c) c = root[c] = root[root[c]]; return c; };
+    std::vector<std::size_t> order(root.size());
+    for(std::size_t c = 0; c < order.size(); ++c) order[c] = c;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return volume[a] < volume[b]; });
+    for(std::size_t c : order) {
+      if(shared[c].empty() || find(c) != c) continue;
+      double biggest = 0, best_area = -1;
+      std::size_t target = c;
+      for(const auto& n : shared[c]) {
+        const std::size_t r = find(n.first);
+        if(r == c) continue;
+        biggest = std::max(biggest, volume[r]);
+        if(n.second > best_area) { best_area = n.second; target = r; }
+      }
+      if(target == c || volume[c] >= small_cell_ratio * biggest) continue;
+      root[c] = target;
+      volume[target] += volume[c];
+      ++absorbed_;
+    }
+    std::vector<Raw_face> kept;
+    std::vector<std::int64_t> keys;
+    for(std::size_t i = 0; i < faces_.size(); ++i) {
+      Raw_face f = faces_[i];
+      f.owner = find(f.owner);
+      if(f.neighbour >= 0) {
+        f.neighbour = std::ptrdiff_t(find(std::size_t(f.neighbour)));
+        if(std::size_t(f.neighbour) == f.owner) continue;
+      }
+      kept.push_back(std::move(f));
+      keys.push_back(face_key_[i]);
+    }
+    faces_.swap(kept);
+    face_key_.swap(keys);
+  }
+
+  // ---- merging -----------------------------------------------------------------
+  // Faces of one cell towards one neighbour (or patch) on one plane came from
+  // several tets: glue them along their common edges into one polygon. Boundary
+  // and internal-surface pieces of one smooth patch are glued across the surface
+  // triangles too, as long as the face stays within `max_warp_degrees` of flat;
+  // otherwise they are glued per plane.
+  void merge_coplanar_faces()
+  {
+    auto coarse = [&](std::size_t i) {
+      const std::int64_t k = face_key_[i];
+      if(k < 0 || k % 4 != K_TRIANGLE || faces_[i].neighbour >= 0) return k;
+      return make_key(K_PATCH, f_.triangle_patch[std::size_t(k / 4)]);
+    };
+    auto group_key = [&](std::size_t i, bool fine) {
+      const Raw_face& f = faces_[i];
+      return std::make_tuple(f.owner, f.neighbour, f.neighbour < 0 ? f.patch : 0, fine ? face_key_[i] : coarse(i));
+    };
+    for(Raw_face& f : faces_)   // one orientation per pair of cells
+      if(f.neighbour >= 0 && f.owner > std::size_t(f.neighbour)) {
+        const std::size_t o = f.owner;
+        f.owner = std::size_t(f.neighbour);
+        f.neighbour = std::ptrdiff_t(o);
+        std::reverse(f.vertices.begin(), f.vertices.end());
+        f.flip = !f.flip;
+      }
+    std::vector<std::size_t> order(faces_.size());
+    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return std::make_pair(group_key(a, false), face_key_[a]) < std::make_pair(group_key(b, false), face_key_[b]);
+    });
+    std::vector<Raw_face> out;
+    for(std::size_t g = 0; g < order.size();) {
+      std::size_t e = g + 1;
+      while(e < order.size() && face_key_[order[g]] >= 0 && group_key(order[e], false) == group_key(order[g], false)) ++e;
+      std::vector<const Raw_face*> group;
+      for(std::size_t k = g; k < e; ++k) group.push_back(&faces_[order[k]]);
+      if(!glue(group, out, true))
+        for(std::size_t k = g; k < e;) {     // per plane
+          std::size_t l = k + 1;
+          while(l < e && face_key_[order[l]] == face_key_[order[k]]) ++l;
+          std::vector<const Raw_face*> plane(group.begin() + std::ptrdiff_t(k - g), group.begin() + std::ptrdiff_t(l - g));
+          glue(plane, out, false);
+          k = l;
+        }
+      g = e;
+    }
+    faces_.swap(out);
+    face_key_.clear();
+  }
+
+  /// Glues the faces into one polygon if they form a single loop (within the warp
+  /// limit when `check_warp`); false if not (nothing is output then, unless
+  /// `check_warp` is false: the faces are output as they are).
+  bool glue(const std::vector<const Raw_face*>& group, std::vector<Raw_face>& out, bool check_warp) const
+  {
+    if(group.size() == 1) { out.push_back(*group[0]); return true; }
+    std::vector<int> loop;
+    const bool ok = single_loop(group, loop) && (!check_warp || flat_enough(group));
+    if(!ok) {
+      if(!check_warp) for(const Raw_face* f : group) out.push_back(*f);
+      return false;
+    }
+    Raw_face m = *group[0];
+    m.vertices = loop;
+    out.push_back(std::move(m));
+    return true;
+  }
+
+  bool flat_enough(const std::vector<const Raw_face*>& group) const
+  {
+    const Vec o = registry_.coordinates[group[0]->vertices[0]];
+    Vec total{{0, 0, 0}};
+    std::vector<Vec> a;
+    for(const Raw_face* f : group) {
+      a.push_back(area_vector(*f, o));
+      for(int k = 0; k < 3; ++k) total[k] += a.back()[k];
+    }
+    const double lt = std::sqrt(total[0] * total[0] + total[1] * total[1] + total[2] * total[2]);
+    const double c = std::cos(max_warp_degrees * 3.14159265358979323846 / 180);
+    for(const Vec& v : a) {
+      const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if(l > 0 && (v[0] * total[0] + v[1] * total[1] + v[2] * total[2]) < c * l * lt) return false;
+    }
+    return true;
+  }
+
+  static bool single_loop(const std::vector<const Raw_face*>& group, std::vector<int>& loop)
+  {
+    std::map<std::pair<int, int>, int> count;
+    for(const Raw_face* f : group)
+      for(std::size_t k = 0; k < f->vertices.size(); ++k) ++count[{f->vertices[k], f->vertices[(k + 1) % f->vertices.size()]}];
+    std::map<int, int> next;
+    for(const auto& c : count) {
+      auto r = count.find({c.first.second, c.first.first});
+      const int left = c.second - (r == count.end() ? 0 : r->second);
+      if(left <= 0) continue;
+      if(left > 1 || next.count(c.first.first)) return false;
+      next[c.first.first] = c.first.second;
+    }
+    if(next.size() < 3) return false;
+    int v = next.begin()->first;
+    do {
+      loop.push_back(v);
+      auto it = next.find(v);
+      if(it == next.end()) return false;
+      v = it->second;
+    } while(v != loop.front() && loop.size() <= next.size());
+    return loop.size() == next.size();
+  }
+};
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_RESTRICTED_DUAL_3_H

@@ -1,0 +1,182 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SURFACE_SAMPLER_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SURFACE_SAMPLER_3_H
+
+#include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+/// Sites for any triangle surface (curved faces, several regions): corners,
+/// feature chains at spacing H, each smooth patch by greedy Poisson-disk
+/// sampling (radius `face_radius` H, candidates on a fine grid of every
+/// triangle), and the interior on a body-centred cubic lattice kept
+/// `interior_margin` H away from the surface.
+class Surface_sampler_3
+{
+public:
+  typedef Exact_predicates_inexact_constructions_kernel IK;
+  typedef std::array<double, 3> Vec;
+  typedef std::vector<IK::Triangle_3>::const_iterator Tri_it;
+  typedef AABB_tree<AABB_traits<IK, AABB_triangle_primitive<IK, Tri_it> > > Tri_tree;
+
+  double face_radius = 0.85;
+  double edge_clearance = 0.7;
+  double interior_margin = 0.5;
+
+  Surface_sampler_3(const Triangle_surface_3& s, const Surface_features_3& f, const Background_mesh_3& bg, double h)
+    : s_(s), f_(f), bg_(bg), h_(h)
+  {
+    for(const auto& t : s.triangles) triangles_.emplace_back(P(t[0]), P(t[1]), P(t[2]));
+    tree_.insert(triangles_.begin(), triangles_.end());
+    tree_.accelerate_distance_queries();
+  }
+
+  void sample_boundary(std::vector<Site>& out)
+  {
+    for(int c : f_.corners) add(out, {s_.points[std::size_t(c)], Site::CORNER, c}, -1);
+    for(std::size_t c = 0; c < f_.chains.size(); ++c) sample_chain(int(c), out);
+    for(int p = 0; p < f_.number_of_patches; ++p) sample_patch(p, out);
+  }
+
+  void sample_interior(std::vector<Site>& out) const
+  {
+    Bbox_3 b;
+    for(const auto& p : s_.points) b += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+    const double a = std::cbrt(2.0) * h_;
+    const int nx = int(std::ceil((b.xmax() - b.xmin()) / a)) + 1, ny = int(std::ceil((b.ymax() - b.ymin()) / a)) + 1,
+              nz = int(std::ceil((b.zmax() - b.zmin()) / a)) + 1;
+    for(int shift = 0; shift < 2; ++shift)
+      for(int i = 0; i < nx; ++i) for(int j = 0; j < ny; ++j) for(int k = 0; k < nz; ++k) {
+        const Vec p{{b.xmin() + (i + 0.5 * shift + 0.123) * a, b.ymin() + (j + 0.5 * shift + 0.377) * a,
+                     b.zmin() + (k + 0.5 * shift + 0.231) * a}};
+        add_interior(p, out);
+      }
+  }
+
+  void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
+  { for(const Vec& p : pts) add_interior(p, out); }
+
+  double distance_to_surface(const Vec& p) const { return std::sqrt(tree_.squared_distance(IK::Point_3(p[0], p[1], p[2]))); }
+
+private:
+  const Triangle_surface_3& s_;
+  const Surface_features_3& f_;
+  const Background_mesh_3& bg_;
+  double h_;
+  std::vector<IK::Triangle_3> triangles_;
+  Tri_tree tree_;
+  // accepted boundary sites in a hash grid of cell h: (point, patch or -1 for corners and chains)
+  std::unordered_map<std::uint64_t, std::vector<std::pair<Vec, int> > > grid_;
+
+  IK::Point_3 P(std::size_t v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
+
+  std::uint64_t key(long x, long y, long z) const
+  { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
+  long cell(double x) const { return long(std::floor(x / h_)); }
+
+  void add(std::vector<Site>& out, const Site& s, int patch)
+  {
+    out.push_back(s);
+    grid_[key(cell(s.point[0]), cell(s.point[1]), cell(s.point[2]))].push_back({s.point, patch});
+  }
+
+  // Is p farther than `edge_clearance` H from corner and chain sites and than
+  // `face_radius` H from the sites of its own patch?
+  bool free(const Vec& p, int patch) const
+  {
+    const long cx = cell(p[0]), cy = cell(p[1]), cz = cell(p[2]);
+    const double re = edge_clearance * h_, rf = face_radius * h_;
+    for(long x = cx - 1; x <= cx + 1; ++x) for(long y = cy - 1; y <= cy + 1; ++y) for(long z = cz - 1; z <= cz + 1; ++z) {
+      auto it = grid_.find(key(x, y, z));
+      if(it == grid_.end()) continue;
+      for(const auto& q : it->second) {
+        if(q.second >= 0 && q.second != patch) continue;
+        const double r = q.second < 0 ? re : rf;
+        const double dx = p[0] - q.first[0], dy = p[1] - q.first[1], dz = p[2] - q.first[2];
+        if(dx * dx + dy * dy + dz * dz < r * r) return false;
+      }
+    }
+    return true;
+  }
+
+  static double length(const Vec& a, const Vec& b)
+  { return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])); }
+
+  void sample_chain(int c, std::vector<Site>& out)
+  {
+    const auto& chain = f_.chains[std::size_t(c)];
+    std::vector<double> arc(1, 0.0);
+    for(std::size_t k = 0; k + 1 < chain.size(); ++k)
+      arc.push_back(arc.back() + length(s_.points[std::size_t(chain[k])], s_.points[std::size_t(chain[k + 1])]));
+    const double L = arc.back();
+    const bool closed = chain.front() == chain.back();
+    const int n = std::max(closed ? 3 : 1, int(std::lround(L / h_)));
+    std::size_t seg = 0;
+    for(int k = closed ? 0 : 1; k < n; ++k) {
+      const double t_arc = L * k / n;
+      while(seg + 2 < arc.size() && arc[seg + 1] < t_arc) ++seg;
+      const double t = (t_arc - arc[seg]) / (arc[seg + 1] - arc[seg]);
+      const Vec &a = s_.points[std::size_t(chain[seg])], &b = s_.points[std::size_t(chain[seg + 1])];
+      add(out, {{{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])}}, Site::EDGE, c}, -1);
+    }
+  }
+
+  // Candidates on a grid of spacing h/4 in every triangle of the patch, visited
+  // in a fixed pseudo-random order; each kept when free.
+  void sample_patch(int patch, std::vector<Site>& out)
+  {
+    std::vector<Vec> cand;
+    const double step = 0.25 * h_;
+    for(std::size_t t = 0; t < s_.triangles.size(); ++t) {
+      if(f_.triangle_patch[t] != patch) continue;
+      const Vec &a = s_.points[s_.triangles[t][0]], &b = s_.points[s_.triangles[t][1]], &c = s_.points[s_.triangles[t][2]];
+      const int n = std::max(1, int(std::ceil(std::max({length(a, b), length(b, c), length(c, a)}) / step)));
+      for(int i = 0; i <= n; ++i) for(int j = 0; i + j <= n; ++j) {
+        if((i == 0 && j == 0) || i == n || j == n) continue;      // not on the triangle's corners
+        const double u = double(i) / n, v = double(j) / n, w = 1 - u - v;
+        if(w < 0) continue;
+        cand.push_back({{w * a[0] + u * b[0] + v * c[0], w * a[1] + u * b[1] + v * c[1], w * a[2] + u * b[2] + v * c[2]}});
+      }
+      if(n == 1) cand.push_back({{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}});
+    }
+    std::mt19937 rng(12345u + unsigned(patch));
+    std::shuffle(cand.begin(), cand.end(), rng);
+    for(const Vec& p : cand)
+      if(free(p, patch)) add(out, {p, Site::FACE, patch}, patch);
+  }
+
+  void add_interior(const Vec& p, std::vector<Site>& out) const
+  {
+    if(distance_to_surface(p) < interior_margin * h_) return;
+    if(bg_.locate(p) < 0) return;
+    out.push_back({p, Site::INTERIOR, -1});
+  }
+};
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SURFACE_SAMPLER_3_H

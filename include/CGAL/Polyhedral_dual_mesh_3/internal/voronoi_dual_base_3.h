@@ -1,0 +1,470 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_VORONOI_DUAL_BASE_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_VORONOI_DUAL_BASE_3_H
+
+#include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/convex_polytope_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/vertex_registry_3.h>
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/Union_find.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+/// A mesh face before numbering: owner, neighbour (-1 on the boundary) or patch;
+/// an internal face on an internal surface also names its face zone.
+struct Raw_face
+{
+  std::vector<int> vertices;
+  std::size_t owner;
+  std::ptrdiff_t neighbour;
+  std::size_t patch;
+  int zone = -1;
+  bool flip = false;      // the face points against the internal surface's triangles
+};
+
+/// What the dual builders share: CGAL's Delaunay triangulation of the sites,
+/// Voronoi vertices named by their class of cospherical Delaunay cells, the
+/// Voronoi polygon of a Delaunay edge, T-vertex insertion and the assembly of
+/// the raw faces into an OpenFOAM-ordered `Polyhedral_mesh_3`.
+template <class EK>
+class Voronoi_dual_base_3
+{
+public:
+  typedef Exact_predicates_inexact_constructions_kernel IK;
+  typedef Triangulation_vertex_base_with_info_3<std::size_t, IK> Vb;
+  typedef Triangulation_cell_base_with_info_3<std::size_t, IK, Delaunay_triangulation_cell_base_3<IK> > Cb;
+  typedef Triangulation_data_structure_3<Vb, Cb> Tds;
+  typedef Delaunay_triangulation_3<IK, Tds> DT;
+  typedef typename DT::Vertex_handle Vertex_handle;
+  typedef typename DT::Cell_handle Cell_handle;
+  typedef typename EK::Point_3 EPoint;
+  typedef typename EK::Plane_3 EPlane;
+  typedef Convex_polytope_3<EK> Polytope;
+  typedef std::function<void(const std::string&, double)> Progress;
+
+  explicit Voronoi_dual_base_3(const std::vector<Site>& sites) : sites_(sites) {}
+
+  Progress progress = [](const std::string&, double) {};
+  /// Exact vertices closer than this (relative to the site spacing) cannot be told
+  /// apart once rounded to double: they become one output point, and a face that
+  /// shrinks below three points goes (near-cospherical sites give such faces).
+  double rounding_tolerance = 1e-9;
+
+  void triangulate_sites()
+  {
+    std::vector<std::pair<IK::Point_3, std::size_t> > pts;
+    for(std::size_t i = 0; i < sites_.size(); ++i)
+      pts.emplace_back(IK::Point_3(sites_[i].point[0], sites_[i].point[1], sites_[i].point[2]), i);
+    dt_.insert(pts.begin(), pts.end());
+    handle_.assign(sites_.size(), Vertex_handle());
+    for(auto v : dt_.finite_vertex_handles()) handle_[v->info()] = v;
+    for(std::size_t i = 0; i < sites_.size(); ++i)
+      if(handle_[i] == Vertex_handle()) throw std::logic_error("duplicate site");
+    spacing_ = site_spacing();
+  }
+
+  /// Cells sharing a circumsphere are one Voronoi vertex (exact in-sphere test).
+  void group_cospherical_cells()
+  {
+    std::size_t n = 0;
+    for(auto c : dt_.all_cell_handles()) c->info() = n++;
+    Union_find<std::size_t> uf;
+    std::vector<typename Union_find<std::size_t>::handle> h;
+    h.reserve(n);
+    for(std::size_t i = 0; i < n; ++i) h.push_back(uf.make_set(i));
+    for(auto c : dt_.finite_cell_handles())
+      for(int i = 0; i < 4; ++i) {
+        Cell_handle nb = c->neighbor(i);
+        if(dt_.is_infinite(nb) || nb->info() < c->info()) continue;
+        const IK::Point_3& p = nb->vertex(nb->index(c))->point();
+        if(dt_.side_of_sphere(c, p) == ON_BOUNDARY) uf.unify_sets(h[c->info()], h[nb->info()]);
+      }
+    cell_class_.assign(n, 0);
+    for(std::size_t i = 0; i < n; ++i) cell_class_[i] = *uf.find(h[i]);
+  }
+
+  /// Where a cut ends inside the edge of a neighbouring face, that face gets the
+  /// cut's vertex too, so that every cell closes edge by edge (exact tests).
+  std::size_t insert_t_vertices()
+  {
+    Marked_grid grid(registry_, spacing_);
+    std::size_t inserted = 0;
+    for(Raw_face& f : faces_) inserted += insert_t_vertices(f, grid);
+    return inserted;
+  }
+
+  Polyhedral_mesh_3 assemble(const std::vector<std::string>& patch_names,
+                             const std::vector<std::string>& zone_names = {}) const
+  {
+    Polyhedral_mesh_3 m;
+    std::vector<std::size_t> internal, boundary;
+    for(std::size_t i = 0; i < faces_.size(); ++i) (faces_[i].neighbour >= 0 ? internal : boundary).push_back(i);
+    const std::vector<std::size_t> cell_map = dense_cells();
+    auto lo_hi = [&](const Raw_face& f) {
+      const std::size_t a = cell_map[f.owner], b = cell_map[std::size_t(f.neighbour)];
+      return std::make_pair(std::min(a, b), std::max(a, b));
+    };
+    std::sort(internal.begin(), internal.end(), [&](std::size_t a, std::size_t b) { return lo_hi(faces_[a]) < lo_hi(faces_[b]); });
+    std::stable_sort(boundary.begin(), boundary.end(), [&](std::size_t a, std::size_t b) {
+      return std::make_pair(faces_[a].patch, cell_map[faces_[a].owner]) < std::make_pair(faces_[b].patch, cell_map[faces_[b].owner]);
+    });
+    const std::vector<int> rep = merge_rounded_duplicates(rounding_tolerance * spacing_);
+    std::vector<std::ptrdiff_t> point_map(registry_.size(), -1);
+    m.face_zones.resize(zone_names.size());
+    for(std::size_t z = 0; z < zone_names.size(); ++z) m.face_zones[z].name = zone_names[z];
+    auto add_face = [&](Raw_face f) {
+      if(f.neighbour >= 0 && cell_map[f.owner] > cell_map[std::size_t(f.neighbour)]) {   // owner < neighbour
+        const std::size_t o = f.owner;
+        f.owner = std::size_t(f.neighbour);
+        f.neighbour = std::ptrdiff_t(o);
+        std::reverse(f.vertices.begin(), f.vertices.end());
+        f.flip = !f.flip;
+      }
+      std::vector<std::size_t> ids;
+      for(int v0 : f.vertices) {
+        const int v = rep[v0];
+        if(!ids.empty() && point_map[v] == std::ptrdiff_t(ids.back())) continue;
+        if(point_map[v] < 0) { point_map[v] = std::ptrdiff_t(m.points.size()); m.points.push_back(registry_.coordinates[v]); }
+        ids.push_back(std::size_t(point_map[v]));
+      }
+      while(ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
+      drop_pinched_loops(ids, m.points);
+      if(ids.size() < 3) return false;       // a face below the rounding resolution
+      if(f.zone >= 0) {
+        m.face_zones[std::size_t(f.zone)].faces.push_back(m.faces.size());
+        m.face_zones[std::size_t(f.zone)].flip.push_back(f.flip);
+      }
+      m.faces.push_back(ids);
+      m.owner.push_back(cell_map[f.owner]);
+      return true;
+    };
+    for(std::size_t i : internal)
+      if(add_face(faces_[i])) m.neighbour.push_back(lo_hi(faces_[i]).second);
+    for(std::size_t p = 0; p < patch_names.size(); ++p) {
+      Polyhedral_mesh_3::Patch patch;
+      patch.name = patch_names[p];
+      patch.start = m.faces.size();
+      for(std::size_t i : boundary) if(faces_[i].patch == p) add_face(faces_[i]);
+      patch.size = m.faces.size() - patch.start;
+      m.patches.push_back(patch);
+    }
+    m.number_of_cells = cell_map.empty() ? 0 : *std::max_element(cell_map.begin(), cell_map.end()) + 1;
+    return m;
+  }
+
+  /// Dense renumbering of the cells that got faces (empty cells dropped).
+  std::vector<std::size_t> dense_cells() const
+  {
+    std::vector<char> used(n_cells_, 0);
+    for(const Raw_face& f : faces_) { used[f.owner] = 1; if(f.neighbour >= 0) used[std::size_t(f.neighbour)] = 1; }
+    std::vector<std::size_t> map(used.size(), 0);
+    std::size_t n = 0;
+    for(std::size_t c = 0; c < used.size(); ++c) { map[c] = n; n += used[c]; }
+    return map;
+  }
+
+  /// Rounding can pinch a face where two of its exact vertices round together:
+  /// of the two loops at the pinch the one of smaller area (below the rounding
+  /// resolution) goes.
+  static void drop_pinched_loops(std::vector<std::size_t>& ids, const std::vector<std::array<double, 3> >& pts)
+  {
+    for(bool again = true; again && ids.size() >= 3;) {
+      again = false;
+      for(std::size_t i = 0; i < ids.size() && !again; ++i)
+        for(std::size_t j = i + 1; j < ids.size() && !again; ++j) {
+          if(ids[i] != ids[j]) continue;
+          std::vector<std::size_t> inner(ids.begin() + std::ptrdiff_t(i), ids.begin() + std::ptrdiff_t(j));
+          std::vector<std::size_t> outer(ids.begin(), ids.begin() + std::ptrdiff_t(i));
+          outer.insert(outer.end(), ids.begin() + std::ptrdiff_t(j), ids.end());
+          ids = area(inner, pts) > area(outer, pts) ? inner : outer;
+          again = true;
+        }
+    }
+    if(ids.size() < 3) ids.clear();
+  }
+
+  static double area(const std::vector<std::size_t>& ids, const std::vector<std::array<double, 3> >& pts)
+  {
+    if(ids.size() < 3) return 0;
+    double a[3] = {0, 0, 0};
+    const auto& o = pts[ids[0]];
+    for(std::size_t k = 1; k + 1 < ids.size(); ++k) {
+      const auto &p = pts[ids[k]], &q = pts[ids[k + 1]];
+      const double u[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]}, w[3] = {q[0] - o[0], q[1] - o[1], q[2] - o[2]};
+      a[0] += u[1] * w[2] - u[2] * w[1]; a[1] += u[2] * w[0] - u[0] * w[2]; a[2] += u[0] * w[1] - u[1] * w[0];
+    }
+    return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  }
+
+  std::size_t number_of_cells() const { return n_cells_; }
+  const std::vector<Raw_face>& faces() const { return faces_; }
+  const DT& triangulation() const { return dt_; }
+  double spacing() const { return spacing_; }
+
+protected:
+  const std::vector<Site>& sites_;
+  DT dt_;
+  std::vector<Vertex_handle> handle_;
+  std::vector<std::size_t> cell_class_;
+  Vertex_registry_3<EK> registry_;
+  std::vector<Raw_face> faces_;
+  std::size_t n_cells_ = 0;
+  double spacing_ = 1;
+
+  EPoint epoint(std::size_t s) const
+  { const auto& p = sites_[s].point; return EPoint(p[0], p[1], p[2]); }
+
+  /// The exact bisector planes of site s, nearest neighbour first (they cut most).
+  std::vector<std::size_t> neighbours_nearest_first(std::size_t s) const
+  {
+    std::vector<Vertex_handle> nbs;
+    dt_.finite_adjacent_vertices(handle_[s], std::back_inserter(nbs));
+    const IK::Point_3& p = handle_[s]->point();
+    std::sort(nbs.begin(), nbs.end(), [&](Vertex_handle a, Vertex_handle b) {
+      return CGAL::compare_distance_to_point(p, a->point(), b->point()) == SMALLER;
+    });
+    std::vector<std::size_t> out;
+    for(Vertex_handle w : nbs) out.push_back(w->info());
+    return out;
+  }
+
+  /// Clips P to the Voronoi cell of s; false if nothing is left.
+  bool clip_to_voronoi_cell(Polytope& P, std::size_t s, const std::vector<std::size_t>& nbs) const
+  {
+    const EPoint v = epoint(s);
+    for(std::size_t w : nbs) {
+      Plane_label l; l.kind = Plane_label::NEIGHBOR; l.id = std::int64_t(w);
+      if(P.clip(EK().construct_bisector_3_object()(epoint(w), v), l) == Polytope::EMPTY) return false;
+    }
+    return true;
+  }
+
+  /// The registry id of a vertex made by three bisector planes of `site` (a
+  /// Voronoi vertex: named by its cospherical class), -1 otherwise.
+  int voronoi_vertex_id(const Polytope& P, int v, std::size_t site)
+  {
+    const auto& vx = P.vertices[v];
+    std::size_t nb[3];
+    for(int k = 0; k < 3; ++k) {
+      const Plane_label& l = P.labels[vx.planes[k]];
+      if(l.kind != Plane_label::NEIGHBOR) return -1;
+      nb[k] = std::size_t(l.id);
+    }
+    Cell_handle c;
+    int i0, i1, i2, i3;
+    if(dt_.is_cell(handle_[site], handle_[nb[0]], handle_[nb[1]], handle_[nb[2]], c, i0, i1, i2, i3))
+      return class_vertex(c);
+    Cell_handle m = incident_cell_with_circumcenter(site, vx.point);
+    if(m != Cell_handle()) return class_vertex(m);
+    return -1;
+  }
+
+  int class_vertex(Cell_handle c)
+  {
+    auto approx = [c, this]() { const IK::Point_3 cc = dt_.dual(c); return std::array<double, 3>{{cc.x(), cc.y(), cc.z()}}; };
+    auto exact = [c, this]() {
+      return EK().construct_circumcenter_3_object()(epoint(c->vertex(0)->info()), epoint(c->vertex(1)->info()),
+                                                     epoint(c->vertex(2)->info()), epoint(c->vertex(3)->info()));
+    };
+    return registry_.class_vertex(cell_class_[c->info()], approx, exact);
+  }
+
+  // The Voronoi face of Delaunay edge (v,w), oriented from v towards w; cospherical
+  // neighbours around the edge are one vertex.
+  std::vector<int> voronoi_polygon(const typename DT::Edge& e, Vertex_handle v, Vertex_handle w)
+  {
+    std::vector<Cell_handle> cells;
+    auto cc = dt_.incident_cells(e), done = cc;
+    do { cells.push_back(cc); } while(++cc != done);
+    std::vector<int> ids;
+    for(Cell_handle c : cells) {
+      const int id = class_vertex(c);
+      if(ids.empty() || ids.back() != id) ids.push_back(id);
+    }
+    while(ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
+    if(ids.size() < 3) return {};
+    if(!turns_positively(cells[0], cells[1], v, w)) std::reverse(ids.begin(), ids.end());
+    return ids;
+  }
+
+  /// Emits the faces of the whole Voronoi cell of interior site s (no construction);
+  /// `cell_of(w)` is the cell beyond the face towards site w, or -1 if that side emits.
+  template <class CellOf>
+  void emit_voronoi_cell(std::size_t s, std::size_t c1, const CellOf& cell_of)
+  {
+    const Vertex_handle v = handle_[s];
+    std::vector<typename DT::Edge> edges;
+    dt_.finite_incident_edges(v, std::back_inserter(edges));
+    for(const auto& e : edges) {
+      const Vertex_handle a = e.first->vertex(e.second), b = e.first->vertex(e.third);
+      const Vertex_handle w = (a == v) ? b : a;
+      const std::ptrdiff_t c2 = cell_of(w->info());
+      if(c2 < 0) continue;
+      Raw_face rf{voronoi_polygon(e, v, w), c1, c2, 0};
+      if(rf.vertices.size() >= 3) faces_.push_back(std::move(rf));
+    }
+  }
+
+  // Do the cells c0, c1 (consecutive around edge vw) turn positively about v->w?
+  bool turns_positively(Cell_handle c0, Cell_handle c1, Vertex_handle v, Vertex_handle w) const
+  {
+    Vertex_handle p, r;
+    for(int i = 0; i < 4; ++i) {
+      Vertex_handle x = c0->vertex(i);
+      if(x == v || x == w) continue;
+      if(c1->has_vertex(x)) p = x; else r = x;
+    }
+    return CGAL::orientation(v->point(), w->point(), r->point(), p->point()) == POSITIVE;
+  }
+
+  Cell_handle incident_cell_with_circumcenter(std::size_t site, const EPoint& p) const
+  {
+    std::vector<Cell_handle> cells;
+    dt_.finite_incident_cells(handle_[site], std::back_inserter(cells));
+    for(Cell_handle c : cells) {
+      const EPoint cc = EK().construct_circumcenter_3_object()(epoint(c->vertex(0)->info()), epoint(c->vertex(1)->info()),
+                                                              epoint(c->vertex(2)->info()), epoint(c->vertex(3)->info()));
+      if(cc == p) return c;
+    }
+    return Cell_handle();
+  }
+
+  // ---- T-vertices -----------------------------------------------------------
+  class Marked_grid
+  {
+  public:
+    Marked_grid(const Vertex_registry_3<EK>& r, double h) : h_(h)
+    {
+      for(std::size_t v = 0; v < r.size(); ++v)
+        if(r.marked[v]) cells_[key(r.coordinates[v])].push_back(int(v));
+    }
+    template <class Fn>
+    void for_each_near(const std::array<double, 3>& a, const std::array<double, 3>& b, const Fn& fn) const
+    {
+      if(cells_.empty()) return;
+      long lo[3], hi[3];
+      for(int i = 0; i < 3; ++i) {
+        lo[i] = long(std::floor(std::min(a[i], b[i]) / h_)) - 1;
+        hi[i] = long(std::floor(std::max(a[i], b[i]) / h_)) + 1;
+      }
+      for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z) {
+        auto it = cells_.find(pack(x, y, z));
+        if(it != cells_.end()) for(int v : it->second) fn(v);
+      }
+    }
+  private:
+    double h_;
+    std::unordered_map<std::uint64_t, std::vector<int> > cells_;
+    static std::uint64_t pack(long x, long y, long z)
+    { return (std::uint64_t(x & 0x1fffff) << 42) | (std::uint64_t(y & 0x1fffff) << 21) | std::uint64_t(z & 0x1fffff); }
+    std::uint64_t key(const std::array<double, 3>& p) const
+    { return pack(long(std::floor(p[0] / h_)), long(std::floor(p[1] / h_)), long(std::floor(p[2] / h_))); }
+  };
+
+  // Mean site spacing: the cube root of the sites' bounding box volume per site.
+  double site_spacing() const
+  {
+    const double n = std::max<double>(1.0, double(sites_.size()));
+    if(dt_.number_of_vertices() == 0) return 1;
+    Bbox_3 all = dt_.finite_vertices_begin()->point().bbox();
+    for(auto v : dt_.finite_vertex_handles()) all += v->point().bbox();
+    const double vol = (all.xmax() - all.xmin()) * (all.ymax() - all.ymin()) * (all.zmax() - all.zmin());
+    return std::max(1e-300, std::cbrt(vol / n));
+  }
+
+  std::size_t insert_t_vertices(Raw_face& f, const Marked_grid& grid)
+  {
+    std::vector<int> out;
+    std::size_t inserted = 0;
+    const std::size_t n = f.vertices.size();
+    for(std::size_t k = 0; k < n; ++k) {
+      const int a = f.vertices[k], b = f.vertices[(k + 1) % n];
+      out.push_back(a);
+      std::vector<int> on_edge;
+      grid.for_each_near(registry_.coordinates[a], registry_.coordinates[b], [&](int v) {
+        if(v != a && v != b && strictly_inside_edge(a, v, b)) on_edge.push_back(v);
+      });
+      if(on_edge.empty()) continue;
+      const EPoint A = registry_.exact_point(a);
+      std::sort(on_edge.begin(), on_edge.end());
+      on_edge.erase(std::unique(on_edge.begin(), on_edge.end()), on_edge.end());
+      std::sort(on_edge.begin(), on_edge.end(), [&](int u, int w) {
+        return CGAL::has_smaller_distance_to_point(A, registry_.exact_point(u), registry_.exact_point(w));
+      });
+      out.insert(out.end(), on_edge.begin(), on_edge.end());
+      inserted += on_edge.size();
+    }
+    f.vertices.swap(out);
+    return inserted;
+  }
+
+  bool strictly_inside_edge(int a, int v, int b)
+  {
+    const auto &pa = registry_.coordinates[a], &pb = registry_.coordinates[b], &pv = registry_.coordinates[v];
+    for(int i = 0; i < 3; ++i) {   // cheap reject: outside the edge's box (with slack for rounding)
+      const double lo = std::min(pa[i], pb[i]), hi = std::max(pa[i], pb[i]);
+      const double slack = 1e-9 * (hi - lo) + 1e-12 * (std::abs(lo) + std::abs(hi)) + 1e-300;
+      if(pv[i] < lo - slack || pv[i] > hi + slack) return false;
+    }
+    const EPoint A = registry_.exact_point(a), B = registry_.exact_point(b), V = registry_.exact_point(v);
+    return CGAL::collinear(A, V, B) && CGAL::collinear_are_strictly_ordered_along_line(A, V, B);
+  }
+
+  std::vector<int> merge_rounded_duplicates(double tol) const
+  {
+    const std::size_t n = registry_.size();
+    std::vector<int> rep(n);
+    for(std::size_t i = 0; i < n; ++i) rep[i] = int(i);
+    std::unordered_map<std::uint64_t, std::vector<int> > grid;
+    auto key = [&](const std::array<double, 3>& p, int dx, int dy, int dz) {
+      const std::int64_t x = std::int64_t(std::floor(p[0] / tol)) + dx, y = std::int64_t(std::floor(p[1] / tol)) + dy,
+                         z = std::int64_t(std::floor(p[2] / tol)) + dz;
+      return std::uint64_t(x) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(z) * 0x165667B19E3779F9ull;
+    };
+    for(std::size_t i = 0; i < n; ++i) {
+      const auto& p = registry_.coordinates[i];
+      int found = -1;
+      for(int dx = -1; dx <= 1 && found < 0; ++dx) for(int dy = -1; dy <= 1 && found < 0; ++dy) for(int dz = -1; dz <= 1 && found < 0; ++dz) {
+        auto it = grid.find(key(p, dx, dy, dz));
+        if(it == grid.end()) continue;
+        for(int j : it->second) {
+          const auto& q = registry_.coordinates[std::size_t(j)];
+          if(std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol) { found = j; break; }
+        }
+      }
+      if(found >= 0) rep[i] = found; else grid[key(p, 0, 0, 0)].push_back(int(i));
+    }
+    return rep;
+  }
+};
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_VORONOI_DUAL_BASE_3_H
