@@ -228,7 +228,16 @@ int main(int argc, char** argv)
         for(std::size_t v : mesh.faces[f]) std::cerr << " " << v;
         std::cerr << "\n";
       }
-      for(std::size_t v : {std::size_t(std::atol(std::getenv("PDM3_DEBUG_CELL"))) , std::size_t(0)}) (void)v;
+      if(std::getenv("PDM3_DEBUG_VERTEX")) {
+        const std::size_t v = std::size_t(std::atol(std::getenv("PDM3_DEBUG_VERTEX")));
+        std::cerr << "vertex " << v << " at " << mesh.points[v][0] << " " << mesh.points[v][1] << " " << mesh.points[v][2] << "\n";
+        for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+          if(std::find(mesh.faces[f].begin(), mesh.faces[f].end(), v) != mesh.faces[f].end()) {
+            std::cerr << "  in face " << f << " owner " << mesh.owner[f] << " nei " << (f < mesh.neighbour.size() ? long(mesh.neighbour[f]) : -1L) << ":";
+            for(std::size_t x : mesh.faces[f]) std::cerr << " " << x;
+            std::cerr << "\n";
+          }
+      }
     }
     return 3;
   }

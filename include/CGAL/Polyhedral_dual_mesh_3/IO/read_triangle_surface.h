@@ -191,8 +191,22 @@ class Triangle_soup
 public:
   Triangle_surface_3 surface;
 
-  std::size_t patch_index(const std::string& name)
+  /// A patch name OpenFOAM reads as a word: no blanks, quotes, braces, slashes or
+  /// semicolons, and not starting like a number ("3holes" -> "patch_3holes").
+  static std::string valid_patch_name(const std::string& raw)
   {
+    std::string name;
+    for(char c : raw)
+      name += (is_space(c) || c == '"' || c == '\'' || c == '/' || c == '\\' || c == ';' || c == '{' || c == '}'
+               || c == '(' || c == ')' || c == '$' || c == '#') ? '_' : c;
+    if(name.empty()) return "patch";
+    if((name[0] >= '0' && name[0] <= '9') || name[0] == '-' || name[0] == '+' || name[0] == '.') name = "patch_" + name;
+    return name;
+  }
+
+  std::size_t patch_index(const std::string& raw_name)
+  {
+    const std::string name = valid_patch_name(raw_name);
     std::unordered_map<std::string, std::size_t>::iterator it = patch_ids_.find(name);
     if(it != patch_ids_.end()) return it->second;
     const std::size_t id = surface.patch_names.size();

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <map>
 #include <stdexcept>
@@ -80,13 +81,16 @@ public:
   void for_each_tet_in(const Bbox_3& b, const Fn& fn) const
   {
     std::vector<int> seen;
+    ++stamp_counter_;
     const long lo[3] = {cell(b.xmin(), 0), cell(b.ymin(), 1), cell(b.zmin(), 2)};
     const long hi[3] = {cell(b.xmax(), 0), cell(b.ymax(), 1), cell(b.zmax(), 2)};
     for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z)
-      for(int t : grid_[std::size_t((x * n_[1] + y) * n_[2] + z)])
+      for(int t : grid_[std::size_t((x * n_[1] + y) * n_[2] + z)]) {
+        if(stamp_[std::size_t(t)] == stamp_counter_) continue;
+        stamp_[std::size_t(t)] = stamp_counter_;
         if(CGAL::do_overlap(tet_bbox(t), b)) seen.push_back(t);
+      }
     std::sort(seen.begin(), seen.end());
-    seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
     for(int t : seen) fn(t);
   }
 
@@ -107,14 +111,27 @@ public:
     return found;
   }
 
+  /// One id per facet, the same from both of its tets.
+  std::int64_t canonical_facet(int t, int k) const
+  {
+    const int n = neighbour[std::size_t(t)][std::size_t(k)];
+    if(n < 0) return 4 * std::int64_t(t) + k;
+    int kn = 0;
+    for(int j = 0; j < 4; ++j) if(neighbour[std::size_t(n)][std::size_t(j)] == t) kn = j;
+    return std::min(4 * std::int64_t(t) + k, 4 * std::int64_t(n) + kn);
+  }
+
   IK::Point_3 P(int v) const { return IK::Point_3(points[v][0], points[v][1], points[v][2]); }
 
 private:
   const Triangle_surface_3& surface_;
   Bbox_3 box_;
+  static bool getenv_quality() { const char* e = std::getenv("PDM3_BG_PLAIN"); return !(e && *e == '1'); }
   long n_[3] = {1, 1, 1};
   double cell_size_ = 1;
   std::vector<std::vector<int> > grid_;
+  mutable std::vector<std::uint64_t> stamp_;   // per tet: last query that saw it (not thread-safe)
+  mutable std::uint64_t stamp_counter_ = 0;
 
   void tetrahedralize_surface()
   {
@@ -136,11 +153,20 @@ private:
       f.polygonlist[0].vertexlist = new int[3];
       for(int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = int(surface_.triangles[t][k]);
     }
-    char switches[] = "pYQnz";
-    try {
-      tetrahedralize(switches, &in, &out);
-    } catch(...) {
-      throw std::runtime_error("TetGen could not tetrahedralize the surface (it may self-intersect or be too thin)");
+    // quality tets (radius-edge ratio 2, Steiner points inside only) keep the pieces
+    // few and the tets' boxes tight; without quality if TetGen cannot
+    char quality[] = "pYq2.0Qnz", plain[] = "pYQnz";
+    bool done = false;
+    if(getenv_quality()) {
+      try { tetrahedralize(quality, &in, &out); done = true; } catch(...) { done = false; }
+    }
+    if(!done) {
+      try {
+        tetgenio retry;
+        tetrahedralize(plain, &in, &out);
+      } catch(...) {
+        throw std::runtime_error("TetGen could not tetrahedralize the surface (it may self-intersect or be too thin)");
+      }
     }
     for(int i = 0; i < out.numberofpoints; ++i)
       points.push_back({{out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]}});
@@ -231,6 +257,7 @@ private:
     cell_size_ = std::max({ext[0] / double(n_[0]), ext[1] / double(n_[1]), ext[2] / double(n_[2]), 1e-300});
     for(int a = 0; a < 3; ++a) n_[a] = std::max(1L, long(std::ceil(ext[a] / cell_size_)) + 1);
     grid_.assign(std::size_t(n_[0] * n_[1] * n_[2]), {});
+    stamp_.assign(tets.size(), 0);
     for(std::size_t t = 0; t < tets.size(); ++t) {
       const Bbox_3 b = tet_bbox(int(t));
       for(long x = cell(b.xmin(), 0); x <= cell(b.xmax(), 0); ++x)

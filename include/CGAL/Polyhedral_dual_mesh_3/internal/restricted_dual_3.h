@@ -73,7 +73,7 @@ public:
   double small_cell_ratio = 0.05;
   /// Boundary pieces of one cell on one smooth patch become one face if no piece
   /// turns more than this from the face's mean normal.
-  double max_warp_degrees = 20;
+  double max_warp_degrees = 12;
 
   /// Region of each cell id.
   const std::vector<int>& cell_regions() const { return cell_region_; }
@@ -181,6 +181,10 @@ private:
         const EPoint e(s_.points[c.b][0], s_.points[c.b][1], s_.points[c.b][2]);
         const EPoint d(s_.points[c.a][0] + c.direction[0], s_.points[c.a][1] + c.direction[1], s_.points[c.a][2] + c.direction[2]);
         if(CGAL::collinear(a, e, d)) continue;
+        bool repeated = false;     // two chains on one line can give the same plane (either orientation)
+        for(const Cut& o : cuts_[s])
+          repeated = repeated || (o.region == c.region && o.plane.has_on(a) && o.plane.has_on(e) && o.plane.has_on(d));
+        if(repeated) continue;
         cuts_[s].push_back({EPlane(a, e, d), c.region, s_.points[c.a], s_.points[c.b]});
         if(cuts_[s].size() == 31) break;
       }
@@ -234,6 +238,7 @@ private:
       const std::vector<std::size_t> nbs = this->neighbours_nearest_first(s);
       std::vector<std::pair<int, Polytope> > uncut;
       bg_.for_each_tet_in(voronoi_bbox(s), [&](int t) {
+        if(separated(s, t, nbs)) return;
         Polytope P = tet_polytope(t);
         if(this->clip_to_voronoi_cell(P, s, nbs)) uncut.emplace_back(t, std::move(P));
       });
@@ -275,6 +280,22 @@ private:
       if(t0 > t1) return false;
     }
     return true;
+  }
+
+  // Is tet t on the far side of one bisector of s (all its corners strictly nearer
+  // the neighbour)? Exact filtered predicates; a cheap test before exact clipping.
+  bool separated(std::size_t s, int t, const std::vector<std::size_t>& nbs) const
+  {
+    typename IK::Point_3 c[4];
+    for(int k = 0; k < 4; ++k) c[k] = bg_.P(bg_.tets[std::size_t(t)][k]);
+    const typename IK::Point_3& p = handle_[s]->point();
+    for(std::size_t w : nbs) {
+      const typename IK::Point_3& q = handle_[w]->point();
+      bool all = true;
+      for(int k = 0; k < 4 && all; ++k) all = CGAL::compare_distance_to_point(c[k], q, p) == SMALLER;
+      if(all) return true;
+    }
+    return false;
   }
 
   void split_by_cuts(std::size_t s, int t, Polytope P)
@@ -338,19 +359,60 @@ private:
   }
 
   // ---- faces -----------------------------------------------------------------
+  // A vertex is named by its three planes when it can be (no exact construction
+  // then), else by its exact point; both maps agree since a new plane triple is
+  // also looked up exactly (degenerate vertices on more than three planes).
   int resolve(const Polytope& P, int v, std::size_t site)
   {
     int id = this->voronoi_vertex_id(P, v, site);
     const auto& vx = P.vertices[v];
     bool mark = vx.marked;
-    for(int k = 0; k < 3; ++k) {   // crossings of internal background facets may sit inside a fast face's edge
+    int bisectors = 0, internal_facets = 0;
+    bool fast_neighbour = false;
+    std::array<std::uint64_t, 3> key;
+    for(int k = 0; k < 3; ++k) {
       const Plane_label& l = P.labels[vx.planes[k]];
-      if(l.kind == Plane_label::MODEL && bg_.facet_triangle[std::size_t(l.id / 4)][std::size_t(l.id % 4)] < 0) mark = true;
+      key[k] = plane_key(l, site);
+      if(l.kind == Plane_label::NEIGHBOR) { ++bisectors; fast_neighbour = fast_neighbour || fast_[std::size_t(l.id)]; }
+      if(l.kind == Plane_label::MODEL && bg_.facet_triangle[std::size_t(l.id / 4)][std::size_t(l.id % 4)] < 0) ++internal_facets;
     }
-    if(id < 0) id = registry_.exact_vertex(vx.point, mark);
+    // where an internal background facet crosses a Voronoi edge next to a fast
+    // cell, the fast cell's face lacks the vertex: a T-vertex to insert
+    if(internal_facets > 0 && bisectors >= 2 && fast_neighbour) mark = true;
+    if(id < 0) {
+      std::sort(key.begin(), key.end());
+      auto it = plane_vertex_.find(key);
+      if(it != plane_vertex_.end()) id = it->second;
+      else {
+        id = registry_.exact_vertex(vx.point, mark);
+        plane_vertex_.emplace(key, id);
+      }
+    }
     if(mark) registry_.marked[std::size_t(id)] = 1;
     return id;
   }
+
+  // A global name of a plane: bisector of two sites, background facet (the same
+  // from both tets), or cut k of a site.
+  std::uint64_t plane_key(const Plane_label& l, std::size_t site) const
+  {
+    switch(l.kind) {
+      case Plane_label::NEIGHBOR: {
+        const std::uint64_t a = std::min<std::uint64_t>(site, std::uint64_t(l.id)), b = std::max<std::uint64_t>(site, std::uint64_t(l.id));
+        return ((a << 31 | b) << 2) | 0;
+      }
+      case Plane_label::MODEL: return (std::uint64_t(bg_.canonical_facet(int(l.id / 4), int(l.id % 4))) << 2) | 1;
+      case Plane_label::CUT: return ((std::uint64_t(site) * 32 + std::uint64_t(l.id)) << 2) | 2;
+      default: return 3;
+    }
+  }
+
+  struct Key_hash
+  {
+    std::size_t operator()(const std::array<std::uint64_t, 3>& k) const
+    { return std::size_t(k[0] * 0x9E3779B97F4A7C15ull ^ k[1] * 0xC2B2AE3D27D4EB4Full ^ k[2] * 0x165667B19E3779F9ull); }
+  };
+  std::unordered_map<std::array<std::uint64_t, 3>, int, Key_hash> plane_vertex_;
 
   void emit_piece_faces()
   {
@@ -468,7 +530,11 @@ private:
     for(const auto& e : edges) {
       if(e.second.size() != 2) continue;
       const std::size_t t0 = e.second[0], t1 = e.second[1];
-      if(s_.triangle_patch[t0] != s_.triangle_patch[t1] || bg_.triangle_regions[t0] != bg_.triangle_regions[t1]) continue;
+      auto regions = [&](std::size_t t) {
+        const auto& r = bg_.triangle_regions[t];
+        return std::make_pair(std::min(r[0], r[1]), std::max(r[0], r[1]));   // internal triangles face either way
+      };
+      if(s_.triangle_patch[t0] != s_.triangle_patch[t1] || regions(t0) != regions(t1)) continue;
       const auto& T0 = s_.triangles[t0];
       bool coplanar = true;
       for(std::size_t v : s_.triangles[t1]) coplanar = coplanar && CGAL::coplanar(P(T0[0]), P(T0[1]), P(T0[2]), P(v));
@@ -560,7 +626,7 @@ private:
   {
     auto coarse = [&](std::size_t i) {
       const std::int64_t k = face_key_[i];
-      if(k < 0 || k % 4 != K_TRIANGLE || faces_[i].neighbour >= 0) return k;
+      if(k < 0 || k % 4 != K_TRIANGLE) return k;
       return make_key(K_PATCH, f_.triangle_patch[std::size_t(k / 4)]);
     };
     auto group_key = [&](std::size_t i, bool fine) {
@@ -586,14 +652,17 @@ private:
       while(e < order.size() && face_key_[order[g]] >= 0 && group_key(order[e], false) == group_key(order[g], false)) ++e;
       std::vector<const Raw_face*> group;
       for(std::size_t k = g; k < e; ++k) group.push_back(&faces_[order[k]]);
-      if(!glue(group, out, true))
-        for(std::size_t k = g; k < e;) {     // per plane
+      if(!glue(group, out, true)) {
+        std::vector<Raw_face> planar;
+        for(std::size_t k = g; k < e;) {     // per plane, then pairwise where flat enough
           std::size_t l = k + 1;
           while(l < e && face_key_[order[l]] == face_key_[order[k]]) ++l;
           std::vector<const Raw_face*> plane(group.begin() + std::ptrdiff_t(k - g), group.begin() + std::ptrdiff_t(l - g));
-          glue(plane, out, false);
+          glue(plane, planar, false);
           k = l;
         }
+        merge_while_flat(planar, out);
+      }
       g = e;
     }
     faces_.swap(out);
@@ -615,6 +684,69 @@ private:
     Raw_face m = *group[0];
     m.vertices = loop;
     out.push_back(std::move(m));
+    return true;
+  }
+
+  // Greedy: the smallest face joins an adjacent one while the union stays one
+  // loop within the warp limit (no small curved-boundary pieces left: they skew).
+  void merge_while_flat(std::vector<Raw_face>& faces, std::vector<Raw_face>& out) const
+  {
+    const Vec o = registry_.coordinates[faces[0].vertices[0]];
+    std::vector<std::vector<Vec> > normals(faces.size());
+    std::vector<double> area(faces.size());
+    for(std::size_t i = 0; i < faces.size(); ++i) {
+      const Vec a = area_vector(faces[i], o);
+      normals[i].push_back(a);
+      area[i] = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    }
+    std::vector<char> alive(faces.size(), 1);
+    for(bool merged = true; merged;) {
+      merged = false;
+      std::vector<std::size_t> order;
+      for(std::size_t i = 0; i < faces.size(); ++i) if(alive[i]) order.push_back(i);
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] < area[b]; });
+      for(std::size_t i : order) {
+        for(std::size_t j : order) {
+          if(j == i || !alive[j] || !share_edge(faces[i], faces[j])) continue;
+          std::vector<Vec> n = normals[i];
+          n.insert(n.end(), normals[j].begin(), normals[j].end());
+          if(!within_warp(n)) continue;
+          std::vector<int> loop;
+          const std::vector<const Raw_face*> pair{&faces[i], &faces[j]};
+          if(!single_loop(pair, loop)) continue;
+          faces[j].vertices = loop;
+          normals[j] = n;
+          area[j] += area[i];
+          alive[i] = 0;
+          merged = true;
+          break;
+        }
+        if(merged) break;
+      }
+    }
+    for(std::size_t i = 0; i < faces.size(); ++i) if(alive[i]) out.push_back(std::move(faces[i]));
+  }
+
+  static bool share_edge(const Raw_face& a, const Raw_face& b)
+  {
+    for(std::size_t k = 0; k < a.vertices.size(); ++k) {
+      const int u = a.vertices[k], v = a.vertices[(k + 1) % a.vertices.size()];
+      for(std::size_t l = 0; l < b.vertices.size(); ++l)
+        if(b.vertices[l] == v && b.vertices[(l + 1) % b.vertices.size()] == u) return true;
+    }
+    return false;
+  }
+
+  bool within_warp(const std::vector<Vec>& a) const
+  {
+    Vec total{{0, 0, 0}};
+    for(const Vec& v : a) for(int k = 0; k < 3; ++k) total[k] += v[k];
+    const double lt = std::sqrt(total[0] * total[0] + total[1] * total[1] + total[2] * total[2]);
+    const double c = std::cos(max_warp_degrees * 3.14159265358979323846 / 180);
+    for(const Vec& v : a) {
+      const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if(l > 0 && (v[0] * total[0] + v[1] * total[1] + v[2] * total[2]) < c * l * lt) return false;
+    }
     return true;
   }
 

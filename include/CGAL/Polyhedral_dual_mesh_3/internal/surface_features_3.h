@@ -104,10 +104,18 @@ private:
     if(tris.size() != 2) return true;
     const int t0 = tris[0], t1 = tris[1];
     if(s_.triangle_patch[std::size_t(t0)] != s_.triangle_patch[std::size_t(t1)]) return true;
-    if(bg_.triangle_regions[std::size_t(t0)] != bg_.triangle_regions[std::size_t(t1)]) return true;
-    const Vec n0 = unit_normal(t0), n1 = unit_normal(t1);
+    const auto &r0 = bg_.triangle_regions[std::size_t(t0)], &r1 = bg_.triangle_regions[std::size_t(t1)];
+    if(std::min(r0[0], r0[1]) != std::min(r1[0], r1[1]) || std::max(r0[0], r0[1]) != std::max(r1[0], r1[1])) return true;
     (void)e;
-    return n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2] < cos_feature_;
+    // normals towards the lower region index (outward on the boundary): internal
+    // triangles may come in either orientation
+    auto towards_lower = [&](int t) {
+      const auto& r = bg_.triangle_regions[std::size_t(t)];
+      return r[1] < r[0] ? 1.0 : -1.0;
+    };
+    const Vec n0 = unit_normal(t0), n1 = unit_normal(t1);
+    const double c = towards_lower(t0) * towards_lower(t1) * (n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2]);
+    return c < cos_feature_;
   }
 
   void find_feature_edges()

@@ -18,6 +18,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -44,6 +45,7 @@ public:
   double face_radius = 0.85;
   double edge_clearance = 0.7;
   double interior_margin = 0.5;
+  double protection_factor = 1.2;
 
   Surface_sampler_3(const Triangle_surface_3& s, const Surface_features_3& f, const Background_mesh_3& bg, double h)
     : s_(s), f_(f), bg_(bg), h_(h)
@@ -58,6 +60,7 @@ public:
     for(int c : f_.corners) add(out, {s_.points[std::size_t(c)], Site::CORNER, c}, -1);
     for(std::size_t c = 0; c < f_.chains.size(); ++c) sample_chain(int(c), out);
     for(int p = 0; p < f_.number_of_patches; ++p) sample_patch(p, out);
+    build_protection();
   }
 
   void sample_interior(std::vector<Site>& out) const
@@ -89,6 +92,9 @@ private:
   Tri_tree tree_;
   // accepted boundary sites in a hash grid of cell h: (point, patch or -1 for corners and chains)
   std::unordered_map<std::uint64_t, std::vector<std::pair<Vec, int> > > grid_;
+  std::vector<Vec> probes_;
+  std::unordered_map<std::uint64_t, std::vector<std::pair<Vec, double> > > balls_;
+  double max_ball_ = 0;
 
   IK::Point_3 P(std::size_t v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
 
@@ -131,6 +137,14 @@ private:
     for(std::size_t k = 0; k + 1 < chain.size(); ++k)
       arc.push_back(arc.back() + length(s_.points[std::size_t(chain[k])], s_.points[std::size_t(chain[k + 1])]));
     const double L = arc.back();
+    for(std::size_t k = 0; k + 1 < chain.size(); ++k) {     // protection probes along the chain
+      const Vec &a = s_.points[std::size_t(chain[k])], &b = s_.points[std::size_t(chain[k + 1])];
+      const int m = std::max(1, int(std::ceil((arc[k + 1] - arc[k]) / (0.25 * h_))));
+      for(int i = 1; i < m; ++i) {
+        const double t = double(i) / m;
+        probes_.push_back({{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])}});
+      }
+    }
     const bool closed = chain.front() == chain.back();
     const int n = std::max(closed ? 3 : 1, int(std::lround(L / h_)));
     std::size_t seg = 0;
@@ -165,13 +179,69 @@ private:
     std::shuffle(cand.begin(), cand.end(), rng);
     for(const Vec& p : cand)
       if(free(p, patch)) add(out, {p, Site::FACE, patch}, patch);
+    probes_.insert(probes_.end(), cand.begin(), cand.end());
   }
 
+  // Kept inside, `interior_margin` H from the surface, and farther from the
+  // nearest surface point than that point's nearest boundary site (so the surface
+  // there stays in the boundary sites' cells: boundary conformity, as the
+  // protecting balls of the planar pipeline).
   void add_interior(const Vec& p, std::vector<Site>& out) const
   {
-    if(distance_to_surface(p) < interior_margin * h_) return;
+    const IK::Point_3 x(p[0], p[1], p[2]);
+    const IK::Point_3 q = tree_.closest_point(x);
+    const double d = std::sqrt(CGAL::squared_distance(x, q));
+    if(d < interior_margin * h_) return;
+    if(d < protection_factor * nearest_boundary_site({{q.x(), q.y(), q.z()}}) || protected_point(p)) return;
     if(bg_.locate(p) < 0) return;
     out.push_back({p, Site::INTERIOR, -1});
+  }
+
+  // Protecting balls: around surface probes (the patch candidates and the surface
+  // vertices), of radius the distance to the nearest boundary site.
+  void build_protection()
+  {
+    for(const auto& p : s_.points) probes_.push_back(p);
+    for(const Vec& q : probes_) {
+      const double r = nearest_boundary_site(q);
+      if(!(r < 1e299)) continue;
+      balls_[key(cell(q[0]), cell(q[1]), cell(q[2]))].push_back({q, r});
+      max_ball_ = std::max(max_ball_, r);
+    }
+    probes_.clear();
+    probes_.shrink_to_fit();
+  }
+
+  bool protected_point(const Vec& p) const
+  {
+    const long cx = cell(p[0]), cy = cell(p[1]), cz = cell(p[2]);
+    const long n = std::min(3L, long(std::ceil(max_ball_ / h_)));
+    for(long x = cx - n; x <= cx + n; ++x) for(long y = cy - n; y <= cy + n; ++y) for(long z = cz - n; z <= cz + n; ++z) {
+      auto it = balls_.find(key(x, y, z));
+      if(it == balls_.end()) continue;
+      for(const auto& b : it->second) {
+        const double dx = p[0] - b.first[0], dy = p[1] - b.first[1], dz = p[2] - b.first[2];
+        if(dx * dx + dy * dy + dz * dz < b.second * b.second) return true;
+      }
+    }
+    return false;
+  }
+
+  double nearest_boundary_site(const Vec& p) const
+  {
+    const long cx = cell(p[0]), cy = cell(p[1]), cz = cell(p[2]);
+    double best = 1e300;
+    for(long r = 1; r <= 3 && best > double(r - 1) * h_; ++r)   // rings of cells until the nearest is certain
+      for(long x = cx - r; x <= cx + r; ++x) for(long y = cy - r; y <= cy + r; ++y) for(long z = cz - r; z <= cz + r; ++z) {
+        if(std::max({std::abs(x - cx), std::abs(y - cy), std::abs(z - cz)}) != r && r > 1) continue;
+        auto it = grid_.find(key(x, y, z));
+        if(it == grid_.end()) continue;
+        for(const auto& s : it->second) {
+          const double dx = p[0] - s.first[0], dy = p[1] - s.first[1], dz = p[2] - s.first[2];
+          best = std::min(best, std::sqrt(dx * dx + dy * dy + dz * dz));
+        }
+      }
+    return best;
   }
 };
 

@@ -145,16 +145,19 @@ public:
         std::reverse(f.vertices.begin(), f.vertices.end());
         f.flip = !f.flip;
       }
-      std::vector<std::size_t> ids;
+      std::vector<std::size_t> reps;          // registry vertices after merging those that round together
       for(int v0 : f.vertices) {
-        const int v = rep[v0];
-        if(!ids.empty() && point_map[v] == std::ptrdiff_t(ids.back())) continue;
+        const std::size_t v = std::size_t(rep[v0]);
+        if(reps.empty() || reps.back() != v) reps.push_back(v);
+      }
+      while(reps.size() > 1 && reps.front() == reps.back()) reps.pop_back();
+      drop_pinched_loops(reps, registry_.coordinates);
+      if(reps.size() < 3) return false;       // a face below the rounding resolution
+      std::vector<std::size_t> ids;
+      for(std::size_t v : reps) {
         if(point_map[v] < 0) { point_map[v] = std::ptrdiff_t(m.points.size()); m.points.push_back(registry_.coordinates[v]); }
         ids.push_back(std::size_t(point_map[v]));
       }
-      while(ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
-      drop_pinched_loops(ids, m.points);
-      if(ids.size() < 3) return false;       // a face below the rounding resolution
       if(f.zone >= 0) {
         m.face_zones[std::size_t(f.zone)].faces.push_back(m.faces.size());
         m.face_zones[std::size_t(f.zone)].flip.push_back(f.flip);
