@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <map>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -74,6 +75,8 @@ public:
   /// Boundary pieces of one cell on one smooth patch become one face if no piece
   /// turns more than this from the face's mean normal.
   double max_warp_degrees = 12;
+  /// Pieces below this fraction of a face's area do not count in its warp.
+  double small_piece_fraction = 0.05;
 
   /// Region of each cell id.
   const std::vector<int>& cell_regions() const { return cell_region_; }
@@ -641,6 +644,7 @@ private:
         std::reverse(f.vertices.begin(), f.vertices.end());
         f.flip = !f.flip;
       }
+    count_cell_edges();
     std::vector<std::size_t> order(faces_.size());
     for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -667,20 +671,25 @@ private:
     }
     faces_.swap(out);
     face_key_.clear();
+    cell_edge_faces_.clear();
   }
 
   /// Glues the faces into one polygon if they form a single loop (within the warp
   /// limit when `check_warp`); false if not (nothing is output then, unless
   /// `check_warp` is false: the faces are output as they are).
-  bool glue(const std::vector<const Raw_face*>& group, std::vector<Raw_face>& out, bool check_warp) const
+  bool glue(const std::vector<const Raw_face*>& group, std::vector<Raw_face>& out, bool check_warp)
   {
     if(group.size() == 1) { out.push_back(*group[0]); return true; }
     std::vector<int> loop;
-    const bool ok = single_loop(group, loop) && (!check_warp || flat_enough(group));
+    std::vector<std::pair<int, int> > cancelled;
+    const bool ok = single_loop(group, loop, &cancelled) && keeps_marked(group, loop)
+                    && only_these_faces(group[0]->owner, cancelled) && (!check_warp || flat_enough(group));
     if(!ok) {
       if(!check_warp) for(const Raw_face* f : group) out.push_back(*f);
       return false;
     }
+    forget(group[0]->owner, cancelled);
+    if(group[0]->neighbour >= 0) forget(std::size_t(group[0]->neighbour), cancelled);
     Raw_face m = *group[0];
     m.vertices = loop;
     out.push_back(std::move(m));
@@ -689,7 +698,7 @@ private:
 
   // Greedy: the smallest face joins an adjacent one while the union stays one
   // loop within the warp limit (no small curved-boundary pieces left: they skew).
-  void merge_while_flat(std::vector<Raw_face>& faces, std::vector<Raw_face>& out) const
+  void merge_while_flat(std::vector<Raw_face>& faces, std::vector<Raw_face>& out)
   {
     const Vec o = registry_.coordinates[faces[0].vertices[0]];
     std::vector<std::vector<Vec> > normals(faces.size());
@@ -713,7 +722,10 @@ private:
           if(!within_warp(n)) continue;
           std::vector<int> loop;
           const std::vector<const Raw_face*> pair{&faces[i], &faces[j]};
-          if(!single_loop(pair, loop)) continue;
+          std::vector<std::pair<int, int> > cancelled;
+          if(!single_loop(pair, loop, &cancelled) || !keeps_marked(pair, loop) || !only_these_faces(faces[j].owner, cancelled))
+            continue;
+          forget(faces[j].owner, cancelled);
           faces[j].vertices = loop;
           normals[j] = n;
           area[j] += area[i];
@@ -726,6 +738,51 @@ private:
     }
     for(std::size_t i = 0; i < faces.size(); ++i) if(alive[i]) out.push_back(std::move(faces[i]));
   }
+
+  // Gluing drops the vertices inside the union; a T-vertex candidate must stay, as
+  // it may be inserted into a neighbouring face's edge afterwards.
+  bool keeps_marked(const std::vector<const Raw_face*>& group, const std::vector<int>& loop) const
+  {
+    std::vector<int> kept(loop);
+    std::sort(kept.begin(), kept.end());
+    for(const Raw_face* f : group)
+      for(int v : f->vertices)
+        if(registry_.marked[std::size_t(v)] && !std::binary_search(kept.begin(), kept.end(), v)) return false;
+    return true;
+  }
+
+  // Edges glued away must belong to the two faces being glued only: a cell may
+  // touch itself along an edge (its pieces meet there), and that edge stays.
+  typedef std::tuple<std::size_t, int, int> Cell_edge;
+  struct Cell_edge_hash
+  {
+    std::size_t operator()(const Cell_edge& k) const
+    { return std::get<0>(k) * 0x9E3779B97F4A7C15ull ^ std::size_t(std::get<1>(k)) * 0xC2B2AE3D27D4EB4Full ^ std::size_t(std::get<2>(k)); }
+  };
+  std::unordered_map<Cell_edge, int, Cell_edge_hash> cell_edge_faces_;
+
+  void count_cell_edges()
+  {
+    cell_edge_faces_.clear();
+    for(const Raw_face& f : faces_)
+      for(std::size_t k = 0; k < f.vertices.size(); ++k) {
+        const int u = f.vertices[k], v = f.vertices[(k + 1) % f.vertices.size()];
+        ++cell_edge_faces_[Cell_edge(f.owner, std::min(u, v), std::max(u, v))];
+        if(f.neighbour >= 0) ++cell_edge_faces_[Cell_edge(std::size_t(f.neighbour), std::min(u, v), std::max(u, v))];
+      }
+  }
+
+  bool only_these_faces(std::size_t cell, const std::vector<std::pair<int, int> >& edges) const
+  {
+    for(const auto& e : edges) {
+      auto it = cell_edge_faces_.find(Cell_edge(cell, e.first, e.second));
+      if(it == cell_edge_faces_.end() || it->second != 2) return false;
+    }
+    return true;
+  }
+
+  void forget(std::size_t cell, const std::vector<std::pair<int, int> >& edges)
+  { for(const auto& e : edges) cell_edge_faces_.erase(Cell_edge(cell, e.first, e.second)); }
 
   static bool share_edge(const Raw_face& a, const Raw_face& b)
   {
@@ -743,9 +800,11 @@ private:
     for(const Vec& v : a) for(int k = 0; k < 3; ++k) total[k] += v[k];
     const double lt = std::sqrt(total[0] * total[0] + total[1] * total[1] + total[2] * total[2]);
     const double c = std::cos(max_warp_degrees * 3.14159265358979323846 / 180);
-    for(const Vec& v : a) {
+    double sum = 0;
+    for(const Vec& v : a) sum += std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for(const Vec& v : a) {   // a sliver barely bends the face it joins: only pieces of weight count
       const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      if(l > 0 && (v[0] * total[0] + v[1] * total[1] + v[2] * total[2]) < c * l * lt) return false;
+      if(l > small_piece_fraction * sum && (v[0] * total[0] + v[1] * total[1] + v[2] * total[2]) < c * l * lt) return false;
     }
     return true;
   }
@@ -768,7 +827,8 @@ private:
     return true;
   }
 
-  static bool single_loop(const std::vector<const Raw_face*>& group, std::vector<int>& loop)
+  static bool single_loop(const std::vector<const Raw_face*>& group, std::vector<int>& loop,
+                          std::vector<std::pair<int, int> >* cancelled = nullptr)
   {
     std::map<std::pair<int, int>, int> count;
     for(const Raw_face* f : group)
@@ -777,7 +837,10 @@ private:
     for(const auto& c : count) {
       auto r = count.find({c.first.second, c.first.first});
       const int left = c.second - (r == count.end() ? 0 : r->second);
-      if(left <= 0) continue;
+      if(left <= 0) {
+        if(cancelled && c.first.first < c.first.second) cancelled->push_back(c.first);
+        continue;
+      }
       if(left > 1 || next.count(c.first.first)) return false;
       next[c.first.first] = c.first.second;
     }

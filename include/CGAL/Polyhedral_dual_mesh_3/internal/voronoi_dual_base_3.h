@@ -151,23 +151,25 @@ public:
         if(reps.empty() || reps.back() != v) reps.push_back(v);
       }
       while(reps.size() > 1 && reps.front() == reps.back()) reps.pop_back();
-      drop_pinched_loops(reps, registry_.coordinates);
-      if(reps.size() < 3) return false;       // a face below the rounding resolution
-      std::vector<std::size_t> ids;
-      for(std::size_t v : reps) {
-        if(point_map[v] < 0) { point_map[v] = std::ptrdiff_t(m.points.size()); m.points.push_back(registry_.coordinates[v]); }
-        ids.push_back(std::size_t(point_map[v]));
+      bool added = false;
+      for(const std::vector<std::size_t>& loop : pinched_loops(reps)) {   // each a face: nothing is lost
+        std::vector<std::size_t> ids;
+        for(std::size_t v : loop) {
+          if(point_map[v] < 0) { point_map[v] = std::ptrdiff_t(m.points.size()); m.points.push_back(registry_.coordinates[v]); }
+          ids.push_back(std::size_t(point_map[v]));
+        }
+        if(f.zone >= 0) {
+          m.face_zones[std::size_t(f.zone)].faces.push_back(m.faces.size());
+          m.face_zones[std::size_t(f.zone)].flip.push_back(f.flip);
+        }
+        m.faces.push_back(ids);
+        m.owner.push_back(cell_map[f.owner]);
+        if(f.neighbour >= 0) m.neighbour.push_back(cell_map[std::size_t(f.neighbour)]);
+        added = true;
       }
-      if(f.zone >= 0) {
-        m.face_zones[std::size_t(f.zone)].faces.push_back(m.faces.size());
-        m.face_zones[std::size_t(f.zone)].flip.push_back(f.flip);
-      }
-      m.faces.push_back(ids);
-      m.owner.push_back(cell_map[f.owner]);
-      return true;
+      return added;
     };
-    for(std::size_t i : internal)
-      if(add_face(faces_[i])) m.neighbour.push_back(lo_hi(faces_[i]).second);
+    for(std::size_t i : internal) add_face(faces_[i]);
     for(std::size_t p = 0; p < patch_names.size(); ++p) {
       Polyhedral_mesh_3::Patch patch;
       patch.name = patch_names[p];
@@ -192,36 +194,21 @@ public:
   }
 
   /// Rounding can pinch a face where two of its exact vertices round together:
-  /// of the two loops at the pinch the one of smaller area (below the rounding
-  /// resolution) goes.
-  static void drop_pinched_loops(std::vector<std::size_t>& ids, const std::vector<std::array<double, 3> >& pts)
+  /// the face splits there into loops; those of fewer than three points go.
+  static std::vector<std::vector<std::size_t> > pinched_loops(const std::vector<std::size_t>& ids)
   {
-    for(bool again = true; again && ids.size() >= 3;) {
-      again = false;
-      for(std::size_t i = 0; i < ids.size() && !again; ++i)
-        for(std::size_t j = i + 1; j < ids.size() && !again; ++j) {
-          if(ids[i] != ids[j]) continue;
-          std::vector<std::size_t> inner(ids.begin() + std::ptrdiff_t(i), ids.begin() + std::ptrdiff_t(j));
-          std::vector<std::size_t> outer(ids.begin(), ids.begin() + std::ptrdiff_t(i));
-          outer.insert(outer.end(), ids.begin() + std::ptrdiff_t(j), ids.end());
-          ids = area(inner, pts) > area(outer, pts) ? inner : outer;
-          again = true;
-        }
+    std::vector<std::vector<std::size_t> > loops;
+    std::vector<std::size_t> stack;
+    for(std::size_t v : ids) {
+      auto it = std::find(stack.begin(), stack.end(), v);
+      if(it == stack.end()) { stack.push_back(v); continue; }
+      std::vector<std::size_t> loop(it + 1, stack.end());   // closed at v
+      loop.insert(loop.begin(), v);
+      stack.erase(it + 1, stack.end());
+      if(loop.size() >= 3) loops.push_back(loop);
     }
-    if(ids.size() < 3) ids.clear();
-  }
-
-  static double area(const std::vector<std::size_t>& ids, const std::vector<std::array<double, 3> >& pts)
-  {
-    if(ids.size() < 3) return 0;
-    double a[3] = {0, 0, 0};
-    const auto& o = pts[ids[0]];
-    for(std::size_t k = 1; k + 1 < ids.size(); ++k) {
-      const auto &p = pts[ids[k]], &q = pts[ids[k + 1]];
-      const double u[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]}, w[3] = {q[0] - o[0], q[1] - o[1], q[2] - o[2]};
-      a[0] += u[1] * w[2] - u[2] * w[1]; a[1] += u[2] * w[0] - u[0] * w[2]; a[2] += u[0] * w[1] - u[1] * w[0];
-    }
-    return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    if(stack.size() >= 3) loops.push_back(stack);
+    return loops;
   }
 
   std::size_t number_of_cells() const { return n_cells_; }
