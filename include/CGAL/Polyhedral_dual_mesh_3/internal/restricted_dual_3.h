@@ -370,18 +370,18 @@ private:
     int id = this->voronoi_vertex_id(P, v, site);
     const auto& vx = P.vertices[v];
     bool mark = vx.marked;
-    int bisectors = 0, internal_facets = 0;
-    bool fast_neighbour = false;
+    int bisectors = 0, facets = 0;
     std::array<std::uint64_t, 3> key;
     for(int k = 0; k < 3; ++k) {
       const Plane_label& l = P.labels[vx.planes[k]];
       key[k] = plane_key(l, site);
-      if(l.kind == Plane_label::NEIGHBOR) { ++bisectors; fast_neighbour = fast_neighbour || fast_[std::size_t(l.id)]; }
-      if(l.kind == Plane_label::MODEL && bg_.facet_triangle[std::size_t(l.id / 4)][std::size_t(l.id % 4)] < 0) ++internal_facets;
+      if(l.kind == Plane_label::NEIGHBOR) ++bisectors;
+      if(l.kind == Plane_label::MODEL) ++facets;
     }
-    // where an internal background facet crosses a Voronoi edge next to a fast
-    // cell, the fast cell's face lacks the vertex: a T-vertex to insert
-    if(internal_facets > 0 && bisectors >= 2 && fast_neighbour) mark = true;
+    // where a background facet crosses a Voronoi edge, a face around that edge
+    // computed elsewhere (a fast cell's, another tet's) may lack the vertex: a
+    // T-vertex candidate
+    if(facets > 0 && bisectors >= 2) mark = true;
     if(id < 0) {
       std::sort(key.begin(), key.end());
       auto it = plane_vertex_.find(key);
