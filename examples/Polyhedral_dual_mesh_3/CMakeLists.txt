@@ -74,15 +74,22 @@ function(pdm3_add_example source)
     endif()
   endforeach()
   # The tool is run by test/Polyhedral_dual_mesh_3/tool_checks.sh, not here.
-  if(BUILD_TESTING AND NOT name STREQUAL "polydual_mesh")
-    add_test(NAME example_${name} COMMAND ${name}
-             WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-    set_tests_properties(example_${name} PROPERTIES TIMEOUT 1200 LABELS "example")
+  # Examples that read the shared models run as tests when PDM3_SHARED_DIR is known.
+  if(BUILD_TESTING AND NOT name STREQUAL "polydual_mesh" AND DEFINED PDM3_EXAMPLE_ARGS_${name})
+    if(PDM3_SHARED_DIR AND EXISTS "${PDM3_SHARED_DIR}/geometry")
+      string(REPLACE "@GEOMETRY@" "${PDM3_SHARED_DIR}/geometry" args "${PDM3_EXAMPLE_ARGS_${name}}")
+      add_test(NAME example_${name} COMMAND ${name} ${args}
+               WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+      set_tests_properties(example_${name} PROPERTIES TIMEOUT 1200 LABELS "example")
+    endif()
   endif()
 endfunction()
 
+set(PDM3_EXAMPLE_ARGS_dual_of_surface "@GEOMETRY@/cavityClipped/cavityClipped.stl;0.1")
+set(PDM3_EXAMPLE_ARGS_curved_and_regions "@GEOMETRY@/mergedChecks/mergedChecks.stl;0.25")
+
 # The programs named in the manual, each only if its source exists yet ...
-set(PDM3_NAMED_EXAMPLES polydual_mesh.cpp dual_of_points.cpp dual_of_surface.cpp)
+set(PDM3_NAMED_EXAMPLES polydual_mesh.cpp dual_of_surface.cpp curved_and_regions.cpp)
 foreach(src IN LISTS PDM3_NAMED_EXAMPLES)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
     pdm3_add_example("${src}")

@@ -256,10 +256,6 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   Restricted_dual_3<EK> builder(surface, bg, features, sites, tri_patch, tri_zone);
   builder.progress = progress;
   builder.cut_concave = (options.concave == Concave_method::CUT);
-  // Pieces glued from tetrahedra can leave faces far below the cell size (a Voronoi
-  // edge grazing a tet edge): their corners are collapsed, which moves points by at
-  // most this fraction of H, far below what CFD sees, and removes the skewed slivers.
-  builder.rounding_tolerance = 1e-3;
   builder.triangulate_sites();
   phase(r.time_delaunay);
   builder.group_cospherical_cells();

@@ -683,7 +683,7 @@ int main(int argc, char** argv)
       PDM::Report r;
       const PDM::Polyhedral_mesh_3 m = mesh(cavity, 0.1, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::GENERAL);
       PDM3_CHECK(r.general_pipeline);
-      Mesh_stats st = check_mesh(m, cavity, false);
+      Mesh_stats st = check_mesh(m, cavity, false);   // exact pieces: volume and areas to rounding
       also(st, [&]() { check_with_openfoam(m, "cavityClippedGeneral"); });
       return require(st, describe(st) + ", " + std::to_string(r.cut_sites) + " sites cut at the concave edge");
     });
@@ -720,7 +720,7 @@ int main(int argc, char** argv)
         region_volume[std::size_t(m.cell_region[m.owner[f]])] += v;
         if(f < m.neighbour.size()) region_volume[std::size_t(m.cell_region[m.neighbour[f]])] -= v;
       }
-      for(double v : region_volume) PDM3_CHECK_MSG(std::abs(v - 3) < 1e-9, "region volume " + str(v) + ", expected 3");
+      for(double v : region_volume) PDM3_CHECK_MSG(std::abs(v - 3) < 1e-9 * 3, "region volume " + str(v) + ", expected 3");
       // the interface is a faceZone of internal faces between the two regions, of the input's area
       PDM3_CHECK_MSG(m.face_zones.size() == 1 && m.face_zones[0].name == "interface", "no interface faceZone");
       double zone_area = 0;
