@@ -416,9 +416,9 @@ protected:
   bool strictly_inside_edge(int a, int v, int b)
   {
     const auto &pa = registry_.coordinates[a], &pb = registry_.coordinates[b], &pv = registry_.coordinates[v];
-    for(int i = 0; i < 3; ++i) {   // cheap reject: outside the edge's box (with slack for rounding)
-      const double lo = std::min(pa[i], pb[i]), hi = std::max(pa[i], pb[i]);
-      const double slack = 1e-9 * (hi - lo) + 1e-12 * (std::abs(lo) + std::abs(hi)) + 1e-300;
+    for(int i = 0; i < 3; ++i) {   // cheap reject: outside the edge's box, with a slack far above the
+      const double lo = std::min(pa[i], pb[i]), hi = std::max(pa[i], pb[i]);   // error of the rounded coordinates
+      const double slack = 1e-9 * (hi - lo) + 1e-7 * spacing_ + 1e-12 * (std::abs(lo) + std::abs(hi)) + 1e-300;
       if(pv[i] < lo - slack || pv[i] > hi + slack) return false;
     }
     const EPoint A = registry_.exact_point(a), B = registry_.exact_point(b), V = registry_.exact_point(v);
