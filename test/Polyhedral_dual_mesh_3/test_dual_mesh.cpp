@@ -739,6 +739,26 @@ int main(int argc, char** argv)
     });
   }
 
+  if(have_geometry && fs::exists(geometry + "/octantCutSphereBlockMerge/octantCutSphereBlockMerge.stl"))
+  {
+    const PDM::Triangle_surface_3 merge = read("octantCutSphereBlockMerge");
+    run_case("octantCutSphereBlockMerge size 0.087 (curved, two regions)", [&]() {
+      const PDM::Polyhedral_mesh_3 m = mesh(merge, 0.087);
+      std::string problem;
+      PDM3_CHECK_MSG(PDM::check_mesh_topology(m, problem), problem);   // closed cells, conforming faces
+      const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+      PDM3_CHECK(q.non_closed_cells == 0 && q.negative_volume_cells == 0);
+      PDM3_CHECK_MSG(m.region_names.size() == 2, std::to_string(m.region_names.size()) + " regions");
+      PDM3_CHECK(m.face_zones.size() == 1);
+      for(std::size_t f : m.face_zones[0].faces)
+        PDM3_CHECK(f < m.neighbour.size() && m.cell_region[m.owner[f]] != m.cell_region[m.neighbour[f]]);
+      std::ostringstream os;
+      os << m.number_of_cells << " cells, interface " << m.face_zones[0].faces.size() << " faces, max non-orthogonality "
+         << str(q.max_non_orthogonality) << ", max skewness " << str(q.max_skewness) << " (checkMesh quality not required here)";
+      return os.str();
+    });
+  }
+
   // (3) surfaces built here
   const PDM::Triangle_surface_3 octant =
     voxel_solid({{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{1, 1, 0}}, {{0, 0, 1}}, {{1, 0, 1}}, {{0, 1, 1}}}, 0.5);

@@ -133,7 +133,7 @@ private:
       bool bounded = true;
       for(Cell_handle c : cells) {
         if(dt_.is_infinite(c)) { bounded = false; break; }
-        r2 = std::max(r2, CGAL::squared_distance(dt_.dual(c), handle_[s]->point()));
+        r2 = std::max(r2, CGAL::squared_distance(this->circumcenter(c), handle_[s]->point()));
       }
       radius[s] = bounded ? std::sqrt(r2) : 1e300;
       if(bounded && sites_[s].kind == Site::INTERIOR)
@@ -215,7 +215,7 @@ private:
     Bbox_3 b = handle_[s]->point().bbox();
     for(Cell_handle c : cells) {
       if(dt_.is_infinite(c)) return bg_box();
-      b += dt_.dual(c).bbox();
+      b += this->circumcenter(c).bbox();
     }
     const double m = 1e-6 * this->spacing_;
     return Bbox_3(b.xmin() - m, b.ymin() - m, b.zmin() - m, b.xmax() + m, b.ymax() + m, b.zmax() + m);

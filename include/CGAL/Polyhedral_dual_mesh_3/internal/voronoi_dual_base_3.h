@@ -276,12 +276,26 @@ protected:
 
   int class_vertex(Cell_handle c)
   {
-    auto approx = [c, this]() { const IK::Point_3 cc = dt_.dual(c); return std::array<double, 3>{{cc.x(), cc.y(), cc.z()}}; };
+    auto approx = [c, this]() { const IK::Point_3 cc = circumcenter(c); return std::array<double, 3>{{cc.x(), cc.y(), cc.z()}}; };
     auto exact = [c, this]() {
       return EK().construct_circumcenter_3_object()(epoint(c->vertex(0)->info()), epoint(c->vertex(1)->info()),
                                                      epoint(c->vertex(2)->info()), epoint(c->vertex(3)->info()));
     };
     return registry_.class_vertex(cell_class_[c->info()], approx, exact);
+  }
+
+  /// The circumcentre of a finite cell in double; a sliver so flat that its
+  /// determinant vanishes in double gets its exact circumcentre, rounded.
+  IK::Point_3 circumcenter(Cell_handle c) const
+  {
+    const IK::Point_3 &p = c->vertex(0)->point(), &q = c->vertex(1)->point(), &r = c->vertex(2)->point(),
+                      &t = c->vertex(3)->point();
+    const double den = CGAL::determinant(q.x() - p.x(), q.y() - p.y(), q.z() - p.z(), r.x() - p.x(), r.y() - p.y(),
+                                         r.z() - p.z(), t.x() - p.x(), t.y() - p.y(), t.z() - p.z());
+    if(den != 0 && std::isfinite(den)) return dt_.dual(c);
+    const EPoint e = EK().construct_circumcenter_3_object()(epoint(c->vertex(0)->info()), epoint(c->vertex(1)->info()),
+                                                           epoint(c->vertex(2)->info()), epoint(c->vertex(3)->info()));
+    return IK::Point_3(CGAL::to_double(e.x()), CGAL::to_double(e.y()), CGAL::to_double(e.z()));
   }
 
   // The Voronoi face of Delaunay edge (v,w), oriented from v towards w; cospherical
