@@ -144,6 +144,29 @@ inline Bbox_3 enlarged_bbox(const Triangle_surface_3& s)
 
 namespace internal {
 
+// With the user's boundary points the sample may not conform to the boundary (a
+// cell then leaves the model): the cells' volume must be the model's.
+inline void check_user_sample_conforms(const Polyhedral_mesh_3& mesh, const Triangle_surface_3& s)
+{
+  double model = 0, cells = 0;
+  for(const auto& t : s.triangles) {
+    const auto &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
+    model += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+  }
+  for(std::size_t f = mesh.neighbour.size(); f < mesh.faces.size(); ++f) {   // divergence theorem on the boundary faces
+    const auto& F = mesh.faces[f];
+    const auto& o = mesh.points[F[0]];
+    for(std::size_t k = 1; k + 1 < F.size(); ++k) {
+      const auto &b = mesh.points[F[k]], &c = mesh.points[F[k + 1]];
+      cells += (o[0] * (b[1] * c[2] - b[2] * c[1]) - o[1] * (b[0] * c[2] - b[2] * c[0]) + o[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+    }
+  }
+  if(!(std::abs(cells - model) <= 1e-9 * std::abs(model)))
+    throw std::runtime_error("the given points are not boundary-conforming: the cells cover a volume of " +
+                             std::to_string(cells) + " instead of " + std::to_string(model) +
+                             " (give points on every model face and edge, dense enough near the boundary)");
+}
+
 template <class EK>
 Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Options& options, double h,
                                   Domain_3<EK>& domain, Report& r, Real_timer& timer)
@@ -156,12 +179,21 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   progress("sample", 0);
   Sampler_3<EK> sampler(domain, queries, h);
   std::vector<Site> sites;
-  sampler.sample_boundary(sites);
   std::unique_ptr<Protection_3<EK> > protection;
-  protect_boundary(domain, h, sites, sampler, protection);
-  r.boundary_sites = sites.size();
-  if(options.points.empty()) sampler.sample_interior(sites);
-  else sampler.filter_user_points(options.points, sites);
+  // user points on the boundary: they are the boundary sample (with the model vertices)
+  const bool user_boundary = sampler.user_boundary_points(options.points, sites) > 0;
+  if(user_boundary) {
+    for(std::size_t c = 0; c < domain.corners.size(); ++c)
+      sites.push_back({surface.points[domain.corners[c]], Site::CORNER, int(c)});
+    r.boundary_sites = sites.size();
+    sampler.user_interior_points(options.points, sites);
+  } else {
+    sampler.sample_boundary(sites);
+    protect_boundary(domain, h, sites, sampler, protection);
+    r.boundary_sites = sites.size();
+    if(options.points.empty()) sampler.sample_interior(sites);
+    else sampler.filter_user_points(options.points, sites);
+  }
   remove_duplicate_sites(sites);
   std::vector<std::vector<Cone<EK> > > pieces = site_pieces(domain, queries, sites);
   phase(r.time_sample);
@@ -182,6 +214,7 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   Polyhedral_mesh_3 mesh = builder.assemble(surface.patch_names);
   mesh.region_names = {"region0"};
   mesh.cell_region.assign(mesh.number_of_cells, 0);
+  if(user_boundary) check_user_sample_conforms(mesh, surface);
   phase(r.time_assemble);
 
   r.model_faces = domain.faces.size();

@@ -639,6 +639,22 @@ int main(int argc, char** argv)
          << " of " << st.cells << " cells are hexahedra";
       return require(st, os.str());
     });
+    // the user's lattice, boundary included: exactly the lattice's boxes
+    for(int n : {4, 10})
+      run_case("box lattice " + std::to_string(n) + "^3 with boundary points", [&box, n]() {
+        std::vector<std::array<double, 3> > pts;
+        for(int i = 0; i <= n; ++i)
+          for(int j = 0; j <= n; ++j)
+            for(int k = 0; k <= n; ++k) pts.push_back({{double(i) / n, double(j) / n, double(k) / n}});
+        PDM::Report r;
+        const PDM::Polyhedral_mesh_3 m = mesh(box, 1.0 / n, PDM::Concave_method::CUT, &r, pts);
+        Mesh_stats st = check_mesh(m, box, true);
+        const std::size_t expected = std::size_t((n + 1) * (n + 1) * (n + 1));
+        if(st.cells != expected) st.errors.push_back(std::to_string(st.cells) + " cells, expected " + std::to_string(expected));
+        if(st.box_cells != st.cells) st.errors.push_back(std::to_string(st.cells - st.box_cells) + " cells are not boxes");
+        return require(st, describe(st) + "; " + std::to_string(st.box_cells) + " of " + std::to_string(st.cells)
+                             + " cells are boxes (6 faces, 8 points)");
+      });
   }
   else
     skip_case("box", "no " + geometry + "/box/box.stl");

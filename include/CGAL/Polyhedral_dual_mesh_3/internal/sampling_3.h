@@ -72,6 +72,9 @@ public:
   }
 
   double distance_to_surface(const Point_3& p) const { return std::sqrt(tri_tree_.squared_distance(p)); }
+  /// The input triangle nearest to p.
+  std::size_t nearest_triangle(const Point_3& p) const
+  { return std::size_t(tri_tree_.closest_point_and_primitive(p).second - triangles_.begin()); }
   double distance_to_edges(const Point_3& p) const
   { return segments_.empty() ? 1e300 : std::sqrt(seg_tree_.squared_distance(p)); }
   bool is_inside(const Point_3& p) const { return (*side_)(p) == ON_BOUNDED_SIDE; }
@@ -122,6 +125,36 @@ public:
                         b.zmin() + (0.5 * shift + 0.231) * a, a, nz, out);
   }
 
+  /// User points on the boundary (exactly on a model face or edge; model vertices are
+  /// sites anyway) become boundary sites; returns how many.
+  std::size_t user_boundary_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
+  {
+    std::size_t n = 0;
+    for(const Vec& p : pts) {
+      const Surface_queries::Point_3 x(p[0], p[1], p[2]);
+      if(q_.distance_to_surface(x) > 1e-9 * h_) continue;
+      const typename EK::Point_3 P(p[0], p[1], p[2]);
+      const int e = edge_containing(P);
+      if(e >= 0) { out.push_back({p, Site::EDGE, e}); ++n; continue; }
+      const int f = d_.triangle_face[q_.nearest_triangle(x)];
+      bool corner = false;
+      for(std::size_t c : d_.corners) corner = corner || d_.epoints[c] == P;
+      if(corner) continue;
+      if(f >= 0 && d_.faces[std::size_t(f)].plane.has_on(P)) { out.push_back({p, Site::FACE, f}); ++n; }
+    }
+    return n;
+  }
+
+  /// User points strictly inside (with user boundary points: no margin, the user
+  /// answers for conformity).
+  void user_interior_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
+  {
+    for(const Vec& p : pts) {
+      const Surface_queries::Point_3 x(p[0], p[1], p[2]);
+      if(q_.distance_to_surface(x) > 1e-9 * h_ && q_.is_inside(x)) out.push_back({p, Site::INTERIOR, -1});
+    }
+  }
+
   /// User points: kept if inside and away from the surface.
   void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
   {
@@ -156,6 +189,18 @@ private:
       if(!(known && std::abs(z - known_z) < known_d)) { inside = q_.is_inside(p); known = true; known_z = z; known_d = dist; }
       if(inside && admit({{x, y, z}})) out.push_back({{{x, y, z}}, Site::INTERIOR, -1});
     }
+  }
+
+  int edge_containing(const typename EK::Point_3& P) const
+  {
+    for(std::size_t e = 0; e < d_.edges.size(); ++e) {
+      const auto& chain = d_.edges[e].chain;
+      for(std::size_t k = 0; k + 1 < chain.size(); ++k) {
+        const auto &A = d_.epoints[chain[k]], &B = d_.epoints[chain[k + 1]];
+        if(CGAL::collinear(A, P, B) && CGAL::collinear_are_strictly_ordered_along_line(A, P, B)) return int(e);
+      }
+    }
+    return -1;
   }
 
   static Vec sub(const Vec& a, const Vec& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
