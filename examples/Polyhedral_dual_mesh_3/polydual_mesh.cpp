@@ -38,8 +38,10 @@ const char* usage =
   "  --pipeline auto|planar|general   force a pipeline (default auto)\n"
   "  --concave cut|none      cut: cut-along-concave-edge, every cell convex (default);\n"
   "                          none: keep the concave cells at concave edges\n"
-  "  --points FILE.xyz       interior points to use instead of the lattice (x y z per line);\n"
-  "                          the boundary is still sampled as conformity needs\n"
+  "  --points FILE.xyz       points to use instead of the interior lattice (x y z per line);\n"
+  "                          if some lie exactly on model faces or edges, those are the\n"
+  "                          boundary sample too (planar pipeline; a lattice on a box gives\n"
+  "                          its boxes), else the boundary is sampled as conformity needs\n"
   "  --format LIST           openfoam, vtu or openfoam,vtu (default openfoam); VTU goes to\n"
   "                          CASE_DIR/VTK/mesh.vtu (+ boundary.vtp)\n"
   "  --binary                binary OpenFOAM files\n"
@@ -213,32 +215,6 @@ int main(int argc, char** argv)
   std::string problem;
   if(!PDM::check_mesh_topology(mesh, problem)) {
     std::cerr << "polydual_mesh: internal error, the mesh is not valid: " << problem << "\n";
-    if(std::getenv("PDM3_DEBUG_FACE")) {
-      const std::size_t f = std::size_t(std::atol(std::getenv("PDM3_DEBUG_FACE")));
-      std::cerr << "owner " << mesh.owner[f] << " neighbour " << (f < mesh.neighbour.size() ? long(mesh.neighbour[f]) : -1L) << ":";
-      for(std::size_t v : mesh.faces[f]) std::cerr << " " << v << "(" << mesh.points[v][0] << "," << mesh.points[v][1] << "," << mesh.points[v][2] << ")";
-      std::cerr << "\n";
-    }
-    if(std::getenv("PDM3_DEBUG_CELL")) {
-      const std::size_t c = std::size_t(std::atol(std::getenv("PDM3_DEBUG_CELL")));
-      for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
-        const bool own = mesh.owner[f] == c, nei = f < mesh.neighbour.size() && mesh.neighbour[f] == c;
-        if(!own && !nei) continue;
-        std::cerr << "face " << f << (own ? " own" : " nei") << " other " << (f < mesh.neighbour.size() ? long(own ? mesh.neighbour[f] : mesh.owner[f]) : -1L) << ":";
-        for(std::size_t v : mesh.faces[f]) std::cerr << " " << v;
-        std::cerr << "\n";
-      }
-      if(std::getenv("PDM3_DEBUG_VERTEX")) {
-        const std::size_t v = std::size_t(std::atol(std::getenv("PDM3_DEBUG_VERTEX")));
-        std::cerr << "vertex " << v << " at " << mesh.points[v][0] << " " << mesh.points[v][1] << " " << mesh.points[v][2] << "\n";
-        for(std::size_t f = 0; f < mesh.faces.size(); ++f)
-          if(std::find(mesh.faces[f].begin(), mesh.faces[f].end(), v) != mesh.faces[f].end()) {
-            std::cerr << "  in face " << f << " owner " << mesh.owner[f] << " nei " << (f < mesh.neighbour.size() ? long(mesh.neighbour[f]) : -1L) << ":";
-            for(std::size_t x : mesh.faces[f]) std::cerr << " " << x;
-            std::cerr << "\n";
-          }
-      }
-    }
     return 3;
   }
   if(!write_outputs(a, mesh, error)) {
