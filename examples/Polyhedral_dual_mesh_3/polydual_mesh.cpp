@@ -36,6 +36,8 @@ const char* usage =
   "  --feature-angle DEG     where the surface bends by more than DEG (default 30), or where\n"
   "                          patches or regions meet, there is a model edge\n"
   "  --pipeline auto|planar|general   force a pipeline (default auto)\n"
+  "  --region NAME=x,y,z     name the region containing the point (repeatable; else .smesh\n"
+  "                          region attributes, else region0, region1, ...)\n"
   "  --concave cut|none      cut: cut-along-concave-edge, every cell convex (default);\n"
   "                          none: keep the concave cells at concave edges\n"
   "  --points FILE.xyz       points to use instead of the interior lattice (x y z per line);\n"
@@ -56,6 +58,7 @@ struct Arguments
 {
   std::vector<std::string> inputs;
   std::string output, points, format = "openfoam";
+  std::vector<PDM::Triangle_surface_3::Region_seed> regions;
   PDM::Options options;
   bool binary = false, quiet = false;
 };
@@ -72,6 +75,23 @@ double number(const std::string& flag, const char* text)
   const double v = std::strtod(text, &end);
   if(end == text || *end != '\0' || !std::isfinite(v)) usage_error(flag + " needs a number, got '" + text + "'");
   return v;
+}
+
+// NAME=x,y,z: the region containing the point is called NAME.
+PDM::Triangle_surface_3::Region_seed region_seed(const std::string& text)
+{
+  const std::size_t eq = text.find('=');
+  if(eq == std::string::npos || eq == 0) usage_error("--region takes NAME=x,y,z, got '" + text + "'");
+  PDM::Triangle_surface_3::Region_seed seed;
+  seed.name = text.substr(0, eq);
+  std::string rest = text.substr(eq + 1);
+  for(int k = 0; k < 3; ++k) {
+    const std::size_t comma = rest.find(',');
+    if((k < 2) == (comma == std::string::npos)) usage_error("--region takes NAME=x,y,z, got '" + text + "'");
+    seed.point[std::size_t(k)] = number("--region", (k < 2 ? rest.substr(0, comma) : rest).c_str());
+    if(k < 2) rest = rest.substr(comma + 1);
+  }
+  return seed;
 }
 
 Arguments parse(int argc, char** argv)
@@ -99,6 +119,7 @@ Arguments parse(int argc, char** argv)
       else usage_error("--pipeline takes auto, planar or general, got '" + m + "'");
     }
     else if(s == "--points") a.points = value();
+    else if(s == "--region") a.regions.push_back(region_seed(value()));
     else if(s == "--format") a.format = value();
     else if(s == "--binary") a.binary = true;
     else if(s == "--quiet") a.quiet = true;
@@ -189,6 +210,7 @@ int main(int argc, char** argv)
     std::cerr << "polydual_mesh: " << error << "\n";
     return 1;
   }
+  for(const auto& seed : a.regions) surface.region_seeds.push_back(seed);   // after the input's own seeds
   if(!a.points.empty() && !read_points(a.points, a.options.points, error)) {
     std::cerr << "polydual_mesh: " << error << "\n";
     return 1;

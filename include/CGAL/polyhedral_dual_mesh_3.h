@@ -213,6 +213,11 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
 
   Polyhedral_mesh_3 mesh = builder.assemble(surface.patch_names);
   mesh.region_names = {"region0"};
+  for(const auto& seed : surface.region_seeds) {      // one region: the seeds name it
+    if(!queries.is_inside(Surface_queries::Point_3(seed.point[0], seed.point[1], seed.point[2])))
+      throw std::invalid_argument("the seed of region " + seed.name + " lies outside the model");
+    mesh.region_names[0] = seed.name;
+  }
   mesh.cell_region.assign(mesh.number_of_cells, 0);
   if(user_boundary) check_user_sample_conforms(mesh, surface);
   phase(r.time_assemble);

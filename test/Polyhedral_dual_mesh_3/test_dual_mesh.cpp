@@ -719,10 +719,14 @@ int main(int argc, char** argv)
   }
   if(have_geometry && fs::exists(geometry + "/mergedChecks/mergedChecks.stl"))
   {
-    const PDM::Triangle_surface_3 checks = read("mergedChecks");
+    PDM::Triangle_surface_3 checks = read("mergedChecks");
+    checks.region_seeds = {{"check1", {{0.5, 0.5, 0.5}}}, {"check2", {{2.5, 1.5, 0.5}}}};   // as --region does
     run_case("mergedChecks size 0.25 (two regions)", [&]() {
       PDM::Report r;
       const PDM::Polyhedral_mesh_3 m = mesh(checks, 0.25, PDM::Concave_method::CUT, &r);
+      PDM3_CHECK_MSG(std::find(m.region_names.begin(), m.region_names.end(), "check1") != m.region_names.end()
+                     && std::find(m.region_names.begin(), m.region_names.end(), "check2") != m.region_names.end(),
+                     "regions not named by their seeds");
       const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
       PDM3_CHECK_MSG(m.region_names.size() == 2, std::to_string(m.region_names.size()) + " regions");
       PDM3_CHECK_MSG(q.non_closed_cells == 0 && q.negative_volume_cells == 0,
