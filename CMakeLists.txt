@@ -85,7 +85,7 @@ target_include_directories(Polyhedral_dual_mesh_3 INTERFACE
   $<INSTALL_INTERFACE:include>)
 # CGALConfig.cmake makes CGAL::CGAL an ALIAS of the imported target `CGAL`; the export
 # therefore records `CGAL` (see the shim in the generated package config below).
-target_link_libraries(Polyhedral_dual_mesh_3 INTERFACE CGAL::CGAL)
+target_link_libraries(Polyhedral_dual_mesh_3 INTERFACE CGAL::CGAL PDM3::TetGen)
 target_compile_features(Polyhedral_dual_mesh_3 INTERFACE cxx_std_17)
 add_library(Polyhedral_dual_mesh_3::Polyhedral_dual_mesh_3 ALIAS Polyhedral_dual_mesh_3)
 
@@ -142,6 +142,22 @@ endif()
 if(NOT TARGET CGAL AND TARGET CGAL::CGAL)
   add_library(CGAL INTERFACE IMPORTED)
   set_target_properties(CGAL PROPERTIES INTERFACE_LINK_LIBRARIES CGAL::CGAL)
+endif()
+
+# TetGen (Debian: libtet1.5-dev), which the general pipeline links.
+if(NOT TARGET PDM3::TetGen)
+  find_path(PDM3_TETGEN_INCLUDE_DIR NAMES tetgen.h)
+  find_library(PDM3_TETGEN_LIBRARY NAMES tet tetgen)
+  if(NOT PDM3_TETGEN_INCLUDE_DIR OR NOT PDM3_TETGEN_LIBRARY)
+    set(Polyhedral_dual_mesh_3_FOUND FALSE)
+    set(Polyhedral_dual_mesh_3_NOT_FOUND_MESSAGE "Polyhedral_dual_mesh_3 requires TetGen (libtet1.5-dev)")
+    return()
+  endif()
+  add_library(PDM3::TetGen UNKNOWN IMPORTED)
+  set_target_properties(PDM3::TetGen PROPERTIES
+    IMPORTED_LOCATION "${PDM3_TETGEN_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${PDM3_TETGEN_INCLUDE_DIR}"
+    INTERFACE_COMPILE_DEFINITIONS "TETLIBRARY;CGAL_PDM3_HAS_TETGEN")
 endif()
 
 if(NOT TARGET Polyhedral_dual_mesh_3::Polyhedral_dual_mesh_3)

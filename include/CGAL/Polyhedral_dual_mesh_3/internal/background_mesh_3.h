@@ -15,6 +15,9 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#ifndef TETLIBRARY
+#define TETLIBRARY      // tetgen.h's library interface (Debian: libtet1.5-dev, link -ltet)
+#endif
 #include <tetgen.h>
 
 #include <algorithm>
