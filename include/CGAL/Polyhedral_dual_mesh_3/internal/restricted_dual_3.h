@@ -74,7 +74,7 @@ public:
   double small_cell_ratio = 0.05;
   /// Boundary pieces of one cell on one smooth patch become one face if no piece
   /// turns more than this from the face's mean normal.
-  double max_warp_degrees = 12;
+  double max_warp_degrees = 20;
   /// Pieces below this fraction of a face's area do not count in its warp.
   double small_piece_fraction = 0.05;
 
