@@ -23,7 +23,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
 #include <map>
 #include <stdexcept>
@@ -124,12 +123,14 @@ public:
     return std::min(4 * std::int64_t(t) + k, 4 * std::int64_t(n) + kn);
   }
 
+  /// The bounding box of the tets' points.
+  const Bbox_3& bbox() const { return box_; }
+
   IK::Point_3 P(int v) const { return IK::Point_3(points[v][0], points[v][1], points[v][2]); }
 
 private:
   const Triangle_surface_3& surface_;
   Bbox_3 box_;
-  static bool getenv_quality() { const char* e = std::getenv("PDM3_BG_PLAIN"); return !(e && *e == '1'); }
   long n_[3] = {1, 1, 1};
   double cell_size_ = 1;
   std::vector<std::vector<int> > grid_;
@@ -138,7 +139,7 @@ private:
 
   void tetrahedralize_surface()
   {
-    tetgenio in, out;
+    tetgenio in;
     in.firstnumber = 0;
     in.numberofpoints = int(surface_.points.size());
     in.pointlist = new REAL[3 * surface_.points.size()];
@@ -157,20 +158,26 @@ private:
       for(int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = int(surface_.triangles[t][k]);
     }
     // quality tets (radius-edge ratio 2, Steiner points inside only) keep the pieces
-    // few and the tets' boxes tight; without quality if TetGen cannot
+    // few and the tets' boxes tight; without quality if TetGen cannot (into a fresh
+    // output: a failed run may have filled part of the first one)
     char quality[] = "pYq2.0Qnz", plain[] = "pYQnz";
-    bool done = false;
-    if(getenv_quality()) {
-      try { tetrahedralize(quality, &in, &out); done = true; } catch(...) { done = false; }
-    }
-    if(!done) {
+    tetgenio first, second;
+    tetgenio* out = &first;
+    try {
+      tetrahedralize(quality, &in, &first);
+    } catch(...) {
       try {
-        tetgenio retry;
-        tetrahedralize(plain, &in, &out);
+        tetrahedralize(plain, &in, &second);
+        out = &second;
       } catch(...) {
         throw std::runtime_error("TetGen could not tetrahedralize the surface (it may self-intersect or be too thin)");
       }
     }
+    read_tetgen_output(*out);
+  }
+
+  void read_tetgen_output(const tetgenio& out)
+  {
     for(int i = 0; i < out.numberofpoints; ++i)
       points.push_back({{out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]}});
     if(points.size() < surface_.points.size())

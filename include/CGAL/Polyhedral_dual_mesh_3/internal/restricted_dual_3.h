@@ -81,7 +81,6 @@ public:
   /// Region of each cell id.
   const std::vector<int>& cell_regions() const { return cell_region_; }
   std::size_t number_of_cut_cells() const { return cut_sites_; }
-  std::size_t number_of_absorbed_cells() const { return absorbed_; }
 
 private:
   using Base::sites_;
@@ -114,7 +113,6 @@ private:
   std::vector<std::int64_t> face_key_;       // plane of each raw face, for merging
   std::vector<int> triangle_plane_;          // coplanar class of each triangle
   std::size_t cut_sites_ = 0;
-  std::size_t absorbed_ = 0;
 
   enum Key_kind : std::int64_t { K_NEIGHBOR = 0, K_TRIANGLE = 1, K_CUT = 2, K_PATCH = 3 };
   static std::int64_t make_key(Key_kind k, std::int64_t id) { return id * 4 + std::int64_t(k); }
@@ -214,22 +212,13 @@ private:
     dt_.incident_cells(handle_[s], std::back_inserter(cells));
     Bbox_3 b = handle_[s]->point().bbox();
     for(Cell_handle c : cells) {
-      if(dt_.is_infinite(c)) return bg_box();
+      if(dt_.is_infinite(c)) return bg_.bbox();
       b += this->circumcenter(c).bbox();
     }
     const double m = 1e-6 * this->spacing_;
     return Bbox_3(b.xmin() - m, b.ymin() - m, b.zmin() - m, b.xmax() + m, b.ymax() + m, b.zmax() + m);
   }
 
-  Bbox_3 bg_box() const
-  {
-    Bbox_3 b;
-    for(const auto& p : bg_.points) b += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
-    return b;
-  }
-
-  // Does segment ab (a cut's concave segment) reach into P? Only decides whether a
-  // cut is worth making, never the cells' combinatorics.
   void build_pieces()
   {
     const std::size_t n = sites_.size();
@@ -601,7 +590,6 @@ private:
       if(target == c || volume[c] >= small_cell_ratio * biggest) continue;
       root[c] = target;
       volume[target] += volume[c];
-      ++absorbed_;
     }
     std::vector<Raw_face> kept;
     std::vector<std::int64_t> keys;
@@ -719,7 +707,7 @@ private:
           if(j == i || !alive[j] || !share_edge(faces[i], faces[j])) continue;
           std::vector<Vec> n = normals[i];
           n.insert(n.end(), normals[j].begin(), normals[j].end());
-          if(!within_warp(n)) continue;
+          if(!within_warp(n, small_piece_fraction)) continue;
           std::vector<int> loop;
           const std::vector<const Raw_face*> pair{&faces[i], &faces[j]};
           std::vector<std::pair<int, int> > cancelled;
@@ -794,7 +782,9 @@ private:
     return false;
   }
 
-  bool within_warp(const std::vector<Vec>& a) const
+  /// Does every piece of area above `exempt` times the total turn less than the warp
+  /// limit from the mean normal?
+  bool within_warp(const std::vector<Vec>& a, double exempt) const
   {
     Vec total{{0, 0, 0}};
     for(const Vec& v : a) for(int k = 0; k < 3; ++k) total[k] += v[k];
@@ -804,27 +794,18 @@ private:
     for(const Vec& v : a) sum += std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     for(const Vec& v : a) {   // a sliver barely bends the face it joins: only pieces of weight count
       const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      if(l > small_piece_fraction * sum && (v[0] * total[0] + v[1] * total[1] + v[2] * total[2]) < c * l * lt) return false;
+      if(l > exempt * sum && (v[0] * total[0] + v[1] * total[1] + v[2] * total[2]) < c * l * lt) return false;
     }
     return true;
   }
 
+  // All pieces count here (glued all at once); the pairwise merge exempts slivers.
   bool flat_enough(const std::vector<const Raw_face*>& group) const
   {
     const Vec o = registry_.coordinates[group[0]->vertices[0]];
-    Vec total{{0, 0, 0}};
     std::vector<Vec> a;
-    for(const Raw_face* f : group) {
-      a.push_back(area_vector(*f, o));
-      for(int k = 0; k < 3; ++k) total[k] += a.back()[k];
-    }
-    const double lt = std::sqrt(total[0] * total[0] + total[1] * total[1] + total[2] * total[2]);
-    const double c = std::cos(max_warp_degrees * 3.14159265358979323846 / 180);
-    for(const Vec& v : a) {
-      const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-      if(l > 0 && (v[0] * total[0] + v[1] * total[1] + v[2] * total[2]) < c * l * lt) return false;
-    }
-    return true;
+    for(const Raw_face* f : group) a.push_back(area_vector(*f, o));
+    return within_warp(a, 0);
   }
 
   static bool single_loop(const std::vector<const Raw_face*>& group, std::vector<int>& loop,
