@@ -5,6 +5,8 @@
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
+#include <CGAL/Polyhedral_dual_mesh_3/make_baffles.h>
+#include <CGAL/Polyhedral_dual_mesh_3/split_regions.h>
 
 #include <algorithm>
 #include <array>
@@ -509,18 +511,20 @@ void test_shared_geometry(const fs::path& geometry)
 // Writers
 // ---------------------------------------------------------------------------
 
-void run_check_mesh(const fs::path& case_dir)
+/// Runs checkMesh on `case_dir` (on its region `region` if not empty) and expects
+/// "Mesh OK" with `cells` cells.
+void run_check_mesh(const fs::path& case_dir, std::size_t cells = 2, const std::string& region = std::string())
 {
   if(!fs::exists("/usr/bin/checkMesh")) { std::cout << "checkMesh not found: skipped\n"; return; }
-  const fs::path log = case_dir.string() + ".log";
+  const fs::path log = case_dir.string() + (region.empty() ? "" : "." + region) + ".log";
   const std::string command = "WM_PROJECT_DIR=/usr/share/openfoam /usr/bin/checkMesh -case '" + case_dir.string()
-                              + "' > '" + log.string() + "' 2>&1";
+                              + "'" + (region.empty() ? "" : " -region " + region) + " > '" + log.string() + "' 2>&1";
   const int status = std::system(command.c_str());
   const std::string output = read_text(log);
   if(output.find("Mesh OK") == std::string::npos) std::cout << output << "\n";
   PDM3_CHECK(status == 0);
   PDM3_CHECK(output.find("Mesh OK") != std::string::npos);
-  PDM3_CHECK(output.find("cells:            2") != std::string::npos);
+  PDM3_CHECK(output.find("cells:            " + std::to_string(cells) + "\n") != std::string::npos);
 }
 
 void test_writers(const fs::path& dir)
@@ -559,6 +563,200 @@ void test_writers(const fs::path& dir)
   PDM3_CHECK(read_text(vtp).find("NumberOfPolys=\"10\"") != std::string::npos);
 }
 
+// ---------------------------------------------------------------------------
+// Baffles and region meshes
+// ---------------------------------------------------------------------------
+
+/// Four unit hexes along x: regions left (cells 0, 1) and right (2, 3); face zone
+/// "interface" on the face between cells 1 and 2 (as oriented, flip 0) and "thin" on the
+/// face between cells 0 and 1 (against the zone, flip 1).
+PDM::Polyhedral_mesh_3 make_two_region_block()
+{
+  PDM::Polyhedral_mesh_3 m = make_block(4);
+  m.region_names = {"left", "right"};
+  m.cell_region = {0, 0, 1, 1};
+  PDM::Polyhedral_mesh_3::Face_zone interface, thin;
+  interface.name = "interface";
+  interface.faces = {1};
+  interface.flip = {0};
+  thin.name = "thin";
+  thin.faces = {0};
+  thin.flip = {1};
+  m.face_zones = {interface, thin};
+  return m;
+}
+
+std::size_t patch_index(const PDM::Polyhedral_mesh_3& m, const std::string& name)
+{
+  for(std::size_t p = 0; p < m.patches.size(); ++p)
+    if(m.patches[p].name == name) return p;
+  std::cerr << "no patch " << name << "\n";
+  std::exit(EXIT_FAILURE);
+}
+
+/// Sorted point coordinates of face `f` (to compare faces of different meshes).
+std::vector<Point> face_points(const PDM::Polyhedral_mesh_3& m, std::size_t f)
+{
+  std::vector<Point> p;
+  for(std::size_t id : m.faces[f]) p.push_back(m.points[id]);
+  std::sort(p.begin(), p.end());
+  return p;
+}
+
+void check_valid(const PDM::Polyhedral_mesh_3& m, double volume)
+{
+  std::string problem;
+  if(!PDM::check_mesh_topology(m, problem)) std::cerr << problem << "\n";
+  PDM3_CHECK(PDM::check_mesh_topology(m, problem));
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  PDM3_CHECK(q.non_closed_cells == 0 && q.negative_volume_cells == 0 && q.wrongly_oriented_faces == 0);
+  PDM3_CHECK(near(q.total_volume, volume));
+}
+
+void test_baffles(const fs::path& dir)
+{
+  const PDM::Polyhedral_mesh_3 block = make_two_region_block();
+  check_valid(block, 4);
+  const PDM::Polyhedral_mesh_3 b = PDM::make_baffles(block);
+  check_valid(b, 4);
+  // 3 internal faces, 2 of them in zones: 1 internal face left, 2 x 2 new boundary faces
+  PDM3_CHECK(block.faces.size() == 21 && b.faces.size() == 23 && b.neighbour.size() == 1);
+  PDM3_CHECK(b.owner[0] == 2 && b.neighbour[0] == 3);
+  PDM3_CHECK(b.number_of_cells == 4 && b.points.size() == block.points.size() && b.points == block.points);
+  PDM3_CHECK(b.face_zones.empty() && b.cell_region == block.cell_region && b.region_names == block.region_names);
+  PDM3_CHECK(b.patches.size() == 8);
+  for(std::size_t p = 0; p < 4; ++p)   // the old patches keep their faces
+  {
+    PDM3_CHECK(b.patches[p].name == block.patches[p].name && b.patches[p].size == block.patches[p].size);
+    for(std::size_t k = 0; k < b.patches[p].size; ++k)
+      PDM3_CHECK(b.faces[b.patches[p].start + k] == block.faces[block.patches[p].start + k]);
+  }
+  const std::size_t im = patch_index(b, "interface_master"), is = patch_index(b, "interface_slave");
+  const std::size_t tm = patch_index(b, "thin_master"), ts = patch_index(b, "thin_slave");
+  PDM3_CHECK(im == 4 && is == 5 && tm == 6 && ts == 7);
+  for(std::size_t p = 4; p < 8; ++p) PDM3_CHECK(b.patches[p].size == 1 && b.patches[p].type == "wall");
+  // master: oriented as the zone, out of the cell behind it; slave: reversed, the other cell
+  PDM3_CHECK(b.faces[b.patches[im].start] == block.faces[1] && b.owner[b.patches[im].start] == 1);
+  PDM3_CHECK(b.owner[b.patches[is].start] == 2);
+  PDM3_CHECK(b.faces[b.patches[ts].start] == block.faces[0] && b.owner[b.patches[ts].start] == 0);
+  PDM3_CHECK(b.owner[b.patches[tm].start] == 1);
+  // patch areas equal the zone area on both sides
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(b);
+  for(std::size_t p = 4; p < 8; ++p) PDM3_CHECK(near(q.patch_area[p], 1));
+  PDM3_CHECK(near(q.patch_area[patch_index(b, "fixedWalls")], 12));
+  // no zone: nothing to do
+  const PDM::Polyhedral_mesh_3 plain = make_block(2), same = PDM::make_baffles(plain);
+  PDM3_CHECK(same.faces == plain.faces && same.patches.size() == plain.patches.size());
+
+  // a face listed twice is one baffle; two faces on the same points are refused otherwise
+  PDM::Polyhedral_mesh_3 twice = make_two_region_block();
+  twice.face_zones[1].faces = {1, 0};
+  twice.face_zones[1].flip = {0, 1};
+  const PDM::Polyhedral_mesh_3 bt = PDM::make_baffles(twice);
+  check_valid(bt, 4);
+  PDM3_CHECK(bt.faces.size() == 23 && bt.patches[patch_index(bt, "thin_master")].size == 1);
+  PDM::Polyhedral_mesh_3 bad = b;
+  bad.faces[bad.patches[is].start] = bad.faces[bad.patches[im].start];   // same order: not a baffle
+  std::string problem;
+  PDM3_CHECK(!PDM::check_mesh_topology(bad, problem));
+
+  std::string error;
+  const fs::path baffle_case = dir / "baffle_case";
+  PDM3_CHECK(PDM::IO::write_openfoam(baffle_case.string(), b, false, error));
+  const std::string boundary = read_text(baffle_case / "constant/polyMesh/boundary");
+  PDM3_CHECK(boundary.find("interface_slave\n    {\n        type            wall;") != std::string::npos);
+  PDM3_CHECK(boundary.find("inlet\n    {\n        type            patch;") != std::string::npos);
+  PDM3_CHECK(!fs::exists(baffle_case / "constant/polyMesh/faceZones"));
+  run_check_mesh(baffle_case, 4);
+  std::cout << "baffles: " << b.faces.size() << " faces, " << b.neighbour.size() << " internal, "
+            << b.patches.size() << " patches\n";
+}
+
+void test_split_regions(const fs::path& dir)
+{
+  const PDM::Polyhedral_mesh_3 block = make_two_region_block();
+  const std::vector<PDM::Polyhedral_mesh_3> parts = PDM::split_regions(block);
+  PDM3_CHECK(parts.size() == 2);
+  PDM3_CHECK(parts[0].region_names == std::vector<std::string>{"left"});
+  PDM3_CHECK(parts[1].region_names == std::vector<std::string>{"right"});
+  std::size_t internal = 0;
+  for(std::size_t r = 0; r < 2; ++r)
+  {
+    const PDM::Polyhedral_mesh_3& m = parts[r];
+    check_valid(m, 2);   // the volume of each region is kept
+    PDM3_CHECK(m.number_of_cells == 2 && m.cell_region == std::vector<int>(2, 0));
+    PDM3_CHECK(m.points.size() == 12);   // compacted: the 2 hexes' points only
+    PDM3_CHECK(m.faces.size() == 11 && m.neighbour.size() == 1);
+    internal += m.neighbour.size();
+    const std::string me = r == 0 ? "left" : "right", other = r == 0 ? "right" : "left";
+    const PDM::Polyhedral_mesh_3::Patch& ip = m.patches.back();
+    PDM3_CHECK(ip.name == me + "_to_" + other && ip.type == "mappedWall" && ip.size == 1);
+    PDM3_CHECK(ip.entries.size() == 3 && ip.entries[1].second == other && ip.entries[2].second == other + "_to_" + me);
+    PDM3_CHECK(face_points(m, ip.start) == face_points(block, 1));
+    const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+    PDM3_CHECK(near(q.patch_area.back(), 1) && near(q.patch_area[patch_index(m, "fixedWalls")], 6));
+    PDM3_CHECK(m.patches.size() == 4);   // inlet or outlet (the other is empty), lid, walls, interface
+  }
+  PDM3_CHECK(internal == block.neighbour.size() - 1);   // only the face between the regions left the inside
+  PDM3_CHECK(parts[0].patches[0].name == "inlet" && parts[1].patches[0].name == "outlet");
+  PDM3_CHECK(parts[0].owner[parts[0].patches.back().start] == 1 && parts[1].owner[parts[1].patches.back().start] == 0);
+  // the zone inside "left" stays, the one between the regions goes
+  PDM3_CHECK(parts[0].face_zones.size() == 1 && parts[0].face_zones[0].name == "thin");
+  PDM3_CHECK(parts[0].face_zones[0].faces == std::vector<std::size_t>{0} && parts[0].face_zones[0].flip[0] == 1);
+  PDM3_CHECK(parts[1].face_zones.empty());
+
+  // interleaved regions: cells renumbered, internal faces still upper-triangular
+  PDM::Polyhedral_mesh_3 striped = make_block(4);
+  striped.region_names = {"even", "odd"};
+  striped.cell_region = {0, 1, 0, 1};
+  for(const PDM::Polyhedral_mesh_3& m : PDM::split_regions(striped))
+  {
+    check_valid(m, 2);
+    PDM3_CHECK(m.neighbour.empty() && m.points.size() == 16);
+  }
+  // one region: one mesh named as the region; a region without cells: no mesh
+  const std::vector<PDM::Polyhedral_mesh_3> one = PDM::split_regions(make_block(2));
+  PDM3_CHECK(one.size() == 1 && one[0].region_names[0] == "fluid" && one[0].faces == make_block(2).faces);
+  PDM::Polyhedral_mesh_3 unused = make_block(2);
+  unused.region_names = {"fluid", "empty"};
+  PDM3_CHECK(PDM::split_regions(unused).size() == 1);
+  // split, then baffle inside a region
+  const PDM::Polyhedral_mesh_3 left_baffled = PDM::make_baffles(parts[0]);
+  check_valid(left_baffled, 2);
+  PDM3_CHECK(left_baffled.neighbour.empty() && left_baffled.faces.size() == 12);
+
+  std::string error;
+  const fs::path regions_case = dir / "regions_case";
+  PDM3_CHECK(PDM::IO::write_openfoam_regions(regions_case.string(), parts, false, error));
+  for(const char* r : {"left", "right"})
+  {
+    PDM3_CHECK(fs::exists(regions_case / "constant" / r / "polyMesh/faces"));
+    PDM3_CHECK(fs::exists(regions_case / "system" / r / "fvSchemes") && fs::exists(regions_case / "system" / r / "fvSolution"));
+    PDM3_CHECK(!fs::exists(regions_case / "constant" / r / "polyMesh/cellZones"));
+  }
+  PDM3_CHECK(fs::exists(regions_case / "system/controlDict") && !fs::exists(regions_case / "constant/polyMesh"));
+  PDM3_CHECK(read_text(regions_case / "constant/regionProperties").find("fluid       (left right)") != std::string::npos);
+  const std::string boundary = read_text(regions_case / "constant/left/polyMesh/boundary");
+  PDM3_CHECK(boundary.find("type            mappedWall;") != std::string::npos);
+  PDM3_CHECK(boundary.find("samplePatch     right_to_left;") != std::string::npos);
+  PDM3_CHECK(fs::exists(regions_case / "constant/left/polyMesh/faceZones"));
+  run_check_mesh(regions_case, 2, "left");
+  run_check_mesh(regions_case, 2, "right");
+  // binary, replacing the previous case
+  PDM3_CHECK(PDM::IO::write_openfoam_regions(regions_case.string(), parts, true, error));
+  run_check_mesh(regions_case, 2, "right");
+  // refused: bad or repeated names, no region; nothing is written
+  std::vector<PDM::Polyhedral_mesh_3> twins = {parts[0], parts[0]};
+  PDM3_CHECK(!PDM::IO::write_openfoam_regions((dir / "twins").string(), twins, false, error) && !fs::exists(dir / "twins"));
+  twins.resize(1);
+  twins[0].region_names[0] = "a b";
+  PDM3_CHECK(!PDM::IO::write_openfoam_regions((dir / "blank").string(), twins, false, error) && !fs::exists(dir / "blank"));
+  twins[0].region_names[0] = "region0";   // OpenFOAM's default region, read from constant/polyMesh
+  PDM3_CHECK(!PDM::IO::write_openfoam_regions((dir / "default").string(), twins, false, error) && !fs::exists(dir / "default"));
+  PDM3_CHECK(!PDM::IO::write_openfoam_regions((dir / "none").string(), {}, false, error));
+  std::cout << "split regions: " << parts[0].faces.size() << " + " << parts[1].faces.size() << " faces\n";
+}
+
 int main(int argc, char** argv)
 {
   std::random_device device;
@@ -573,6 +771,8 @@ int main(int argc, char** argv)
   if(argc > 1) { test_shared_geometry(argv[1]); test_shared_tetgen(argv[1], dir); }
   else std::cout << "no geometry directory given: shared geometry tests skipped\n";
   test_writers(dir);
+  test_baffles(dir);
+  test_split_regions(dir);
 
   std::error_code ec;
   fs::remove_all(dir, ec);

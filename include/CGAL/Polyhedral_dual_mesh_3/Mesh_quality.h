@@ -379,10 +379,26 @@ struct Sorted_face_hash
   }
 };
 
+/// Whether boundary faces `a` and `b` are a baffle: the same points in opposite cyclic
+/// orders, owned by two different cells.
+inline bool is_baffle_pair(const Polyhedral_mesh_3& mesh, std::size_t a, std::size_t b)
+{
+  const std::size_t ni = mesh.neighbour.size();
+  if(a < ni || b < ni || mesh.owner[a] == mesh.owner[b]) return false;
+  const std::vector<std::size_t> &fa = mesh.faces[a], &fb = mesh.faces[b];
+  const std::size_t n = fa.size();
+  if(fb.size() != n) return false;
+  const std::size_t shift = std::size_t(std::find(fb.begin(), fb.end(), fa[0]) - fb.begin());
+  if(shift == n) return false;
+  for(std::size_t i = 0; i < n; ++i)
+    if(fb[(shift + n - i) % n] != fa[i]) return false;
+  return true;
+}
+
 inline bool check_duplicates_and_unused(const Polyhedral_mesh_3& mesh, std::string& problem)
 {
   std::unordered_map<std::vector<std::size_t>, std::size_t, Sorted_face_hash> seen;
-  std::vector<bool> used(mesh.points.size(), false);
+  std::vector<bool> used(mesh.points.size(), false), paired(mesh.faces.size(), false);
   for(std::size_t f = 0; f < mesh.faces.size(); ++f)
   {
     std::vector<std::size_t> key = mesh.faces[f];
@@ -390,8 +406,11 @@ inline bool check_duplicates_and_unused(const Polyhedral_mesh_3& mesh, std::stri
     std::sort(key.begin(), key.end());
     const auto inserted = seen.emplace(key, f);
     if(!inserted.second)
-      return fail(problem, "faces " + std::to_string(inserted.first->second) + " and " + std::to_string(f)
-                           + " have the same points");
+    {
+      const std::size_t g = inserted.first->second;
+      if(!paired[g] && is_baffle_pair(mesh, g, f)) { paired[g] = paired[f] = true; continue; }
+      return fail(problem, "faces " + std::to_string(g) + " and " + std::to_string(f) + " have the same points");
+    }
   }
   for(std::size_t p = 0; p < used.size(); ++p)
     if(!used[p]) return fail(problem, "point " + std::to_string(p) + " is not used by any face");
@@ -467,7 +486,8 @@ inline void print_mesh_quality(std::ostream& os, const Mesh_quality& q, const Po
 \brief Checks the topology of `mesh`: point indices in range, at least 3 distinct points
 per face, owner < neighbour, upper-triangular internal face order, contiguous patches,
 every cell closed (each of its edges used once in each direction by its outward
-oriented faces), no two faces with the same point set, no unused point.
+oriented faces), no two faces with the same point set (except the two boundary faces of a
+baffle, see `make_baffles()`: reversed, owned by different cells), no unused point.
 Returns false with `problem` describing the first failure.
 */
 inline bool check_mesh_topology(const Polyhedral_mesh_3& mesh, std::string& problem)

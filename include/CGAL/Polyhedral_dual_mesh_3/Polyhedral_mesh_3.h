@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -33,14 +34,23 @@ namespace Polyhedral_dual_meshes_3 {
 - `face_zones` name the internal faces that lie on an internal surface of the
   input (OpenFOAM faceZones); `flip[k]` is 1 when face `faces[k]` points against
   the input triangles' orientation.
+
+`make_baffles()` and `split_regions()` derive meshes with internal surfaces turned into
+boundary patches and with one mesh per region.
 */
 struct Polyhedral_mesh_3
 {
+  /// A boundary patch. `type` is the OpenFOAM patch type; if it is empty, the writer
+  /// picks `wall` for names containing "wall" (or "Wall") and `patch` otherwise.
+  /// `entries` are further (keyword, value) lines of the patch's `boundary` dictionary,
+  /// e.g. ("sampleRegion", "solid") for a `mappedWall`.
   struct Patch
   {
     std::string name;
     std::size_t start = 0;
     std::size_t size = 0;
+    std::string type;
+    std::vector<std::pair<std::string, std::string> > entries;
   };
 
   std::vector<std::array<double, 3> > points;

@@ -12,6 +12,8 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +22,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -128,17 +131,31 @@ inline void write_faces(std::ostream& os, const Polyhedral_mesh_3& mesh, bool bi
 inline bool is_wall_name(const std::string& name) { return name.find("wall") != std::string::npos
                                                             || name.find("Wall") != std::string::npos; }
 
+/// The patch's type: its own, else `wall` if the name says so, else `patch`.
+inline std::string patch_type(const Polyhedral_mesh_3::Patch& p)
+{
+  if(!p.type.empty()) return p.type;
+  return is_wall_name(p.name) ? "wall" : "patch";
+}
+
 inline void write_boundary(std::ostream& os, const Polyhedral_mesh_3& mesh)
 {
   os << mesh.patches.size() << "\n(\n";
   for(const Polyhedral_mesh_3::Patch& p : mesh.patches)
   {
-    const bool wall = is_wall_name(p.name);
+    const std::string type = patch_type(p);
     os << "    " << p.name << "\n    {\n"
-       << "        type            " << (wall ? "wall" : "patch") << ";\n";
-    if(wall) os << "        inGroups        List<word> 1(wall);\n";
+       << "        type            " << type << ";\n";
+    if(type == "wall" || type == "mappedWall") os << "        inGroups        List<word> 1(wall);\n";
     os << "        nFaces          " << p.size << ";\n"
-       << "        startFace       " << p.start << ";\n    }\n";
+       << "        startFace       " << p.start << ";\n";
+    for(const std::pair<std::string, std::string>& e : p.entries)
+    {
+      os << "        " << e.first;
+      for(std::size_t k = e.first.size(); k < 16; ++k) os << ' ';
+      os << (e.first.size() >= 16 ? " " : "") << e.second << ";\n";
+    }
+    os << "    }\n";
   }
   os << ")";
 }
@@ -234,10 +251,10 @@ inline bool check_writable_mesh(const Polyhedral_mesh_3& mesh, std::string& erro
   return true;
 }
 
+/// Writes the polyMesh files of `mesh` into `dir`; `loc` is the location named in the headers.
 inline bool write_poly_mesh(const std::filesystem::path& dir, const Polyhedral_mesh_3& mesh, bool binary,
-                            std::string& error)
+                            std::string& error, const std::string& loc = "constant/polyMesh")
 {
-  const std::string loc = "constant/polyMesh";
   return write_foam_file(dir / "points", foam_header("vectorField", loc, "points", binary),
                          [&](std::ostream& os) { write_points(os, mesh, binary); }, error)
       && write_foam_file(dir / "faces", foam_header(binary ? "faceCompactList" : "faceList", loc, "faces", binary),
@@ -256,14 +273,24 @@ inline bool write_poly_mesh(const std::filesystem::path& dir, const Polyhedral_m
                              [&](std::ostream& os) { write_face_zones(os, mesh); }, error));
 }
 
-inline bool write_system_files(const std::filesystem::path& dir, std::string& error)
+inline bool write_control_dict(const std::filesystem::path& dir, std::string& error)
 {
   return write_foam_file(dir / "controlDict", foam_header("dictionary", "system", "controlDict", false),
-                         [](std::ostream& os) { os << control_dict_body(); }, error)
-      && write_foam_file(dir / "fvSchemes", foam_header("dictionary", "system", "fvSchemes", false),
+                         [](std::ostream& os) { os << control_dict_body(); }, error);
+}
+
+/// fvSchemes and fvSolution into `dir`, whose location in the case is `loc`.
+inline bool write_fv_files(const std::filesystem::path& dir, std::string& error, const std::string& loc = "system")
+{
+  return write_foam_file(dir / "fvSchemes", foam_header("dictionary", loc, "fvSchemes", false),
                          [](std::ostream& os) { os << fv_schemes_body(); }, error)
-      && write_foam_file(dir / "fvSolution", foam_header("dictionary", "system", "fvSolution", false),
+      && write_foam_file(dir / "fvSolution", foam_header("dictionary", loc, "fvSolution", false),
                          [](std::ostream& os) { os << fv_solution_body(); }, error);
+}
+
+inline bool write_system_files(const std::filesystem::path& dir, std::string& error)
+{
+  return write_control_dict(dir, error) && write_fv_files(dir, error);
 }
 
 /// A path `base + ".tmp-XXXXXXXX"` (or `.old-`) that does not exist yet.
@@ -313,6 +340,58 @@ inline bool install_case(const std::filesystem::path& tmp, const std::filesystem
   return true;
 }
 
+/// Normalises `case_dir` (no trailing '/'), checks that it may be replaced, lets
+/// `fill(tmp, error)` write the case into a fresh temporary sibling directory and renames
+/// that to `case_dir`; on failure nothing is left behind.
+template <class Fill>
+bool write_case_atomically(const std::string& case_dir, Fill fill, std::string& error)
+{
+  namespace fs = std::filesystem;
+  fs::path dir(case_dir);
+  while(!dir.empty() && !dir.has_filename()) dir = dir.parent_path();   // drop trailing '/'
+  if(dir.empty()) { error = "empty case directory name"; return false; }
+  if(!is_replaceable_case(dir))
+  { error = case_dir + " exists and is not an OpenFOAM case: not replaced"; return false; }
+
+  const fs::path tmp = unused_sibling(dir, ".tmp-");
+  std::error_code ec;
+  fs::create_directories(tmp, ec);
+  if(ec) { error = "cannot create " + tmp.string() + ": " + ec.message(); fs::remove_all(tmp, ec); return false; }
+  const bool ok = fill(tmp, error) && install_case(tmp, dir, error);
+  if(!ok) fs::remove_all(tmp, ec);
+  return ok;
+}
+
+inline bool make_directories(const std::filesystem::path& dir, std::string& error)
+{
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if(ec) { error = "cannot create " + dir.string() + ": " + ec.message(); return false; }
+  return true;
+}
+
+/// Whether `name` can be an OpenFOAM word and a directory name.
+inline bool is_foam_word(const std::string& name)
+{
+  if(name.empty() || name == "." || name == "..") return false;
+  for(char c : name)
+    if(std::isspace(static_cast<unsigned char>(c)) || std::string("\"'/\\;{}()").find(c) != std::string::npos)
+      return false;
+  return true;
+}
+
+/// `constant/regionProperties`: every region listed as a fluid, no solid.
+inline bool write_region_properties(const std::filesystem::path& dir, const std::vector<std::string>& names,
+                                    std::string& error)
+{
+  return write_foam_file(dir / "regionProperties", foam_header("dictionary", "constant", "regionProperties", false),
+                         [&](std::ostream& os) {
+                           os << "regions\n(\n    fluid       (";
+                           for(std::size_t r = 0; r < names.size(); ++r) os << (r ? " " : "") << names[r];
+                           os << ")\n    solid       ()\n);";
+                         }, error);
+}
+
 } // namespace internal
 
 /*!
@@ -322,32 +401,69 @@ owner,neighbour,boundary}` (plus `cellZones`, one zone per region, if there is m
 one region) and minimal `system/{controlDict,fvSchemes,fvSolution}`.
 
 ASCII uses full double precision; binary writes `faceCompactList` faces, 32-bit labels
-and 64-bit scalars. Patches whose name contains "wall" get type `wall`, the others
-`patch`. The case is written into a temporary sibling directory that replaces
+and 64-bit scalars. A patch is written with its `Polyhedral_mesh_3::Patch::type` and
+`entries` if it has a type; else patches whose name contains "wall" get type `wall`, the
+others `patch`. Face zones are written as `faceZones`. The case is written into a temporary sibling directory that replaces
 `case_dir` (an empty directory or a previous case) only when complete.
 */
 inline bool write_openfoam(const std::string& case_dir, const Polyhedral_mesh_3& mesh, bool binary,
                            std::string& error)
 {
-  namespace fs = std::filesystem;
   if(!internal::check_writable_mesh(mesh, error)) return false;
-  fs::path dir(case_dir);
-  while(!dir.empty() && !dir.has_filename()) dir = dir.parent_path();   // drop trailing '/'
-  if(dir.empty()) { error = "empty case directory name"; return false; }
-  if(!internal::is_replaceable_case(dir))
-  { error = case_dir + " exists and is not an OpenFOAM case: not replaced"; return false; }
+  return internal::write_case_atomically(case_dir, [&](const std::filesystem::path& tmp, std::string& err) {
+    return internal::make_directories(tmp / "constant" / "polyMesh", err)
+        && internal::make_directories(tmp / "system", err)
+        && internal::write_poly_mesh(tmp / "constant" / "polyMesh", mesh, binary, err)
+        && internal::write_system_files(tmp / "system", err);
+  }, error);
+}
 
-  const fs::path tmp = internal::unused_sibling(dir, ".tmp-");
-  std::error_code ec;
-  fs::create_directories(tmp / "constant" / "polyMesh", ec);
-  if(!ec) fs::create_directories(tmp / "system", ec);
-  if(ec) { error = "cannot create " + tmp.string() + ": " + ec.message(); fs::remove_all(tmp, ec); return false; }
+/*!
+\ingroup PkgPolyhedralDualMesh3IO
+\brief Writes the meshes `regions` (e.g. from `split_regions()`) as one multi-region
+OpenFOAM case `case_dir`, the layout of `splitMeshRegions` and `chtMultiRegionFoam`:
+- `constant/R/polyMesh/...` for each region `R` (its name is `regions[i].region_names[0]`),
+  written as `write_openfoam()` writes `constant/polyMesh`;
+- `system/R/{fvSchemes,fvSolution}` for each region and one `system/controlDict`;
+- `constant/regionProperties` listing every region as a fluid:
+  `regions ( fluid (R1 R2 ...) solid () );` (the list form of OpenFOAM v1912 and later);
+  move the solid regions by hand for `chtMultiRegionFoam`.
 
-  const bool ok = internal::write_poly_mesh(tmp / "constant" / "polyMesh", mesh, binary, error)
-               && internal::write_system_files(tmp / "system", error)
-               && internal::install_case(tmp, dir, error);
-  if(!ok) fs::remove_all(tmp, ec);
-  return ok;
+Run OpenFOAM's tools with `-region R` (e.g. `checkMesh -case case_dir -region R`). Region
+names must be distinct OpenFOAM words (no blank, quote, slash, `;`, braces or brackets)
+other than `region0`, which OpenFOAM takes for its default region, read from
+`constant/polyMesh`; `false` is returned otherwise, or if `regions` is empty. The case is written into a
+temporary sibling directory that replaces `case_dir` (an empty directory or a previous
+case) only when complete.
+*/
+inline bool write_openfoam_regions(const std::string& case_dir, const std::vector<Polyhedral_mesh_3>& regions,
+                                   bool binary, std::string& error)
+{
+  namespace fs = std::filesystem;
+  if(regions.empty()) { error = "no region to write"; return false; }
+  std::vector<std::string> names;
+  for(const Polyhedral_mesh_3& mesh : regions)
+  {
+    const std::string name = mesh.region_names.empty() ? std::string() : mesh.region_names[0];
+    if(!internal::is_foam_word(name)) { error = "region name '" + name + "' is not a valid OpenFOAM word"; return false; }
+    if(name == "region0")
+    { error = "a region may not be named region0: OpenFOAM reads that region from constant/polyMesh"; return false; }
+    if(std::find(names.begin(), names.end(), name) != names.end()) { error = "two regions named " + name; return false; }
+    if(!internal::check_writable_mesh(mesh, error)) { error = "region " + name + ": " + error; return false; }
+    names.push_back(name);
+  }
+  return internal::write_case_atomically(case_dir, [&](const fs::path& tmp, std::string& err) {
+    for(std::size_t r = 0; r < regions.size(); ++r)
+    {
+      const fs::path mesh_dir = tmp / "constant" / names[r] / "polyMesh";
+      if(!internal::make_directories(mesh_dir, err) || !internal::make_directories(tmp / "system" / names[r], err)
+         || !internal::write_poly_mesh(mesh_dir, regions[r], binary, err, "constant/" + names[r] + "/polyMesh")
+         || !internal::write_fv_files(tmp / "system" / names[r], err, "system/" + names[r]))
+        return false;
+    }
+    return internal::write_region_properties(tmp / "constant", names, err)
+        && internal::write_control_dict(tmp / "system", err);
+  }, error);
 }
 
 } // namespace IO
