@@ -4,6 +4,8 @@
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
+#include <CGAL/Polyhedral_dual_mesh_3/make_baffles.h>
+#include <CGAL/Polyhedral_dual_mesh_3/split_regions.h>
 
 #include <cmath>
 #include <algorithm>
@@ -45,7 +47,21 @@ const char* usage =
   "                          boundary sample too (planar pipeline; a lattice on a box gives\n"
   "                          its boxes), else the boundary is sampled as conformity needs\n"
   "  --format LIST           openfoam, vtu or openfoam,vtu (default openfoam); VTU goes to\n"
-  "                          CASE_DIR/VTK/mesh.vtu (+ boundary.vtp)\n"
+  "                          CASE_DIR/VTK/mesh.vtu (+ boundary.vtp; with --split-regions\n"
+  "                          CASE_DIR/VTK/REGION/mesh.vtu + boundary.vtp per region)\n"
+  "  --baffles               internal surfaces become baffles: each face of the faceZone Z\n"
+  "                          becomes two boundary faces, in the wall patches Z_master\n"
+  "                          (oriented as the input triangles, owned by the cells behind\n"
+  "                          them) and Z_slave (reversed, the cells in front); the faceZone\n"
+  "                          goes (default: internal faces in a faceZone)\n"
+  "  --split-regions         one mesh per region, as splitMeshRegions: constant/REGION/\n"
+  "                          polyMesh, system/REGION/fvSchemes+fvSolution, constant/\n"
+  "                          regionProperties (all regions listed as fluid); faces between\n"
+  "                          regions R and S become mappedWall patches R_to_S and S_to_R\n"
+  "                          (default: one mesh, regions as cellZones). Regions called\n"
+  "                          regionN (the default names) become domainN: OpenFOAM reads\n"
+  "                          region0 from constant/polyMesh. With --baffles, the internal\n"
+  "                          surfaces inside a region become baffles\n"
   "  --binary                binary OpenFOAM files\n"
   "  --threads N             accepted; this version runs on one thread\n"
   "  --quiet                 no progress, only errors and the one-line summary\n"
@@ -60,7 +76,7 @@ struct Arguments
   std::string output, points, format = "openfoam";
   std::vector<PDM::Triangle_surface_3::Region_seed> regions;
   PDM::Options options;
-  bool binary = false, quiet = false;
+  bool binary = false, quiet = false, baffles = false, split_regions = false;
 };
 
 [[noreturn]] void usage_error(const std::string& what)
@@ -122,6 +138,8 @@ Arguments parse(int argc, char** argv)
     else if(s == "--region") a.regions.push_back(region_seed(value()));
     else if(s == "--format") a.format = value();
     else if(s == "--binary") a.binary = true;
+    else if(s == "--baffles") a.baffles = true;
+    else if(s == "--split-regions") a.split_regions = true;
     else if(s == "--quiet") a.quiet = true;
     else if(!s.empty() && s[0] == '-') usage_error("unknown option " + s);
     else a.inputs.push_back(s);
@@ -179,23 +197,49 @@ void check_size(const PDM::Triangle_surface_3& s, double h)
   }
 }
 
-bool write_outputs(const Arguments& a, const PDM::Polyhedral_mesh_3& mesh, std::string& error)
+// Writes `mesh`, or with --split-regions the meshes `regions`, in the formats asked for.
+bool write_outputs(const Arguments& a, const PDM::Polyhedral_mesh_3& mesh,
+                   const std::vector<PDM::Polyhedral_mesh_3>& regions, std::string& error)
 {
   namespace fs = std::filesystem;
   const bool foam = a.format.find("openfoam") != std::string::npos;
   const bool vtu = a.format.find("vtu") != std::string::npos;
-  if(foam && !PDM::IO::write_openfoam(a.output, mesh, a.binary, error)) return false;
+  if(foam && !(a.split_regions ? PDM::IO::write_openfoam_regions(a.output, regions, a.binary, error)
+                               : PDM::IO::write_openfoam(a.output, mesh, a.binary, error)))
+    return false;
   if(vtu) {
     std::error_code ec;
-    fs::create_directories(fs::path(a.output) / "VTK", ec);
-    if(ec) { error = a.output + ": " + ec.message(); return false; }
-    const std::string base = (fs::path(a.output) / "VTK").string();
-    if(!PDM::IO::write_vtu(base + "/mesh.vtu", mesh, error, base + "/boundary.vtp")) {
+    bool ok = true;
+    if(!a.split_regions) {
+      fs::create_directories(fs::path(a.output) / "VTK", ec);
+      const std::string base = (fs::path(a.output) / "VTK").string();
+      ok = !ec && PDM::IO::write_vtu(base + "/mesh.vtu", mesh, error, base + "/boundary.vtp");
+    }
+    for(std::size_t r = 0; ok && a.split_regions && r < regions.size(); ++r) {
+      const fs::path dir = fs::path(a.output) / "VTK" / regions[r].region_names[0];
+      fs::create_directories(dir, ec);
+      ok = !ec && PDM::IO::write_vtu((dir / "mesh.vtu").string(), regions[r], error, (dir / "boundary.vtp").string());
+    }
+    if(ec) error = a.output + ": " + ec.message();
+    if(!ok) {
       if(!foam) fs::remove_all(a.output, ec);
       return false;
     }
   }
   return true;
+}
+
+// One line per region mesh: its size, volume and interface patches.
+void print_regions(std::ostream& os, const std::vector<PDM::Polyhedral_mesh_3>& regions)
+{
+  for(const PDM::Polyhedral_mesh_3& m : regions) {
+    const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+    os << "region " << m.region_names[0] << ": cells " << q.cells << "  faces " << q.faces << " (internal "
+       << q.internal_faces << ")  points " << q.points << "  volume " << q.total_volume;
+    for(std::size_t p = 0; p < m.patches.size(); ++p)
+      if(m.patches[p].type == "mappedWall") os << "  " << m.patches[p].name << " area " << q.patch_area[p];
+    os << "\n";
+  }
 }
 
 } // namespace
@@ -239,13 +283,44 @@ int main(int argc, char** argv)
     std::cerr << "polydual_mesh: internal error, the mesh is not valid: " << problem << "\n";
     return 3;
   }
-  if(!write_outputs(a, mesh, error)) {
+  std::vector<std::string> internal;   // internal surfaces: their triangles bound no volume
+  for(const auto& z : mesh.face_zones) internal.push_back(z.name);
+  std::vector<PDM::Polyhedral_mesh_3> regions;
+  std::vector<std::string> notes;
+  if(a.split_regions) {
+    // region0 is OpenFOAM's default region (constant/polyMesh): the default names regionN
+    // become domainN, as splitMeshRegions names unnamed regions
+    for(std::string& name : mesh.region_names)
+      if(name.size() > 6 && name.compare(0, 6, "region") == 0
+         && name.find_first_not_of("0123456789", 6) == std::string::npos) {
+        notes.push_back("--split-regions: region " + name + " is written as domain" + name.substr(6));
+        name = "domain" + name.substr(6);
+      }
+    regions = PDM::split_regions(mesh);
+    if(a.baffles) {
+      std::size_t zones = 0;
+      for(PDM::Polyhedral_mesh_3& r : regions) { zones += r.face_zones.size(); r = PDM::make_baffles(r); }
+      if(zones == 0) notes.push_back("--baffles: no internal surface inside a region, nothing to baffle");
+    }
+  }
+  else if(a.baffles) {
+    if(mesh.face_zones.empty()) notes.push_back("--baffles: the model has no internal surface, nothing to baffle");
+    mesh = PDM::make_baffles(mesh);
+  }
+  if(a.baffles || a.split_regions) {
+    bool valid = PDM::check_mesh_topology(mesh, problem);
+    for(std::size_t r = 0; valid && r < regions.size(); ++r) valid = PDM::check_mesh_topology(regions[r], problem);
+    if(!valid) {
+      std::cerr << "polydual_mesh: internal error, a baffled or region mesh is not valid: " << problem << "\n";
+      return 3;
+    }
+  }
+  if(!write_outputs(a, mesh, regions, error)) {
     std::cerr << "polydual_mesh: " << error << "\n";
     return 1;
   }
+  for(const std::string& n : notes) std::cerr << "note: " << n << "\n";
   const PDM::Mesh_quality q = PDM::compute_mesh_quality(mesh);
-  std::vector<std::string> internal;
-  for(const auto& z : mesh.face_zones) internal.push_back(z.name);
   const double v = enclosed_volume(surface, internal);
   if(!a.quiet) {
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
@@ -254,6 +329,7 @@ int main(int argc, char** argv)
               << "time: classify " << report.time_classify << " s, sample " << report.time_sample << " s, delaunay "
               << report.time_delaunay << " s, cells " << report.time_cells << " s, assemble " << report.time_assemble << " s\n";
     PDM::print_mesh_quality(std::cout, q, mesh);
+    if(a.split_regions) print_regions(std::cout, regions);
   }
   std::cout << "polydual_mesh: " << a.output << ": cells=" << q.cells << " faces=" << q.faces << " points=" << q.points
             << " maxNonOrtho=" << q.max_non_orthogonality << " maxSkewness=" << q.max_skewness
