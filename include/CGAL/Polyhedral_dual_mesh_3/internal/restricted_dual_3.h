@@ -657,9 +657,39 @@ private:
       }
       g = e;
     }
+    this->drop_folds(out);
+    join_slivers(out);
     faces_.swap(out);
     face_key_.clear();
     cell_edge_faces_.clear();
+  }
+
+  // Two cells may meet in a large face and a sliver on another plane (left by an
+  // absorbed cell, a cut or a nearly flat tet), and a cell's boundary may end in a
+  // needle beyond a feature edge: OpenFOAM sees such slivers as badly skewed faces,
+  // or pyramids of the wrong sign. A sliver (below `small_piece_fraction` of the
+  // union) joins an adjacent face of the same cell towards the same neighbour or
+  // patch; it barely bends it. Only its own edges are glued away (the two cells
+  // around them have no other face there), so no other face loses a vertex.
+  void join_slivers(std::vector<Raw_face>& faces)
+  {
+    auto side = [](const Raw_face& f) {
+      return std::make_tuple(f.owner, f.neighbour < 0, f.neighbour < 0 ? std::ptrdiff_t(f.patch) : f.neighbour);
+    };
+    std::stable_sort(faces.begin(), faces.end(), [&](const Raw_face& a, const Raw_face& b) { return side(a) < side(b); });
+    std::vector<Raw_face> out;
+    for(std::size_t g = 0; g < faces.size();) {
+      std::size_t e = g + 1;
+      while(e < faces.size() && side(faces[e]) == side(faces[g])) ++e;
+      if(e - g == 1) out.push_back(std::move(faces[g]));
+      else {
+        std::vector<Raw_face> same_side(std::make_move_iterator(faces.begin() + std::ptrdiff_t(g)),
+                                        std::make_move_iterator(faces.begin() + std::ptrdiff_t(e)));
+        merge_while_flat(same_side, out, true);
+      }
+      g = e;
+    }
+    faces.swap(out);
   }
 
   /// Glues the faces into one polygon if they form a single loop (within the warp
@@ -686,7 +716,9 @@ private:
 
   // Greedy: the smallest face joins an adjacent one while the union stays one
   // loop within the warp limit (no small curved-boundary pieces left: they skew).
-  void merge_while_flat(std::vector<Raw_face>& faces, std::vector<Raw_face>& out)
+  // With `slivers_only`, only a piece below `small_piece_fraction` of the union joins
+  // (across planes and smooth patches), and marked vertices may be glued away.
+  void merge_while_flat(std::vector<Raw_face>& faces, std::vector<Raw_face>& out, bool slivers_only = false)
   {
     const Vec o = registry_.coordinates[faces[0].vertices[0]];
     std::vector<std::vector<Vec> > normals(faces.size());
@@ -705,13 +737,16 @@ private:
       for(std::size_t i : order) {
         for(std::size_t j : order) {
           if(j == i || !alive[j] || !share_edge(faces[i], faces[j])) continue;
+          if(slivers_only && area[i] > small_piece_fraction * (area[i] + area[j])) continue;
           std::vector<Vec> n = normals[i];
           n.insert(n.end(), normals[j].begin(), normals[j].end());
           if(!within_warp(n, small_piece_fraction)) continue;
           std::vector<int> loop;
           const std::vector<const Raw_face*> pair{&faces[i], &faces[j]};
           std::vector<std::pair<int, int> > cancelled;
-          if(!single_loop(pair, loop, &cancelled) || !keeps_marked(pair, loop) || !only_these_faces(faces[j].owner, cancelled))
+          if(!single_loop(pair, loop, &cancelled) || (!slivers_only && !keeps_marked(pair, loop))
+             || !only_these_faces(faces[j].owner, cancelled)
+             || (faces[j].neighbour >= 0 && !only_these_faces(std::size_t(faces[j].neighbour), cancelled)))
             continue;
           forget(faces[j].owner, cancelled);
           faces[j].vertices = loop;

@@ -25,9 +25,11 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -137,6 +139,7 @@ public:
     std::vector<std::ptrdiff_t> point_map(registry_.size(), -1);
     m.face_zones.resize(zone_names.size());
     for(std::size_t z = 0; z < zone_names.size(); ++z) m.face_zones[z].name = zone_names[z];
+    std::vector<Raw_face> loops;
     auto add_face = [&](Raw_face f) {
       if(f.neighbour >= 0 && cell_map[f.owner] > cell_map[std::size_t(f.neighbour)]) {   // owner < neighbour
         const std::size_t o = f.owner;
@@ -151,12 +154,22 @@ public:
         if(reps.empty() || reps.back() != v) reps.push_back(v);
       }
       while(reps.size() > 1 && reps.front() == reps.back()) reps.pop_back();
-      bool added = false;
       for(const std::vector<std::size_t>& loop : pinched_loops(reps)) {   // each a face: nothing is lost
+        Raw_face piece = f;
+        piece.vertices.assign(loop.begin(), loop.end());
+        loops.push_back(std::move(piece));
+      }
+    };
+    auto flush = [&]() {
+      drop_folds(loops);
+      for(const Raw_face& f : loops) {
         std::vector<std::size_t> ids;
-        for(std::size_t v : loop) {
-          if(point_map[v] < 0) { point_map[v] = std::ptrdiff_t(m.points.size()); m.points.push_back(registry_.coordinates[v]); }
-          ids.push_back(std::size_t(point_map[v]));
+        for(int v : f.vertices) {
+          if(point_map[std::size_t(v)] < 0) {
+            point_map[std::size_t(v)] = std::ptrdiff_t(m.points.size());
+            m.points.push_back(registry_.coordinates[std::size_t(v)]);
+          }
+          ids.push_back(std::size_t(point_map[std::size_t(v)]));
         }
         if(f.zone >= 0) {
           m.face_zones[std::size_t(f.zone)].faces.push_back(m.faces.size());
@@ -165,21 +178,57 @@ public:
         m.faces.push_back(ids);
         m.owner.push_back(cell_map[f.owner]);
         if(f.neighbour >= 0) m.neighbour.push_back(cell_map[std::size_t(f.neighbour)]);
-        added = true;
       }
-      return added;
+      loops.clear();
     };
     for(std::size_t i : internal) add_face(faces_[i]);
+    flush();
     for(std::size_t p = 0; p < patch_names.size(); ++p) {
       Polyhedral_mesh_3::Patch patch;
       patch.name = patch_names[p];
       patch.start = m.faces.size();
       for(std::size_t i : boundary) if(faces_[i].patch == p) add_face(faces_[i]);
+      flush();
       patch.size = m.faces.size() - patch.start;
       m.patches.push_back(patch);
     }
     m.number_of_cells = cell_map.empty() ? 0 : *std::max_element(cell_map.begin(), cell_map.end()) + 1;
     return m;
+  }
+
+  /// Two faces of one cell (towards the same neighbour or patch) on the same points
+  /// in opposite directions enclose nothing: a fold, left where rounding or an
+  /// absorbed cell made a cell meet its neighbour twice. Both go; each cell stays
+  /// closed since their edges cancel. Keeps the order of the other faces.
+  static void drop_folds(std::vector<Raw_face>& faces)
+  {
+    std::map<std::tuple<std::size_t, std::ptrdiff_t, std::vector<int> >, std::vector<std::size_t> > by_points;
+    for(std::size_t i = 0; i < faces.size(); ++i) {
+      std::vector<int> key = faces[i].vertices;
+      std::sort(key.begin(), key.end());
+      by_points[std::make_tuple(faces[i].owner, faces[i].neighbour, key)].push_back(i);
+    }
+    std::vector<char> drop(faces.size(), 0);
+    for(const auto& group : by_points)
+      for(std::size_t a = 0; a < group.second.size(); ++a)
+        for(std::size_t b = a + 1; b < group.second.size(); ++b) {
+          const std::size_t i = group.second[a], j = group.second[b];
+          if(!drop[i] && !drop[j] && reversed(faces[i].vertices, faces[j].vertices)) drop[i] = drop[j] = 1;
+        }
+    std::size_t kept = 0;
+    for(std::size_t i = 0; i < faces.size(); ++i)
+      if(!drop[i]) { if(kept != i) faces[kept] = std::move(faces[i]); ++kept; }
+    faces.resize(kept);
+  }
+
+  static bool reversed(const std::vector<int>& a, const std::vector<int>& b)
+  {
+    const std::size_t n = a.size();
+    if(b.size() != n || n == 0) return false;
+    const std::size_t s = std::size_t(std::find(b.begin(), b.end(), a[0]) - b.begin());
+    if(s == n) return false;
+    for(std::size_t k = 0; k < n; ++k) if(a[k] != b[(s + n - k) % n]) return false;
+    return true;
   }
 
   /// Dense renumbering of the cells that got faces (empty cells dropped).
