@@ -78,6 +78,42 @@ public:
   /// Pieces below this fraction of a face's area do not count in its warp.
   double small_piece_fraction = 0.05;
 
+  /// Removes the vertices that lie exactly between their only two neighbours in
+  /// the mesh (where a background facet crossed a Voronoi edge or a glued face's
+  /// side): every face through such a vertex goes straight on there, so nothing
+  /// moves. Call after `insert_t_vertices()`. Returns how many went.
+  std::size_t remove_straight_vertices()
+  {
+    const std::size_t n = registry_.size();
+    std::vector<std::array<int, 2> > nb(n, {{-1, -1}});
+    std::vector<char> branching(n, 0);
+    auto link = [&](int v, int w) {
+      std::array<int, 2>& a = nb[std::size_t(v)];
+      if(branching[std::size_t(v)] || a[0] == w || a[1] == w) return;
+      if(a[0] < 0) a[0] = w; else if(a[1] < 0) a[1] = w; else branching[std::size_t(v)] = 1;
+    };
+    for(const Raw_face& f : faces_)
+      for(std::size_t k = 0; k < f.vertices.size(); ++k) {
+        const int u = f.vertices[k], w = f.vertices[(k + 1) % f.vertices.size()];
+        link(u, w); link(w, u);
+      }
+    std::vector<char> drop(n, 0);
+    for(std::size_t v = 0; v < n; ++v)
+      if(!branching[v] && nb[v][1] >= 0)
+        drop[v] = CGAL::collinear_are_strictly_ordered_along_line(
+                    registry_.exact_point(nb[v][0]), registry_.exact_point(int(v)), registry_.exact_point(nb[v][1]));
+    for(const Raw_face& f : faces_) {   // a face keeps three points (degenerate faces are left alone)
+      std::size_t kept = 0;
+      for(int v : f.vertices) kept += !drop[std::size_t(v)];
+      if(kept < 3) for(int v : f.vertices) drop[std::size_t(v)] = 0;
+    }
+    std::size_t removed = std::size_t(std::count(drop.begin(), drop.end(), char(1)));
+    for(Raw_face& f : faces_)
+      f.vertices.erase(std::remove_if(f.vertices.begin(), f.vertices.end(),
+                                      [&](int v) { return drop[std::size_t(v)] != 0; }), f.vertices.end());
+    return removed;
+  }
+
   /// Region of each cell id.
   const std::vector<int>& cell_regions() const { return cell_region_; }
   std::size_t number_of_cut_cells() const { return cut_sites_; }
@@ -669,8 +705,7 @@ private:
   // needle beyond a feature edge: OpenFOAM sees such slivers as badly skewed faces,
   // or pyramids of the wrong sign. A sliver (below `small_piece_fraction` of the
   // union) joins an adjacent face of the same cell towards the same neighbour or
-  // patch; it barely bends it. Only its own edges are glued away (the two cells
-  // around them have no other face there), so no other face loses a vertex.
+  // patch; it barely bends it.
   void join_slivers(std::vector<Raw_face>& faces)
   {
     auto side = [](const Raw_face& f) {
@@ -700,8 +735,9 @@ private:
     if(group.size() == 1) { out.push_back(*group[0]); return true; }
     std::vector<int> loop;
     std::vector<std::pair<int, int> > cancelled;
-    const bool ok = single_loop(group, loop, &cancelled) && keeps_marked(group, loop)
-                    && only_these_faces(group[0]->owner, cancelled) && (!check_warp || flat_enough(group));
+    const bool ok = single_loop(group, loop, &cancelled) && only_these_faces(group[0]->owner, cancelled)
+                    && (group[0]->neighbour < 0 || only_these_faces(std::size_t(group[0]->neighbour), cancelled))
+                    && (!check_warp || flat_enough(group));
     if(!ok) {
       if(!check_warp) for(const Raw_face* f : group) out.push_back(*f);
       return false;
@@ -717,7 +753,7 @@ private:
   // Greedy: the smallest face joins an adjacent one while the union stays one
   // loop within the warp limit (no small curved-boundary pieces left: they skew).
   // With `slivers_only`, only a piece below `small_piece_fraction` of the union joins
-  // (across planes and smooth patches), and marked vertices may be glued away.
+  // (across planes and smooth patches).
   void merge_while_flat(std::vector<Raw_face>& faces, std::vector<Raw_face>& out, bool slivers_only = false)
   {
     const Vec o = registry_.coordinates[faces[0].vertices[0]];
@@ -744,8 +780,7 @@ private:
           std::vector<int> loop;
           const std::vector<const Raw_face*> pair{&faces[i], &faces[j]};
           std::vector<std::pair<int, int> > cancelled;
-          if(!single_loop(pair, loop, &cancelled) || (!slivers_only && !keeps_marked(pair, loop))
-             || !only_these_faces(faces[j].owner, cancelled)
+          if(!single_loop(pair, loop, &cancelled) || !only_these_faces(faces[j].owner, cancelled)
              || (faces[j].neighbour >= 0 && !only_these_faces(std::size_t(faces[j].neighbour), cancelled)))
             continue;
           forget(faces[j].owner, cancelled);
@@ -762,18 +797,9 @@ private:
     for(std::size_t i = 0; i < faces.size(); ++i) if(alive[i]) out.push_back(std::move(faces[i]));
   }
 
-  // Gluing drops the vertices inside the union; a T-vertex candidate must stay, as
-  // it may be inserted into a neighbouring face's edge afterwards.
-  bool keeps_marked(const std::vector<const Raw_face*>& group, const std::vector<int>& loop) const
-  {
-    std::vector<int> kept(loop);
-    std::sort(kept.begin(), kept.end());
-    for(const Raw_face* f : group)
-      for(int v : f->vertices)
-        if(registry_.marked[std::size_t(v)] && !std::binary_search(kept.begin(), kept.end(), v)) return false;
-    return true;
-  }
-
+  // Gluing drops the vertices inside the union, T-vertex candidates included: the
+  // cells on both sides have no other face at the edges glued away (checked
+  // below), so no other face can have those vertices on an edge.
   // Edges glued away must belong to the two faces being glued only: a cell may
   // touch itself along an edge (its pieces meet there), and that edge stays.
   typedef std::tuple<std::size_t, int, int> Cell_edge;
