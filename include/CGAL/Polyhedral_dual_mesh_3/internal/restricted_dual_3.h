@@ -68,9 +68,10 @@ public:
     merge_coplanar_faces();
   }
 
-  /// A cell smaller than this fraction of its largest neighbour (a sliver cut off
-  /// by a cut plane or a background facet) joins the neighbour it shares most area
-  /// with, in the same region; 0 keeps every cell.
+  /// A cell smaller than this fraction of the median of its neighbours (a sliver cut
+  /// off by a cut plane or a background facet; not a small cell where the spacing
+  /// grades) joins the neighbour it shares most area with, in the same region; 0
+  /// keeps every cell.
   double small_cell_ratio = 0.05;
   /// Boundary pieces of one cell on one smooth patch become one face if no piece
   /// turns more than this from the face's mean normal.
@@ -615,15 +616,18 @@ private:
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return volume[a] < volume[b]; });
     for(std::size_t c : order) {
       if(shared[c].empty() || find(c) != c) continue;
-      double biggest = 0, best_area = -1;
+      double best_area = -1;
       std::size_t target = c;
+      std::vector<double> around;
       for(const auto& n : shared[c]) {
         const std::size_t r = find(n.first);
         if(r == c) continue;
-        biggest = std::max(biggest, volume[r]);
+        around.push_back(volume[r]);
         if(n.second > best_area) { best_area = n.second; target = r; }
       }
-      if(target == c || volume[c] >= small_cell_ratio * biggest) continue;
+      if(target == c) continue;
+      std::nth_element(around.begin(), around.begin() + std::ptrdiff_t(around.size() / 2), around.end());
+      if(volume[c] >= small_cell_ratio * around[around.size() / 2]) continue;
       root[c] = target;
       volume[target] += volume[c];
     }
