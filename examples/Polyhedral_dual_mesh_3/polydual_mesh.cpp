@@ -63,7 +63,8 @@ const char* usage =
   "                          region0 from constant/polyMesh. With --baffles, the internal\n"
   "                          surfaces inside a region become baffles\n"
   "  --binary                binary OpenFOAM files\n"
-  "  --threads N             accepted; this version runs on one thread\n"
+  "  --threads N             threads building the cells (planar pipeline; 0: all cores;\n"
+  "                          default 1). The mesh is the same for any N\n"
   "  --quiet                 no progress, only errors and the one-line summary\n"
   "  -h, --help              this text\n"
   "\n"
@@ -120,7 +121,11 @@ Arguments parse(int argc, char** argv)
     else if(s == "-o" || s == "--output") a.output = value();
     else if(s == "--size") a.options.size = number(s, value());
     else if(s == "--feature-angle") a.options.feature_angle = number(s, value());
-    else if(s == "--threads") number(s, value());
+    else if(s == "--threads") {
+      const double n = number(s, value());
+      if(!(n >= 0) || n != std::floor(n) || n > 1024) usage_error("--threads takes a whole number >= 0 (0: all cores)");
+      a.options.threads = int(n);
+    }
     else if(s == "--concave") {
       const std::string m = value();
       if(m == "cut") a.options.concave = PDM::Concave_method::CUT;

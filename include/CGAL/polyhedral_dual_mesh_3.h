@@ -64,6 +64,9 @@ struct Options
   std::vector<std::array<double, 3> > points;  ///< user interior points (replace the lattice if not empty)
   std::function<void(const std::string&, double)> progress;  ///< phase name, fraction done
   Pipeline pipeline = Pipeline::AUTOMATIC;
+  /// threads building the cells of the planar pipeline (with TBB; without it, one):
+  /// 1 (default) sequential, 0 all cores. The mesh is the same for any number.
+  int threads = 1;
 };
 
 /// \ingroup PkgPolyhedralDualMesh3Functions
@@ -202,6 +205,7 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   Dual_builder_3<EK> builder(domain, sites, pieces);
   builder.progress = progress;
   builder.merge_pieces = (options.concave == Concave_method::NONE);
+  builder.threads = options.threads;
   builder.triangulate();
   phase(r.time_delaunay);
   builder.group_cospherical_cells();
@@ -211,6 +215,7 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   r.t_vertices = builder.insert_t_vertices();
   phase(r.time_cells);
 
+  progress("assemble", 0);
   Polyhedral_mesh_3 mesh = builder.assemble(surface.patch_names);
   mesh.region_names = {"region0"};
   for(const auto& seed : surface.region_seeds) {      // one region: the seeds name it

@@ -56,6 +56,7 @@ public:
     Point_3 point;
     std::array<int, 3> planes;   // indices into `planes`
     bool marked = false;         // created by a marked (cut) plane
+    bool by_planes = true;       // the only common point of its three planes
   };
   struct Face
   {
@@ -205,7 +206,7 @@ private:
     auto g = edge_face.find(std::make_pair(b, a));
     if(g == edge_face.end()) throw std::logic_error("Convex_polytope_3: open polytope");
     Vertex v;
-    v.point = intersect_planes(planes[plane_f], planes[g->second], planes[hp], a, b);
+    v.point = intersect_planes(planes[plane_f], planes[g->second], planes[hp], a, b, v.by_planes);
     v.planes = {{plane_f, g->second, hp}};
     v.marked = mark_new || labels[plane_f].kind == Plane_label::CUT || labels[g->second].kind == Plane_label::CUT;
     vertices.push_back(v);
@@ -214,12 +215,13 @@ private:
     return id;
   }
 
-  Point_3 intersect_planes(const Plane_3& p, const Plane_3& q, const Plane_3& r, int a, int b) const
+  Point_3 intersect_planes(const Plane_3& p, const Plane_3& q, const Plane_3& r, int a, int b, bool& by_planes) const
   {
     auto res = CGAL::intersection(p, q, r);
     if(res) {
       if(const Point_3* pt = boost::get<Point_3>(&*res)) return *pt;
     }
+    by_planes = false;
     // Not a single point (cannot happen for a proper crossing edge): use the segment.
     typedef typename EK::Segment_3 Segment_3;
     auto s = CGAL::intersection(Segment_3(vertices[a].point, vertices[b].point), r);

@@ -17,7 +17,16 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/voronoi_dual_base_3.h>
 
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#endif
+
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <exception>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
@@ -44,6 +53,7 @@ public:
   typedef typename Base::EPoint EPoint;
   typedef typename Base::Polytope Polytope;
   using Base::progress;
+  typedef typename Base::IK IK;
 
   Dual_builder_3(const Domain_3<EK>& d, const std::vector<Site>& sites,
                  const std::vector<std::vector<Cone<EK> > >& pieces)
@@ -59,14 +69,44 @@ public:
     this->n_cells_ = cell_begin_.back();
   }
 
+  /// Threads for the cells: 1 sequential, 0 all cores (with TBB). The mesh is
+  /// the same for any number: the cells are built in parallel, each into its
+  /// own list, and their vertices are numbered afterwards in site order.
+  int threads = 1;
+
   void build_cells(const Bbox_3& box)
   {
     faces_.clear();
     const std::size_t n = sites_.size();
-    for(std::size_t s = 0; s < n; ++s) {
-      if(s % 2000 == 0) progress("cells", double(s) / n);
-      if(is_fast(s)) build_voronoi_cell(s);
-      else for(std::size_t p = 0; p < pieces_[s].size(); ++p) build_cell(s, p, box);
+    const std::size_t chunk = 8192;
+    std::vector<Site_out> outs;
+    // The planes the cells share, exact before any cell: the intervals of the
+    // points cut from them (hence their rounded coordinates) do not depend on
+    // which thread evaluated a plane first.
+    for(const auto& site_pieces : pieces_)
+      for(const auto& cone : site_pieces)
+        for(const auto& c : cone) make_exact(c.plane);
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+#endif
+    for(std::size_t b = 0; b < n; b += chunk) {
+      progress("cells", double(b) / n);
+      const std::size_t e = std::min(n, b + chunk);
+      outs.clear();
+      outs.resize(e - b);
+      auto work = [&](std::size_t lo, std::size_t hi) {
+        for(std::size_t s = lo; s < hi; ++s) build_site(s, box, outs[s - b]);
+      };
+#ifdef CGAL_LINKED_WITH_TBB
+      if(threads != 1)
+        arena.execute([&] {
+          tbb::parallel_for(tbb::blocked_range<std::size_t>(b, e, 32),
+                            [&](const tbb::blocked_range<std::size_t>& r) { work(r.begin(), r.end()); });
+        });
+      else
+#endif
+        work(b, e);
+      for(Site_out& o : outs) commit(o);
     }
     progress("cells", 1.0);
   }
@@ -79,6 +119,7 @@ private:
   using Base::handle_;
   using Base::registry_;
   using Base::faces_;
+  using Base::cell_class_;
   const Domain_3<EK>& d_;
   const std::vector<std::vector<Cone<EK> > >& pieces_;
   std::vector<std::size_t> cell_begin_;
@@ -86,45 +127,214 @@ private:
 
   std::size_t cell_id(std::size_t site, std::size_t piece) const { return cell_begin_[site] + (merge_pieces ? 0 : piece); }
 
-  Polytope voronoi_piece(std::size_t s, std::size_t p, const Bbox_3& box) const
+  // Evaluates a lazy object exactly (a no-op for other kernels): its interval,
+  // hence its rounded coordinates, are then the tightest, whatever was done with
+  // it before, and on any thread.
+  template <class T>
+  static auto make_exact(const T& x) -> decltype(CGAL::exact(x), void()) { CGAL::exact(x); }
+  static void make_exact(...) {}
+
+  // ---- per-site output, numbered afterwards ----------------------------------
+  // A vertex of a cell before it has a registry id: a Voronoi vertex (its
+  // Delaunay cell), a vertex of three named planes, or an exact point. `commit`
+  // asks the registry for them in the order the sequential code did.
+  struct Vref
+  {
+    enum Kind : std::int8_t { CLASS, PLANES, EXACT };
+    Kind kind;
+    bool mark;
+    Cell_handle cell;
+    std::array<std::uint64_t, 3> key;
+    EPoint point;
+  };
+  struct Site_out
+  {
+    std::vector<Vref> verts;
+    std::vector<Raw_face> faces;     // vertices index `verts`
+    std::size_t empty = 0;
+    std::exception_ptr error;
+  };
+  // The star of a site, in the order of CGAL's incident_cells()/adjacent_vertices()
+  // (the same traversal, without the marks those put into the triangulation, so
+  // that threads may share it).
+  struct Star
+  {
+    std::vector<Cell_handle> cells;                         // all incident cells
+    std::vector<std::pair<Vertex_handle, Cell_handle> > adj;  // each neighbour, with its first cell
+  };
+
+  void star(Vertex_handle v, Star& st) const
+  {
+    st.cells.clear();
+    st.adj.clear();
+    std::vector<Cell_handle> stack;
+    const Cell_handle d = v->cell();
+    stack.push_back(d);
+    st.cells.push_back(d);
+    do {
+      const Cell_handle c = stack.back();
+      stack.pop_back();
+      for(int i = 0; i < 4; ++i) {
+        if(c->vertex(i) == v) continue;
+        const Cell_handle next = c->neighbor(i);
+        if(std::find(st.cells.begin(), st.cells.end(), next) != st.cells.end()) continue;
+        stack.push_back(next);
+        st.cells.push_back(next);
+      }
+    } while(!stack.empty());
+    for(Cell_handle c : st.cells)
+      for(int j = 0; j < 4; ++j) {
+        const Vertex_handle w = c->vertex(j);
+        if(w == v) continue;
+        bool seen = false;
+        for(const auto& a : st.adj) if(a.first == w) { seen = true; break; }
+        if(!seen) st.adj.emplace_back(w, c);
+      }
+  }
+
+  void build_site(std::size_t s, const Bbox_3& box, Site_out& out) const
+  {
+    try {
+      Star st;
+      star(handle_[s], st);
+      if(is_fast(s, st)) build_voronoi_cell(s, st, out);
+      else for(std::size_t p = 0; p < pieces_[s].size(); ++p) build_cell(s, p, box, st, out);
+    } catch(...) {
+      out.error = std::current_exception();
+    }
+  }
+
+  void commit(Site_out& o)
+  {
+    if(o.error) std::rethrow_exception(o.error);
+    std::vector<int> id(o.verts.size());
+    for(std::size_t i = 0; i < o.verts.size(); ++i) {
+      const Vref& r = o.verts[i];
+      switch(r.kind) {
+        case Vref::CLASS: id[i] = this->class_vertex(r.cell); if(r.mark) registry_.marked[std::size_t(id[i])] = 1; break;
+        case Vref::PLANES: id[i] = registry_.plane_vertex(r.key, r.point, r.mark); break;
+        case Vref::EXACT: id[i] = registry_.exact_vertex(r.point, r.mark); break;
+      }
+    }
+    for(Raw_face& f : o.faces) {
+      for(int& v : f.vertices) v = id[std::size_t(v)];
+      faces_.push_back(std::move(f));
+    }
+    empty_cells_ += o.empty;
+    o = Site_out();
+  }
+
+  static int add_vref(Site_out& out, const Vref& r)
+  {
+    out.verts.push_back(r);
+    return int(out.verts.size()) - 1;
+  }
+
+  Polytope voronoi_piece(std::size_t s, std::size_t p, const Bbox_3& box, const Star& st) const
   {
     Polytope P = Polytope::box(box);
-    if(!this->clip_to_voronoi_cell(P, s, this->neighbours_nearest_first(s))) return P;
+    std::vector<Vertex_handle> nbs;
+    for(const auto& a : st.adj) if(!dt_.is_infinite(a.first)) nbs.push_back(a.first);
+    const auto& sp = handle_[s]->point();
+    std::sort(nbs.begin(), nbs.end(), [&](Vertex_handle a, Vertex_handle b) {     // nearest first: they cut most
+      return CGAL::compare_distance_to_point(sp, a->point(), b->point()) == SMALLER;
+    });
+    std::vector<std::size_t> ids;
+    for(Vertex_handle w : nbs) ids.push_back(w->info());
+    if(!this->clip_to_voronoi_cell(P, s, ids)) return P;
     for(const auto& c : pieces_[s][p])
       if(P.clip(c.plane, c.label, c.label.kind == Plane_label::CUT) == Polytope::EMPTY) return P;
     return P;
   }
 
   // ---- vertex naming -------------------------------------------------------
-  int resolve(const Polytope& P, int v, std::size_t site)
+  // The Delaunay cell whose circumcentre vertex v of P (made by three bisector
+  // planes of `site`) is, if any.
+  Cell_handle voronoi_cell_of(const Polytope& P, int v, std::size_t site, const Star& st) const
   {
+    const auto& vx = P.vertices[v];
+    Vertex_handle nb[3];
+    for(int k = 0; k < 3; ++k) {
+      const Plane_label& l = P.labels[vx.planes[k]];
+      if(l.kind != Plane_label::NEIGHBOR) return Cell_handle();
+      nb[k] = handle_[std::size_t(l.id)];
+    }
+    for(Cell_handle c : st.cells)
+      if(c->has_vertex(nb[0]) && c->has_vertex(nb[1]) && c->has_vertex(nb[2])) return c;
+    for(Cell_handle c : st.cells) {
+      if(dt_.is_infinite(c)) continue;
+      const EPoint cc = EK().construct_circumcenter_3_object()(this->epoint(c->vertex(0)->info()), this->epoint(c->vertex(1)->info()),
+                                                              this->epoint(c->vertex(2)->info()), this->epoint(c->vertex(3)->info()));
+      if(cc == vx.point) return c;
+    }
+    return Cell_handle();
+  }
+
+  int resolve(const Polytope& P, int v, std::size_t site, const Star& st, Site_out& out) const
+  {
+    const auto& vx = P.vertices[v];
     for(int k = 0; k < 3; ++k)
-      if(P.labels[P.vertices[v].planes[k]].kind == Plane_label::BOX) throw_unbounded(site);
-    int id = this->voronoi_vertex_id(P, v, site);
-    if(id < 0) id = registry_.exact_vertex(P.vertices[v].point, P.vertices[v].marked);
-    if(P.vertices[v].marked) registry_.marked[std::size_t(id)] = 1;
-    return id;
+      if(P.labels[vx.planes[k]].kind == Plane_label::BOX) throw_unbounded(site);
+    Vref r{Vref::EXACT, vx.marked, Cell_handle(), {{0, 0, 0}}, vx.point};
+    r.cell = voronoi_cell_of(P, v, site, st);
+    if(r.cell != Cell_handle()) { r.kind = Vref::CLASS; return add_vref(out, r); }
+    bool named = vx.by_planes;
+    for(int k = 0; k < 3; ++k) {
+      const Plane_label& l = P.labels[vx.planes[k]];
+      if(l.kind == Plane_label::NEIGHBOR) {
+        const std::uint64_t a = std::min<std::uint64_t>(site, std::uint64_t(l.id)), b = std::max<std::uint64_t>(site, std::uint64_t(l.id));
+        r.key[k] = ((a << 31 | b) << 2) | 0;
+      } else if(l.kind == Plane_label::MODEL) {
+        r.key[k] = (std::uint64_t(l.id) << 2) | 1;
+      } else {
+        named = false;          // cut planes: named by the exact point
+      }
+    }
+    if(named) { std::sort(r.key.begin(), r.key.end()); r.kind = Vref::PLANES; }
+    make_exact(r.point);     // here, in parallel: the registry compares it exactly (degenerate samples)
+    return add_vref(out, r);
   }
 
   // An interior site none of whose neighbours is split: its cell is its
   // Voronoi cell, read off the triangulation without any construction.
-  bool is_fast(std::size_t s) const
+  bool is_fast(std::size_t s, const Star& st) const
   {
     if(sites_[s].kind != Site::INTERIOR || pieces_[s].size() != 1 || !pieces_[s][0].empty()) return false;
-    std::vector<Vertex_handle> nbs;
-    dt_.adjacent_vertices(handle_[s], std::back_inserter(nbs));
-    for(Vertex_handle w : nbs)
-      if(dt_.is_infinite(w) || pieces_[w->info()].size() != 1) return false;
+    for(const auto& a : st.adj)
+      if(dt_.is_infinite(a.first) || pieces_[a.first->info()].size() != 1) return false;
     return true;
   }
 
-  void build_voronoi_cell(std::size_t s)
+  // The faces of the Voronoi cell of s towards higher cells (as emit_voronoi_cell).
+  void build_voronoi_cell(std::size_t s, const Star& st, Site_out& out) const
   {
+    const Vertex_handle v = handle_[s];
     const std::size_t c1 = cell_id(s, 0);
-    this->emit_voronoi_cell(s, c1, [&](std::size_t w) {
-      const std::size_t c2 = cell_id(w, 0);
-      return c2 < c1 ? std::ptrdiff_t(-1) : std::ptrdiff_t(c2);
-    });
+    std::vector<Cell_handle> cells;
+    std::vector<std::size_t> cls;
+    for(const auto& a : st.adj) {
+      const Vertex_handle w = a.first;
+      if(dt_.is_infinite(w)) continue;
+      const std::size_t c2 = cell_id(w->info(), 0);
+      if(c2 < c1) continue;
+      const typename DT::Edge e(a.second, a.second->index(v), a.second->index(w));
+      cells.clear();
+      auto cc = dt_.incident_cells(e), done = cc;
+      do { cells.push_back(cc); } while(++cc != done);
+      Raw_face rf{{}, c1, std::ptrdiff_t(c2), 0};
+      cls.clear();
+      for(Cell_handle c : cells) {
+        const std::size_t k = cell_class_[c->info()];
+        if(cls.empty() || cls.back() != k) {
+          cls.push_back(k);
+          rf.vertices.push_back(add_vref(out, Vref{Vref::CLASS, false, c, {{0, 0, 0}}, EPoint()}));
+        }
+      }
+      while(cls.size() > 1 && cls.front() == cls.back()) { cls.pop_back(); rf.vertices.pop_back(); }
+      if(cls.size() < 3) continue;
+      if(!this->turns_positively(cells[0], cells[1], v, w)) std::reverse(rf.vertices.begin(), rf.vertices.end());
+      out.faces.push_back(std::move(rf));
+    }
   }
 
   [[noreturn]] void throw_unbounded(std::size_t s) const
@@ -137,12 +347,12 @@ private:
   }
 
   // ---- faces ---------------------------------------------------------------
-  void build_cell(std::size_t s, std::size_t p, const Bbox_3& box)
+  void build_cell(std::size_t s, std::size_t p, const Bbox_3& box, const Star& st, Site_out& out) const
   {
-    const Polytope P = voronoi_piece(s, p, box);
-    if(P.is_empty()) { ++empty_cells_; return; }
+    const Polytope P = voronoi_piece(s, p, box, st);
+    if(P.is_empty()) { ++out.empty; return; }
     std::vector<int> ids(P.vertices.size(), -1);
-    auto id_of = [&](int v) { if(ids[v] < 0) ids[v] = resolve(P, v, s); return ids[v]; };
+    auto id_of = [&](int v) { if(ids[v] < 0) ids[v] = resolve(P, v, s, st, out); return ids[v]; };
     const std::size_t c1 = cell_id(s, p);
     for(const auto& f : P.faces) {
       const Plane_label& l = P.labels[f.plane];
@@ -150,31 +360,31 @@ private:
       if(l.kind == Plane_label::MODEL) {
         Raw_face rf{{}, c1, -1, d_.faces[std::size_t(l.id)].patch};
         for(int v : f.vertices) rf.vertices.push_back(id_of(v));
-        faces_.push_back(std::move(rf));
+        out.faces.push_back(std::move(rf));
       } else if(l.kind == Plane_label::NEIGHBOR) {
-        emit_neighbor_faces(P, f, std::size_t(l.id), c1, id_of);
+        emit_neighbor_faces(P, f, std::size_t(l.id), c1, id_of, out);
       } else {
-        emit_cut_faces(P, f, s, p, l, c1, id_of);
+        emit_cut_faces(P, f, s, p, l, c1, id_of, out);
       }
     }
   }
 
   template <class IdOf>
   void emit_neighbor_faces(const Polytope& P, const typename Polytope::Face& f, std::size_t w,
-                           std::size_t c1, IdOf& id_of)
+                           std::size_t c1, IdOf& id_of, Site_out& out) const
   {
     const auto& wp = pieces_[w];
     for(std::size_t q = 0; q < wp.size(); ++q) {
       const std::size_t c2 = cell_id(w, q);
       if(c2 < c1) continue;
-      if(wp.size() == 1) { emit_face(f, c1, c2, id_of); continue; }
-      emit_clipped(P, f, wp[q], Plane_label(), c1, c2, id_of);
+      if(wp.size() == 1) { emit_face(f, c1, c2, id_of, out); continue; }
+      emit_clipped(P, f, wp[q], Plane_label(), c1, c2, id_of, out);
     }
   }
 
   template <class IdOf>
   void emit_cut_faces(const Polytope& P, const typename Polytope::Face& f, std::size_t s, std::size_t p,
-                      const Plane_label& l, std::size_t c1, IdOf& id_of)
+                      const Plane_label& l, std::size_t c1, IdOf& id_of, Site_out& out) const
   {
     Plane_label other = l;
     other.id ^= 1;
@@ -182,22 +392,22 @@ private:
       if(q == p || cell_id(s, q) <= c1) continue;
       bool has = false;
       for(const auto& c : pieces_[s][q]) has |= (c.label == other);
-      if(has) emit_clipped(P, f, pieces_[s][q], other, c1, cell_id(s, q), id_of);
+      if(has) emit_clipped(P, f, pieces_[s][q], other, c1, cell_id(s, q), id_of, out);
     }
   }
 
   template <class IdOf>
-  void emit_face(const typename Polytope::Face& f, std::size_t c1, std::size_t c2, IdOf& id_of)
+  void emit_face(const typename Polytope::Face& f, std::size_t c1, std::size_t c2, IdOf& id_of, Site_out& out) const
   {
     Raw_face rf{{}, c1, std::ptrdiff_t(c2), 0};
     for(int v : f.vertices) rf.vertices.push_back(id_of(v));
-    faces_.push_back(std::move(rf));
+    out.faces.push_back(std::move(rf));
   }
 
   // The part of face f inside the cone of the neighbouring piece.
   template <class IdOf>
   void emit_clipped(const Polytope& P, const typename Polytope::Face& f, const Cone<EK>& cone,
-                    const Plane_label& skip, std::size_t c1, std::size_t c2, IdOf& id_of)
+                    const Plane_label& skip, std::size_t c1, std::size_t c2, IdOf& id_of, Site_out& out) const
   {
     std::vector<EPoint> poly;
     for(int v : f.vertices) poly.push_back(P.vertices[v].point);
@@ -208,8 +418,11 @@ private:
     }
     Raw_face rf{{}, c1, std::ptrdiff_t(c2), 0};
     for(std::size_t k = 0; k < poly.size(); ++k)
-      rf.vertices.push_back(tags[k] >= 0 ? id_of(tags[k]) : registry_.exact_vertex(poly[k], true));
-    faces_.push_back(std::move(rf));
+    {
+      if(tags[k] < 0) make_exact(poly[k]);
+      rf.vertices.push_back(tags[k] >= 0 ? id_of(tags[k]) : add_vref(out, Vref{Vref::EXACT, true, Cell_handle(), {{0, 0, 0}}, poly[k]}));
+    }
+    out.faces.push_back(std::move(rf));
   }
 
 public:

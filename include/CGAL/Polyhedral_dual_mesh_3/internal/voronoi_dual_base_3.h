@@ -202,8 +202,17 @@ public:
   /// closed since their edges cancel. Keeps the order of the other faces.
   static void drop_folds(std::vector<Raw_face>& faces)
   {
+    // only faces sharing owner and neighbour (or patch) with another can fold
+    std::vector<std::size_t> order(faces.size());
+    for(std::size_t i = 0; i < faces.size(); ++i) order[i] = i;
+    auto pair_of = [&](std::size_t i) { return std::make_pair(faces[i].owner, faces[i].neighbour); };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return pair_of(a) < pair_of(b); });
+    std::vector<char> candidate(faces.size(), 0);
+    for(std::size_t k = 0; k + 1 < order.size(); ++k)
+      if(pair_of(order[k]) == pair_of(order[k + 1])) candidate[order[k]] = candidate[order[k + 1]] = 1;
     std::map<std::tuple<std::size_t, std::ptrdiff_t, std::vector<int> >, std::vector<std::size_t> > by_points;
     for(std::size_t i = 0; i < faces.size(); ++i) {
+      if(!candidate[i]) continue;
       std::vector<int> key = faces[i].vertices;
       std::sort(key.begin(), key.end());
       by_points[std::make_tuple(faces[i].owner, faces[i].neighbour, key)].push_back(i);
@@ -499,7 +508,30 @@ protected:
                          z = std::int64_t(std::floor(p[2] / tol)) + dz;
       return std::uint64_t(x) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(z) * 0x165667B19E3779F9ull;
     };
+    // Only points with another point within tol can merge, and only with such a
+    // point: find them by a sweep along a generic direction (points of one
+    // model plane or lattice row share x, not this height), and run the grid on
+    // them alone: the same representatives as the grid on all points.
+    const auto& c = registry_.coordinates;
+    std::vector<std::pair<double, int> > by_h(n);
+    double mag = 0;
     for(std::size_t i = 0; i < n; ++i) {
+      by_h[i] = std::make_pair(c[i][0] + 0.7548776662466927 * c[i][1] + 0.5698402909980532 * c[i][2], int(i));
+      mag = std::max(mag, std::abs(c[i][0]) + std::abs(c[i][1]) + std::abs(c[i][2]));
+    }
+    std::sort(by_h.begin(), by_h.end());
+    const double window = 2.33 * tol + 1e-14 * mag;   // |dh| <= 2.3247 tol for points within tol, plus rounding
+    std::vector<char> close(n, 0);
+    for(std::size_t a = 0; a < n; ++a) {
+      const auto& p = c[std::size_t(by_h[a].second)];
+      for(std::size_t b = a + 1; b < n && by_h[b].first - by_h[a].first <= window; ++b) {
+        const auto& q = c[std::size_t(by_h[b].second)];
+        if(std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol)
+          close[std::size_t(by_h[a].second)] = close[std::size_t(by_h[b].second)] = 1;
+      }
+    }
+    for(std::size_t i = 0; i < n; ++i) {
+      if(!close[i]) continue;
       const auto& p = registry_.coordinates[i];
       int found = -1;
       for(int dx = -1; dx <= 1 && found < 0; ++dx) for(int dy = -1; dy <= 1 && found < 0; ++dy) for(int dz = -1; dz <= 1 && found < 0; ++dz) {
