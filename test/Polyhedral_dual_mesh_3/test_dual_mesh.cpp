@@ -751,6 +751,7 @@ int main(int argc, char** argv)
       }
       const double input_area = input_patch_areas(checks).at("interface");
       PDM3_CHECK_MSG(std::abs(zone_area - input_area) < 1e-9 * input_area, "interface area " + str(zone_area) + " vs " + str(input_area));
+      check_with_openfoam(m, "mergedChecks");
       std::ostringstream os;
       os << m.number_of_cells << " cells, region volumes " << str(region_volume[0]) << " " << str(region_volume[1])
          << ", interface " << m.face_zones[0].faces.size() << " faces of area " << str(zone_area) << " (input " << str(input_area)
@@ -772,10 +773,30 @@ int main(int argc, char** argv)
       PDM3_CHECK(m.face_zones.size() == 1);
       for(std::size_t f : m.face_zones[0].faces)
         PDM3_CHECK(f < m.neighbour.size() && m.cell_region[m.owner[f]] != m.cell_region[m.neighbour[f]]);
+      check_with_openfoam(m, "octantCutSphereBlockMerge");
       std::ostringstream os;
       os << m.number_of_cells << " cells, interface " << m.face_zones[0].faces.size() << " faces, max non-orthogonality "
-         << str(q.max_non_orthogonality) << ", max skewness " << str(q.max_skewness) << " (checkMesh quality not required here)";
+         << str(q.max_non_orthogonality) << ", max skewness " << str(q.max_skewness);
       return os.str();
+    });
+  }
+  if(have_geometry && fs::exists(geometry + "/mergedPipes/mergedPipes.stl"))
+  {
+    const PDM::Triangle_surface_3 pipes = read("mergedPipes");
+    run_case("mergedPipes size 0.1 (fillet saddle, fluid-concave walls)", [&]() {
+      const PDM::Polyhedral_mesh_3 m = mesh(pipes, 0.1);
+      PDM3_CHECK(m.number_of_cells > 1000);
+      Mesh_stats st = check_mesh(m, pipes, false, 2e-2);   // curved: to the faceting of the glued boundary faces
+      const std::map<std::string, double> input = input_patch_areas(pipes);
+      for(const PDM::Polyhedral_mesh_3::Patch& p : m.patches) {   // the flat ends: exact pieces, exact areas
+        if(p.name == "walls") continue;
+        double a = 0;
+        for(std::size_t f = p.start; f < p.start + p.size; ++f) { Vec c, s; face_geometry(m, m.faces[f], c, s); a += norm(s); }
+        PDM3_CHECK_MSG(std::abs(a - input.at(p.name)) < 1e-9 * input.at(p.name),
+                       "flat patch " + p.name + " area " + str(a) + " vs input " + str(input.at(p.name)));
+      }
+      also(st, [&]() { check_with_openfoam(m, "mergedPipes"); });
+      return require(st, describe(st));
     });
   }
 

@@ -99,10 +99,11 @@ public:
         link(u, w); link(w, u);
       }
     std::vector<char> drop(n, 0);
-    for(std::size_t v = 0; v < n; ++v)
-      if(!branching[v] && nb[v][1] >= 0)
-        drop[v] = CGAL::collinear_are_strictly_ordered_along_line(
-                    registry_.exact_point(nb[v][0]), registry_.exact_point(int(v)), registry_.exact_point(nb[v][1]));
+    for(std::size_t v = 0; v < n; ++v) {
+      if(branching[v] || nb[v][1] < 0) continue;
+      const EPoint a = registry_.exact_point(nb[v][0]), p = registry_.exact_point(int(v)), b = registry_.exact_point(nb[v][1]);
+      drop[v] = CGAL::collinear(a, p, b) && CGAL::collinear_are_strictly_ordered_along_line(a, p, b);
+    }
     for(const Raw_face& f : faces_) {   // a face keeps three points (degenerate faces are left alone)
       std::size_t kept = 0;
       for(int v : f.vertices) kept += !drop[std::size_t(v)];
