@@ -675,6 +675,9 @@ private:
       const Raw_face& f = faces_[i];
       return std::make_tuple(f.owner, f.neighbour, f.neighbour < 0 ? f.patch : 0, fine ? face_key_[i] : coarse(i));
     };
+    for(std::size_t i = 0; i < faces_.size(); ++i)
+      if(face_key_[i] >= 0 && face_key_[i] % 4 == K_TRIANGLE)
+        faces_[i].surface = f_.triangle_patch[std::size_t(face_key_[i] / 4)];
     for(Raw_face& f : faces_)   // one orientation per pair of cells
       if(f.neighbour >= 0 && f.owner > std::size_t(f.neighbour)) {
         const std::size_t o = f.owner;
@@ -723,8 +726,8 @@ private:
   // patch; it barely bends it.
   void join_slivers(std::vector<Raw_face>& faces)
   {
-    auto side = [](const Raw_face& f) {
-      return std::make_tuple(f.owner, f.neighbour < 0, f.neighbour < 0 ? std::ptrdiff_t(f.patch) : f.neighbour);
+    auto side = [](const Raw_face& f) {   // on the surface: within one smooth patch (flat models stay exact)
+      return std::make_tuple(f.owner, f.neighbour < 0, f.neighbour < 0 ? std::ptrdiff_t(f.patch) : f.neighbour, f.surface);
     };
     std::stable_sort(faces.begin(), faces.end(), [&](const Raw_face& a, const Raw_face& b) { return side(a) < side(b); });
     std::vector<Raw_face> out;

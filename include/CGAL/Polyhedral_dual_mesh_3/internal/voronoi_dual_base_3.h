@@ -47,6 +47,7 @@ struct Raw_face
   std::size_t patch;
   int zone = -1;
   bool flip = false;      // the face points against the internal surface's triangles
+  int surface = -1;       // smooth patch of the input surface it lies on (general pipeline), or -1
 };
 
 /// What the dual builders share: CGAL's Delaunay triangulation of the sites,
