@@ -307,7 +307,7 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   builder.build([&](const std::array<double, 3>& p) { return sampler.distance_to_surface(p); });
   r.t_vertices = builder.insert_t_vertices();
   builder.remove_straight_vertices();
-  builder.join_inverted_boundary_faces();
+  builder.join_rejected_faces();
   phase(r.time_cells);
 
   Polyhedral_mesh_3 mesh = builder.assemble(patch_names, zone_names);

@@ -116,13 +116,13 @@ public:
     return removed;
   }
 
-  /// Joins the boundary faces that OpenFOAM would see inverted or skewed to a
-  /// neighbouring piece of their cell (on the final points: the face and cell
-  /// centres depend on them). Call after `remove_straight_vertices()`.
-  void join_inverted_boundary_faces()
+  /// Joins the faces that OpenFOAM would see inverted or skewed to a neighbouring
+  /// face of their cell towards the same neighbour or patch (on the final points:
+  /// the face and cell centres depend on them). Call after `remove_straight_vertices()`.
+  void join_rejected_faces()
   {
     count_cell_edges();
-    join_bad_boundary_pieces(faces_);
+    join_bad_faces(faces_);
     cell_edge_faces_.clear();
   }
 
@@ -746,9 +746,11 @@ private:
   }
 
   // A boundary piece on a fluid-concave bend (the saddle of a fillet) may face
-  // away from its cell's centre, or so far off it that OpenFOAM calls it skewed:
-  // it joins the largest adjacent piece of its cell on its patch, whatever the warp.
-  static constexpr double max_boundary_skewness = 3;
+  // away from its cell's centre, or so far off it that OpenFOAM calls it skewed
+  // (likewise a small internal face next to a larger one between the same cells):
+  // it joins the largest adjacent face of its cell towards the same side, whatever
+  // the warp.
+  static constexpr double max_skewness = 3;
 
   struct Face_geometry { Vec centre, area; };
 
@@ -823,23 +825,52 @@ private:
       const auto& p = registry_.coordinates[std::size_t(v)];
       reach = std::max(reach, std::abs(t[0] * (p[0] - g.centre[0]) + t[1] * (p[1] - g.centre[1]) + t[2] * (p[2] - g.centre[2])) / offset);
     }
-    return offset <= max_boundary_skewness * reach;
+    return offset <= max_skewness * reach;
   }
 
-  void join_bad_boundary_pieces(std::vector<Raw_face>& faces)
+  // The same for an internal face: positive pyramids from both cell centres, and
+  // the offset of the face centre from the line through the cell centres, over the
+  // face's reach in that direction (or 0.2 times the distance between the centres).
+  bool good_internal_face(const Raw_face& f, const Vec& own, const Vec& nei) const
+  {
+    const Face_geometry g = face_geometry(f);
+    auto dot = [](const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    const Vec d{{nei[0] - own[0], nei[1] - own[1], nei[2] - own[2]}};
+    const Vec cpf{{g.centre[0] - own[0], g.centre[1] - own[1], g.centre[2] - own[2]}};
+    const double sd = dot(g.area, d), sc = dot(g.area, cpf);
+    if(!(sc > 0) || !(sd - sc > 0)) return false;
+    Vec sv;
+    for(int k = 0; k < 3; ++k) sv[k] = cpf[k] - sc / sd * d[k];
+    const double offset = std::sqrt(dot(sv, sv));
+    if(!(offset > 0)) return true;
+    double reach = 0.2 * std::sqrt(dot(d, d));
+    for(int v : f.vertices) {
+      const auto& p = registry_.coordinates[std::size_t(v)];
+      const Vec r{{p[0] - g.centre[0], p[1] - g.centre[1], p[2] - g.centre[2]}};
+      reach = std::max(reach, std::abs(dot(sv, r)) / offset);
+    }
+    return offset <= max_skewness * reach;
+  }
+
+  // Faces of a cell towards one neighbour (or one patch) that OpenFOAM would reject
+  // join the largest adjacent face towards the same side.
+  void join_bad_faces(std::vector<Raw_face>& faces)
   {
     const std::vector<Vec> centre = cell_centres(faces);
-    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t> > groups;   // (cell, patch) -> faces
+    auto good = [&](const Raw_face& f) {
+      return f.neighbour < 0 ? good_boundary_face(f, centre[f.owner])
+                             : good_internal_face(f, centre[f.owner], centre[std::size_t(f.neighbour)]);
+    };
+    std::map<std::pair<std::size_t, std::ptrdiff_t>, std::vector<std::size_t> > groups;   // (cell, neighbour or -1 - patch)
     for(std::size_t i = 0; i < faces.size(); ++i)
-      if(faces[i].neighbour < 0) groups[{faces[i].owner, faces[i].patch}].push_back(i);
+      groups[{faces[i].owner, faces[i].neighbour >= 0 ? faces[i].neighbour : -1 - std::ptrdiff_t(faces[i].patch)}].push_back(i);
     std::vector<char> alive(faces.size(), 1);
     for(const auto& group : groups) {
       if(group.second.size() < 2) continue;
-      const Vec& cc = centre[group.first.first];
       for(bool merged = true; merged;) {
         merged = false;
         for(std::size_t i : group.second) {
-          if(!alive[i] || good_boundary_face(faces[i], cc)) continue;
+          if(!alive[i] || good(faces[i])) continue;
           std::ptrdiff_t best = -1;
           double best_area = -1;
           for(std::size_t j : group.second) {
@@ -851,9 +882,13 @@ private:
           if(best < 0) continue;
           std::vector<int> loop;
           std::vector<std::pair<int, int> > cancelled;
-          const std::vector<const Raw_face*> pair{&faces[i], &faces[std::size_t(best)]};
-          if(!single_loop(pair, loop, &cancelled) || !only_these_faces(faces[i].owner, cancelled)) continue;
-          forget(faces[i].owner, cancelled);
+          const Raw_face& f = faces[i];
+          const std::vector<const Raw_face*> pair{&f, &faces[std::size_t(best)]};
+          if(!single_loop(pair, loop, &cancelled) || !only_these_faces(f.owner, cancelled)
+             || (f.neighbour >= 0 && !only_these_faces(std::size_t(f.neighbour), cancelled)))
+            continue;
+          forget(f.owner, cancelled);
+          if(f.neighbour >= 0) forget(std::size_t(f.neighbour), cancelled);
           faces[std::size_t(best)].vertices = loop;
           alive[i] = 0;
           merged = true;
