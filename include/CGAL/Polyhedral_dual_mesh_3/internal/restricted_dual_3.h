@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_RESTRICTED_DUAL_3_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/foam_face_checks_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/voronoi_dual_base_3.h>
 
@@ -752,114 +753,16 @@ private:
   // the warp.
   static constexpr double max_skewness = 3;
 
-  struct Face_geometry { Vec centre, area; };
-
-  // As OpenFOAM computes it: triangles fanned around the mean of the points.
-  Face_geometry face_geometry(const Raw_face& f) const
-  {
-    const auto& c = registry_.coordinates;
-    Vec mean{{0, 0, 0}};
-    for(int v : f.vertices) for(int k = 0; k < 3; ++k) mean[k] += c[std::size_t(v)][k] / double(f.vertices.size());
-    Face_geometry g{{{0, 0, 0}}, {{0, 0, 0}}};
-    double total = 0;
-    for(std::size_t i = 0; i < f.vertices.size(); ++i) {
-      const auto &a = c[std::size_t(f.vertices[i])], &b = c[std::size_t(f.vertices[(i + 1) % f.vertices.size()])];
-      const Vec u{{a[0] - mean[0], a[1] - mean[1], a[2] - mean[2]}}, w{{b[0] - mean[0], b[1] - mean[1], b[2] - mean[2]}};
-      const Vec n{{0.5 * (u[1] * w[2] - u[2] * w[1]), 0.5 * (u[2] * w[0] - u[0] * w[2]), 0.5 * (u[0] * w[1] - u[1] * w[0])}};
-      const double m = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      for(int k = 0; k < 3; ++k) { g.area[k] += n[k]; g.centre[k] += m * (a[k] + b[k] + mean[k]) / 3; }
-      total += m;
-    }
-    for(int k = 0; k < 3; ++k) g.centre[k] = total > 0 ? g.centre[k] / total : mean[k];
-    return g;
-  }
-
-  // Cell centres as OpenFOAM estimates them: pyramids from the mean of the face centres.
-  std::vector<Vec> cell_centres(const std::vector<Raw_face>& faces) const
-  {
-    std::vector<Vec> mean(this->n_cells_, Vec{{0, 0, 0}}), centre(this->n_cells_, Vec{{0, 0, 0}});
-    std::vector<double> count(this->n_cells_, 0), volume(this->n_cells_, 0);
-    std::vector<Face_geometry> g(faces.size());
-    for(std::size_t i = 0; i < faces.size(); ++i) {
-      g[i] = face_geometry(faces[i]);
-      for(std::ptrdiff_t c : {std::ptrdiff_t(faces[i].owner), faces[i].neighbour}) {
-        if(c < 0) continue;
-        for(int k = 0; k < 3; ++k) mean[std::size_t(c)][k] += g[i].centre[k];
-        count[std::size_t(c)] += 1;
-      }
-    }
-    for(std::size_t c = 0; c < mean.size(); ++c) if(count[c] > 0) for(double& x : mean[c]) x /= count[c];
-    for(std::size_t i = 0; i < faces.size(); ++i)
-      for(std::ptrdiff_t c : {std::ptrdiff_t(faces[i].owner), faces[i].neighbour}) {
-        if(c < 0) continue;
-        const Vec& m = mean[std::size_t(c)];
-        const double sign = std::ptrdiff_t(faces[i].owner) == c ? 1.0 : -1.0;   // pyramids facing away weigh nothing
-        const double v = std::max(0.0, sign * (g[i].area[0] * (g[i].centre[0] - m[0]) + g[i].area[1] * (g[i].centre[1] - m[1])
-                                               + g[i].area[2] * (g[i].centre[2] - m[2])) / 3);
-        volume[std::size_t(c)] += v;
-        for(int k = 0; k < 3; ++k) centre[std::size_t(c)][k] += v * (0.75 * g[i].centre[k] + 0.25 * m[k]);
-      }
-    for(std::size_t c = 0; c < centre.size(); ++c)
-      for(int k = 0; k < 3; ++k) centre[c][k] = volume[c] > 0 ? centre[c][k] / volume[c] : mean[c][k];
-    return centre;
-  }
-
-  // OpenFOAM's checks on a boundary face: the pyramid from the cell centre has a
-  // positive volume, and the face centre's offset from the normal through the cell
-  // centre, over the face's reach in that direction (or 0.4 times the distance
-  // along the normal), is below the skewness limit.
-  bool good_boundary_face(const Raw_face& f, const Vec& cell) const
-  {
-    const Face_geometry g = face_geometry(f);
-    const Vec d{{g.centre[0] - cell[0], g.centre[1] - cell[1], g.centre[2] - cell[2]}};
-    const double a = std::sqrt(g.area[0] * g.area[0] + g.area[1] * g.area[1] + g.area[2] * g.area[2]);
-    if(!(a > 0)) return false;
-    const double normal = (g.area[0] * d[0] + g.area[1] * d[1] + g.area[2] * d[2]) / a;
-    if(!(normal > 0)) return false;
-    Vec t;
-    for(int k = 0; k < 3; ++k) t[k] = d[k] - normal * g.area[k] / a;
-    const double offset = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-    if(!(offset > 0)) return true;
-    double reach = 0.4 * normal;
-    for(int v : f.vertices) {
-      const auto& p = registry_.coordinates[std::size_t(v)];
-      reach = std::max(reach, std::abs(t[0] * (p[0] - g.centre[0]) + t[1] * (p[1] - g.centre[1]) + t[2] * (p[2] - g.centre[2])) / offset);
-    }
-    return offset <= max_skewness * reach;
-  }
-
-  // The same for an internal face: positive pyramids from both cell centres, and
-  // the offset of the face centre from the line through the cell centres, over the
-  // face's reach in that direction (or 0.2 times the distance between the centres).
-  bool good_internal_face(const Raw_face& f, const Vec& own, const Vec& nei) const
-  {
-    const Face_geometry g = face_geometry(f);
-    auto dot = [](const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-    const Vec d{{nei[0] - own[0], nei[1] - own[1], nei[2] - own[2]}};
-    const Vec cpf{{g.centre[0] - own[0], g.centre[1] - own[1], g.centre[2] - own[2]}};
-    const double sd = dot(g.area, d), sc = dot(g.area, cpf);
-    if(!(sc > 0) || !(sd - sc > 0)) return false;
-    Vec sv;
-    for(int k = 0; k < 3; ++k) sv[k] = cpf[k] - sc / sd * d[k];
-    const double offset = std::sqrt(dot(sv, sv));
-    if(!(offset > 0)) return true;
-    double reach = 0.2 * std::sqrt(dot(d, d));
-    for(int v : f.vertices) {
-      const auto& p = registry_.coordinates[std::size_t(v)];
-      const Vec r{{p[0] - g.centre[0], p[1] - g.centre[1], p[2] - g.centre[2]}};
-      reach = std::max(reach, std::abs(dot(sv, r)) / offset);
-    }
-    return offset <= max_skewness * reach;
-  }
-
   // Faces of a cell towards one neighbour (or one patch) that OpenFOAM would reject
   // join the largest adjacent face towards the same side.
   void join_bad_faces(std::vector<Raw_face>& faces)
   {
-    const std::vector<Vec> centre = cell_centres(faces);
+    const auto& points = registry_.coordinates;
+    const std::vector<Vec> centre = foam_cell_centres(points, faces, this->n_cells_);
     auto good = [&](const Raw_face& f) {
-      return f.neighbour < 0 ? good_boundary_face(f, centre[f.owner])
-                             : good_internal_face(f, centre[f.owner], centre[std::size_t(f.neighbour)]);
+      return f.neighbour < 0 ? foam_boundary_face_ok(points, f.vertices, centre[f.owner], max_skewness)
+                             : foam_internal_face_ok(points, f.vertices, centre[f.owner], centre[std::size_t(f.neighbour)],
+                                                     max_skewness);
     };
     std::map<std::pair<std::size_t, std::ptrdiff_t>, std::vector<std::size_t> > groups;   // (cell, neighbour or -1 - patch)
     for(std::size_t i = 0; i < faces.size(); ++i)
@@ -875,7 +778,7 @@ private:
           double best_area = -1;
           for(std::size_t j : group.second) {
             if(j == i || !alive[j] || !share_edge(faces[i], faces[j])) continue;
-            const Vec a = face_geometry(faces[j]).area;
+            const Vec a = foam_face_geometry(points, faces[j].vertices).area;
             const double l = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
             if(l > best_area) { best_area = l; best = std::ptrdiff_t(j); }
           }

@@ -1,0 +1,145 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_FOAM_FACE_CHECKS_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_FOAM_FACE_CHECKS_3_H
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+// OpenFOAM's view of faces under construction (checkMesh's face pyramid and skewness
+// tests), on points given by index into `points`: to find the faces it would reject.
+
+typedef std::array<double, 3> Foam_vec;
+
+struct Foam_face_geometry { Foam_vec centre, area; };
+
+inline double foam_dot(const Foam_vec& a, const Foam_vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+/// Centre and area vector as OpenFOAM computes them: triangles fanned around the
+/// mean of the points.
+template <class Points>
+Foam_face_geometry foam_face_geometry(const Points& points, const std::vector<int>& face)
+{
+  Foam_vec mean{{0, 0, 0}};
+  for(int v : face) for(int k = 0; k < 3; ++k) mean[k] += points[std::size_t(v)][k] / double(face.size());
+  Foam_face_geometry g{{{0, 0, 0}}, {{0, 0, 0}}};
+  double total = 0;
+  for(std::size_t i = 0; i < face.size(); ++i) {
+    const auto &a = points[std::size_t(face[i])], &b = points[std::size_t(face[(i + 1) % face.size()])];
+    const Foam_vec u{{a[0] - mean[0], a[1] - mean[1], a[2] - mean[2]}}, w{{b[0] - mean[0], b[1] - mean[1], b[2] - mean[2]}};
+    const Foam_vec n{{0.5 * (u[1] * w[2] - u[2] * w[1]), 0.5 * (u[2] * w[0] - u[0] * w[2]), 0.5 * (u[0] * w[1] - u[1] * w[0])}};
+    const double m = std::sqrt(foam_dot(n, n));
+    for(int k = 0; k < 3; ++k) { g.area[k] += n[k]; g.centre[k] += m * (a[k] + b[k] + mean[k]) / 3; }
+    total += m;
+  }
+  for(int k = 0; k < 3; ++k) g.centre[k] = total > 0 ? g.centre[k] / total : mean[k];
+  return g;
+}
+
+/// Cell centres as OpenFOAM estimates them: pyramids from the mean of the face
+/// centres, those facing away weighing nothing. `Face` has `vertices`, `owner` and
+/// `neighbour` (negative on the boundary).
+template <class Points, class Face>
+std::vector<Foam_vec> foam_cell_centres(const Points& points, const std::vector<Face>& faces, std::size_t n_cells)
+{
+  std::vector<Foam_vec> mean(n_cells, Foam_vec{{0, 0, 0}}), centre(n_cells, Foam_vec{{0, 0, 0}});
+  std::vector<double> count(n_cells, 0), volume(n_cells, 0);
+  std::vector<Foam_face_geometry> g(faces.size());
+  for(std::size_t i = 0; i < faces.size(); ++i) {
+    g[i] = foam_face_geometry(points, faces[i].vertices);
+    for(std::ptrdiff_t c : {std::ptrdiff_t(faces[i].owner), std::ptrdiff_t(faces[i].neighbour)}) {
+      if(c < 0) continue;
+      for(int k = 0; k < 3; ++k) mean[std::size_t(c)][k] += g[i].centre[k];
+      count[std::size_t(c)] += 1;
+    }
+  }
+  for(std::size_t c = 0; c < n_cells; ++c) if(count[c] > 0) for(double& x : mean[c]) x /= count[c];
+  for(std::size_t i = 0; i < faces.size(); ++i)
+    for(std::ptrdiff_t c : {std::ptrdiff_t(faces[i].owner), std::ptrdiff_t(faces[i].neighbour)}) {
+      if(c < 0) continue;
+      const Foam_vec& m = mean[std::size_t(c)];
+      const Foam_vec d{{g[i].centre[0] - m[0], g[i].centre[1] - m[1], g[i].centre[2] - m[2]}};
+      const double sign = std::ptrdiff_t(faces[i].owner) == c ? 1.0 : -1.0;
+      const double v = std::max(0.0, sign * foam_dot(g[i].area, d) / 3);
+      volume[std::size_t(c)] += v;
+      for(int k = 0; k < 3; ++k) centre[std::size_t(c)][k] += v * (0.75 * g[i].centre[k] + 0.25 * m[k]);
+    }
+  for(std::size_t c = 0; c < n_cells; ++c)
+    for(int k = 0; k < 3; ++k) centre[c][k] = volume[c] > 0 ? centre[c][k] / volume[c] : mean[c][k];
+  return centre;
+}
+
+// The face's reach from its centre along the unit direction `t`, at least `least`.
+template <class Points>
+double foam_reach(const Points& points, const std::vector<int>& face, const Foam_vec& centre, const Foam_vec& t, double least)
+{
+  double reach = least;
+  for(int v : face) {
+    const auto& p = points[std::size_t(v)];
+    const Foam_vec r{{p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]}};
+    reach = std::max(reach, std::abs(foam_dot(t, r)));
+  }
+  return reach;
+}
+
+/// A boundary face passes when the pyramid from the cell centre has a positive
+/// volume and the face centre's offset from the normal through the cell centre,
+/// over the face's reach in that direction (at least 0.4 times the distance along
+/// the normal), is at most `max_skewness`.
+template <class Points>
+bool foam_boundary_face_ok(const Points& points, const std::vector<int>& face, const Foam_vec& cell, double max_skewness)
+{
+  const Foam_face_geometry g = foam_face_geometry(points, face);
+  const Foam_vec d{{g.centre[0] - cell[0], g.centre[1] - cell[1], g.centre[2] - cell[2]}};
+  const double a = std::sqrt(foam_dot(g.area, g.area));
+  if(!(a > 0)) return false;
+  const double normal = foam_dot(g.area, d) / a;
+  if(!(normal > 0)) return false;
+  Foam_vec t;
+  for(int k = 0; k < 3; ++k) t[k] = d[k] - normal * g.area[k] / a;
+  const double offset = std::sqrt(foam_dot(t, t));
+  if(!(offset > 0)) return true;
+  for(double& x : t) x /= offset;
+  return offset <= max_skewness * foam_reach(points, face, g.centre, t, 0.4 * normal);
+}
+
+/// An internal face passes when the pyramids from both cell centres are positive
+/// and the face centre's offset from the line through the cell centres, over the
+/// face's reach in that direction (at least 0.2 times the distance between the
+/// centres), is at most `max_skewness`.
+template <class Points>
+bool foam_internal_face_ok(const Points& points, const std::vector<int>& face, const Foam_vec& own, const Foam_vec& nei,
+                           double max_skewness)
+{
+  const Foam_face_geometry g = foam_face_geometry(points, face);
+  const Foam_vec d{{nei[0] - own[0], nei[1] - own[1], nei[2] - own[2]}};
+  const Foam_vec cpf{{g.centre[0] - own[0], g.centre[1] - own[1], g.centre[2] - own[2]}};
+  const double sd = foam_dot(g.area, d), sc = foam_dot(g.area, cpf);
+  if(!(sc > 0) || !(sd - sc > 0)) return false;
+  Foam_vec sv;
+  for(int k = 0; k < 3; ++k) sv[k] = cpf[k] - sc / sd * d[k];
+  const double offset = std::sqrt(foam_dot(sv, sv));
+  if(!(offset > 0)) return true;
+  for(double& x : sv) x /= offset;
+  return offset <= max_skewness * foam_reach(points, face, g.centre, sv, 0.2 * std::sqrt(foam_dot(d, d)));
+}
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_FOAM_FACE_CHECKS_3_H
