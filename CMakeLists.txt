@@ -59,19 +59,12 @@ else()
   message(STATUS "NOTICE: TBB not found; the programs will run sequentially")
 endif()
 
-# TetGen (Debian: libtet1.5-dev -> /usr/include/tetgen.h, libtet.so). The imported
-# target defines TETLIBRARY (library interface of tetgen.h) and CGAL_PDM3_HAS_TETGEN.
-find_path(PDM3_TETGEN_INCLUDE_DIR NAMES tetgen.h)
-find_library(PDM3_TETGEN_LIBRARY NAMES tet tetgen)
-mark_as_advanced(PDM3_TETGEN_INCLUDE_DIR PDM3_TETGEN_LIBRARY)
-if(PDM3_TETGEN_INCLUDE_DIR AND PDM3_TETGEN_LIBRARY AND NOT TARGET PDM3::TetGen)
-  add_library(PDM3::TetGen UNKNOWN IMPORTED)
-  set_target_properties(PDM3::TetGen PROPERTIES
-    IMPORTED_LOCATION "${PDM3_TETGEN_LIBRARY}"
-    INTERFACE_INCLUDE_DIRECTORIES "${PDM3_TETGEN_INCLUDE_DIR}"
-    INTERFACE_COMPILE_DEFINITIONS "TETLIBRARY;CGAL_PDM3_HAS_TETGEN")
+# TetGen: the general pipeline (curved surfaces, several regions) tetrahedralizes the
+# surface with it. The same module is installed for the package config.
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/Polyhedral_dual_mesh_3_TetGen.cmake")
+if(PDM3_TETGEN_FOUND)
   message(STATUS "Polyhedral_dual_mesh_3: TetGen found (${PDM3_TETGEN_LIBRARY})")
-elseif(NOT TARGET PDM3::TetGen)
+else()
   message(FATAL_ERROR "TetGen not found (Debian: apt-get install libtet1.5-dev): the general pipeline "
                       "(curved surfaces, several regions) tetrahedralizes the surface with it")
 endif()
@@ -148,19 +141,11 @@ if(NOT TARGET CGAL AND TARGET CGAL::CGAL)
 endif()
 
 # TetGen (Debian: libtet1.5-dev), which the general pipeline links.
-if(NOT TARGET PDM3::TetGen)
-  find_path(PDM3_TETGEN_INCLUDE_DIR NAMES tetgen.h)
-  find_library(PDM3_TETGEN_LIBRARY NAMES tet tetgen)
-  if(NOT PDM3_TETGEN_INCLUDE_DIR OR NOT PDM3_TETGEN_LIBRARY)
-    set(Polyhedral_dual_mesh_3_FOUND FALSE)
-    set(Polyhedral_dual_mesh_3_NOT_FOUND_MESSAGE "Polyhedral_dual_mesh_3 requires TetGen (libtet1.5-dev)")
-    return()
-  endif()
-  add_library(PDM3::TetGen UNKNOWN IMPORTED)
-  set_target_properties(PDM3::TetGen PROPERTIES
-    IMPORTED_LOCATION "${PDM3_TETGEN_LIBRARY}"
-    INTERFACE_INCLUDE_DIRECTORIES "${PDM3_TETGEN_INCLUDE_DIR}"
-    INTERFACE_COMPILE_DEFINITIONS "TETLIBRARY;CGAL_PDM3_HAS_TETGEN")
+include("${CMAKE_CURRENT_LIST_DIR}/Polyhedral_dual_mesh_3_TetGen.cmake")
+if(NOT PDM3_TETGEN_FOUND)
+  set(Polyhedral_dual_mesh_3_FOUND FALSE)
+  set(Polyhedral_dual_mesh_3_NOT_FOUND_MESSAGE "Polyhedral_dual_mesh_3 requires TetGen (libtet1.5-dev)")
+  return()
 endif()
 
 if(NOT TARGET Polyhedral_dual_mesh_3::Polyhedral_dual_mesh_3)
@@ -190,4 +175,5 @@ endif()
 install(FILES
   "${CMAKE_CURRENT_BINARY_DIR}/Polyhedral_dual_mesh_3Config.cmake"
   "${CMAKE_CURRENT_BINARY_DIR}/Polyhedral_dual_mesh_3ConfigVersion.cmake"
+  "${CMAKE_CURRENT_SOURCE_DIR}/cmake/Polyhedral_dual_mesh_3_TetGen.cmake"
   DESTINATION "${PDM3_CONFIG_INSTALL_DIR}")

@@ -27,16 +27,7 @@ if(NOT TARGET Polyhedral_dual_mesh_3)
   find_package(TBB QUIET)
   include(CGAL_TBB_support)
 
-  find_path(PDM3_TETGEN_INCLUDE_DIR NAMES tetgen.h)
-  find_library(PDM3_TETGEN_LIBRARY NAMES tet tetgen)
-  mark_as_advanced(PDM3_TETGEN_INCLUDE_DIR PDM3_TETGEN_LIBRARY)
-  if(PDM3_TETGEN_INCLUDE_DIR AND PDM3_TETGEN_LIBRARY AND NOT TARGET PDM3::TetGen)
-    add_library(PDM3::TetGen UNKNOWN IMPORTED)
-    set_target_properties(PDM3::TetGen PROPERTIES
-      IMPORTED_LOCATION "${PDM3_TETGEN_LIBRARY}"
-      INTERFACE_INCLUDE_DIRECTORIES "${PDM3_TETGEN_INCLUDE_DIR}"
-      INTERFACE_COMPILE_DEFINITIONS "TETLIBRARY;CGAL_PDM3_HAS_TETGEN")
-  endif()
+  include("${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/Polyhedral_dual_mesh_3_TetGen.cmake")   # PDM3::TetGen if found
 
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
   set(PDM3_EXAMPLES_LIB CGAL::CGAL)
