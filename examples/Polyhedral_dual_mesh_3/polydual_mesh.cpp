@@ -176,20 +176,6 @@ bool read_points(const std::string& path, std::vector<std::array<double, 3> >& p
   return true;
 }
 
-// The volume the outer surface encloses; triangles of internal surfaces (named
-// by `internal`, the mesh's face zones) do not bound it.
-double enclosed_volume(const PDM::Triangle_surface_3& s, const std::vector<std::string>& internal = {})
-{
-  double v = 0;
-  for(std::size_t i = 0; i < s.triangles.size(); ++i) {
-    const auto& t = s.triangles[i];
-    if(std::find(internal.begin(), internal.end(), s.patch_names[s.triangle_patch[i]]) != internal.end()) continue;
-    const auto &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
-    v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
-  }
-  return v;
-}
-
 void check_size(const PDM::Triangle_surface_3& s, double h)
 {
   if(h <= 0) return;

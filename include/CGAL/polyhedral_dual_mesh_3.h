@@ -151,11 +151,8 @@ namespace internal {
 // cell then leaves the model): the cells' volume must be the model's.
 inline void check_user_sample_conforms(const Polyhedral_mesh_3& mesh, const Triangle_surface_3& s)
 {
-  double model = 0, cells = 0;
-  for(const auto& t : s.triangles) {
-    const auto &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
-    model += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
-  }
+  const double model = enclosed_volume(s);
+  double cells = 0;
   for(std::size_t f = mesh.neighbour.size(); f < mesh.faces.size(); ++f) {   // divergence theorem on the boundary faces
     const auto& F = mesh.faces[f];
     const auto& o = mesh.points[F[0]];

@@ -91,7 +91,7 @@ double bbox_diagonal(const std::vector<Vec>& pts)
 // Input surfaces: volume and patch areas from the triangles
 // ---------------------------------------------------------------------------
 
-double enclosed_volume(const PDM::Triangle_surface_3& s)
+double input_volume(const PDM::Triangle_surface_3& s)
 {
   Vec c = {{0, 0, 0}};
   for(const Vec& p : s.points) c = add(c, p);
@@ -450,7 +450,7 @@ Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surfa
   PDM3_EXPECT_MSG(q.negative_volume_cells == 0, std::to_string(q.negative_volume_cells) + " negative volume cells (quality)");
 
   // volume
-  const double v_in = enclosed_volume(surface);
+  const double v_in = input_volume(surface);
   st.volume_error = std::abs(st.volume - v_in) / v_in;
   PDM3_EXPECT_MSG(st.volume_error <= tolerance, "mesh volume " + str(st.volume) + " vs surface " + str(v_in)
                                             + ", relative error " + str(st.volume_error));
@@ -578,7 +578,7 @@ int main(int argc, char** argv)
   auto size_meaning = [&cells_at_0_1](const std::string& model, const PDM::Triangle_surface_3& s) {
     run_case("size meaning " + model + " 0.1", [&]() {
       PDM3_CHECK_MSG(cells_at_0_1.count(model) == 1, "no mesh of " + model + " at size 0.1");
-      const double expected = enclosed_volume(s) / (0.1 * 0.1 * 0.1);
+      const double expected = input_volume(s) / (0.1 * 0.1 * 0.1);
       const std::size_t n = cells_at_0_1[model];
       const std::string line = std::to_string(n) + " cells, volume / size^3 = " + str(expected) + ", ratio "
                              + str(double(n) / expected);
@@ -818,7 +818,7 @@ int main(int argc, char** argv)
                         Built{"notchPrism", &notch, 0.17, 1}, Built{"octantRemovedCube", &octant, 0.065, 3},
                         Built{"rotatedL", &rotated_l, 0.08, 1}, Built{"notchPrism", &notch, 0.11, 1}})
     run_case(b.name + " size " + str(b.size), [&b]() {
-      PDM3_CHECK(enclosed_volume(*b.surface) > 0);
+      PDM3_CHECK(input_volume(*b.surface) > 0);
       validate_surface(*b.surface, b.name);
       PDM::Report r;
       const PDM::Polyhedral_mesh_3 m = mesh(*b.surface, b.size, PDM::Concave_method::CUT, &r);

@@ -10,6 +10,7 @@
 #ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_TRIANGLE_SURFACE_3_H
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_TRIANGLE_SURFACE_3_H
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <string>
@@ -43,6 +44,24 @@ struct Triangle_surface_3
   std::vector<std::string> patch_names;
   std::vector<Region_seed> region_seeds;     ///< optional: names the regions containing the points
 };
+
+/*!
+\ingroup PkgPolyhedralDualMesh3Classes
+\brief The volume `s` encloses (divergence theorem over its triangles), leaving out the
+triangles of the patches named in `internal` (internal surfaces bound no volume of the
+whole).
+*/
+inline double enclosed_volume(const Triangle_surface_3& s, const std::vector<std::string>& internal = {})
+{
+  double v = 0;
+  for(std::size_t i = 0; i < s.triangles.size(); ++i) {
+    if(!internal.empty() && std::find(internal.begin(), internal.end(), s.patch_names[s.triangle_patch[i]]) != internal.end())
+      continue;
+    const auto &a = s.points[s.triangles[i][0]], &b = s.points[s.triangles[i][1]], &c = s.points[s.triangles[i][2]];
+    v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+  }
+  return v;
+}
 
 } // namespace Polyhedral_dual_meshes_3
 } // namespace CGAL
