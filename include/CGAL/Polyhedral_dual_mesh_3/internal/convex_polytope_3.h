@@ -16,10 +16,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <map>
-#include <set>
+#include <limits>
 #include <stdexcept>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -123,7 +121,8 @@ public:
   /// Keeps the part of the polytope on the negative side of `h` (boundary included).
   Clip_result clip(const Plane_3& h, const Plane_label& label, bool mark_new = false)
   {
-    std::vector<signed char> side(vertices.size(), 0);
+    std::vector<signed char>& side = side_;
+    side.assign(vertices.size(), 0);
     bool any_pos = false, any_neg = false;
     classify(h, side, any_pos, any_neg);
     if(!any_pos) return UNCHANGED;
@@ -131,25 +130,26 @@ public:
     const int hp = add_plane(h, label);
     if(mark_new)   // vertices on a marked plane may end inside a neighbour's edge too
       for(std::size_t v = 0; v < side.size(); ++v) if(side[v] == 0) vertices[v].marked = true;
-    Edge_faces edge_face = edge_face_map();
-    std::map<std::pair<int, int>, int> cut_vertex;
-    std::vector<Face> kept;
-    kept.reserve(faces.size() + 1);
-    for(const Face& f : faces) {
-      Face g{f.plane, {}};
+    const int first_new = int(vertices.size());
+    cut_crossing_edges(side, hp, mark_new);
+    std::size_t crossing = 0, kept = 0;
+    for(Face& f : faces) {
+      buffer_.clear();
       bool has_inside = false;
       const std::size_t n = f.vertices.size();
       for(std::size_t k = 0; k < n; ++k) {
         const int a = f.vertices[k], b = f.vertices[(k + 1) % n];
-        if(side[a] <= 0) g.vertices.push_back(a);
+        if(side[a] <= 0) buffer_.push_back(a);
         if(side[a] < 0) has_inside = true;
-        if((side[a] < 0 && side[b] > 0) || (side[a] > 0 && side[b] < 0))
-          g.vertices.push_back(cut_point(a, b, f.plane, edge_face, hp, cut_vertex, mark_new));
+        if((side[a] < 0 && side[b] > 0) || (side[a] > 0 && side[b] < 0)) buffer_.push_back(crossings_[crossing++].cut);
       }
-      if(has_inside) kept.push_back(std::move(g));
+      if(!has_inside) continue;
+      Face& g = faces[kept++];
+      g.plane = f.plane;
+      g.vertices.assign(buffer_.begin(), buffer_.end());
     }
-    faces.swap(kept);
-    close_cap(hp);
+    faces.resize(kept);
+    close_cap(hp, side, first_new);
     return CUT;
   }
 
@@ -161,7 +161,12 @@ public:
   }
 
 private:
-  typedef std::map<std::pair<int, int>, int> Edge_faces;
+  // An edge of a face crossing the clip plane, as the face lists it, and its cut point.
+  struct Crossing { int a, b, plane, cut; };
+  std::vector<signed char> side_;        // scratch space of `clip`
+  std::vector<Crossing> crossings_;
+  std::vector<int> buffer_;
+  std::vector<std::pair<int, int> > cap_edges_;
 
   static Plane_label box_label(int i) { Plane_label l; l.kind = Plane_label::BOX; l.id = i; return l; }
 
@@ -186,33 +191,33 @@ private:
       }
   }
 
-  Edge_faces edge_face_map() const
+  // One new vertex per edge crossing plane hp, in the order the faces meet
+  // the edges; its planes are those of the face that meets it first, of the
+  // face across the edge, and hp.
+  void cut_crossing_edges(const std::vector<signed char>& side, int hp, bool mark_new)
   {
-    Edge_faces m;
-    for(std::size_t fi = 0; fi < faces.size(); ++fi) {
-      const std::vector<int>& vs = faces[fi].vertices;
-      for(std::size_t k = 0; k < vs.size(); ++k)
-        m[std::make_pair(vs[k], vs[(k + 1) % vs.size()])] = faces[fi].plane;
+    crossings_.clear();
+    for(const Face& f : faces) {
+      const std::size_t n = f.vertices.size();
+      for(std::size_t k = 0; k < n; ++k) {
+        const int a = f.vertices[k], b = f.vertices[(k + 1) % n];
+        if((side[a] < 0 && side[b] > 0) || (side[a] > 0 && side[b] < 0)) crossings_.push_back({a, b, f.plane, -1});
+      }
     }
-    return m;
-  }
-
-  int cut_point(int a, int b, int plane_f, const Edge_faces& edge_face, int hp,
-                std::map<std::pair<int, int>, int>& cut_vertex, bool mark_new)
-  {
-    const std::pair<int, int> key(std::min(a, b), std::max(a, b));
-    auto it = cut_vertex.find(key);
-    if(it != cut_vertex.end()) return it->second;
-    auto g = edge_face.find(std::make_pair(b, a));
-    if(g == edge_face.end()) throw std::logic_error("Convex_polytope_3: open polytope");
-    Vertex v;
-    v.point = intersect_planes(planes[plane_f], planes[g->second], planes[hp], a, b, v.by_planes);
-    v.planes = {{plane_f, g->second, hp}};
-    v.marked = mark_new || labels[plane_f].kind == Plane_label::CUT || labels[g->second].kind == Plane_label::CUT;
-    vertices.push_back(v);
-    const int id = int(vertices.size()) - 1;
-    cut_vertex.emplace(key, id);
-    return id;
+    for(std::size_t i = 0; i < crossings_.size(); ++i) {
+      Crossing& c = crossings_[i];
+      if(c.cut >= 0) continue;
+      std::size_t j = i + 1;
+      while(j < crossings_.size() && !(crossings_[j].a == c.b && crossings_[j].b == c.a)) ++j;
+      if(j == crossings_.size()) throw std::logic_error("Convex_polytope_3: open polytope");
+      const int other = crossings_[j].plane;
+      Vertex v;
+      v.point = intersect_planes(planes[c.plane], planes[other], planes[hp], c.a, c.b, v.by_planes);
+      v.planes = {{c.plane, other, hp}};
+      v.marked = mark_new || labels[c.plane].kind == Plane_label::CUT || labels[other].kind == Plane_label::CUT;
+      vertices.push_back(v);
+      c.cut = crossings_[j].cut = int(vertices.size()) - 1;
+    }
   }
 
   Point_3 intersect_planes(const Plane_3& p, const Plane_3& q, const Plane_3& r, int a, int b, bool& by_planes) const
@@ -229,26 +234,33 @@ private:
     throw std::logic_error("Convex_polytope_3: degenerate cut");
   }
 
-  void close_cap(int hp)
+  // The new face on hp: the edges of the clipped faces that lie on hp (both
+  // ends on it: on the plane before, or cut points), reversed, form one cycle
+  // (the polytope is convex), started at its smallest vertex.
+  void close_cap(int hp, const std::vector<signed char>& side, int first_new)
   {
-    std::set<std::pair<int, int> > edges;
+    auto on_plane = [&](int v) { return v >= first_new || side[std::size_t(v)] == 0; };
+    cap_edges_.clear();                     // (from, to) along the cap
     for(const Face& f : faces)
-      for(std::size_t k = 0; k < f.vertices.size(); ++k)
-        edges.emplace(f.vertices[k], f.vertices[(k + 1) % f.vertices.size()]);
-    std::map<int, int> next;
-    for(const auto& e : edges)
-      if(!edges.count(std::make_pair(e.second, e.first))) next[e.second] = e.first;
-    if(next.size() < 3) return;
+      for(std::size_t k = 0; k < f.vertices.size(); ++k) {
+        const int a = f.vertices[k], b = f.vertices[(k + 1) % f.vertices.size()];
+        if(on_plane(a) && on_plane(b)) cap_edges_.emplace_back(b, a);
+      }
+    if(cap_edges_.size() < 3) return;
+    std::sort(cap_edges_.begin(), cap_edges_.end());
+    for(std::size_t k = 1; k < cap_edges_.size(); ++k)
+      if(cap_edges_[k].first == cap_edges_[k - 1].first) throw std::logic_error("Convex_polytope_3: cap is not a cycle");
     Face cap{hp, {}};
-    int start = next.begin()->first, v = start;
+    const int start = cap_edges_.front().first;
+    int v = start;
     do {
       cap.vertices.push_back(v);
-      auto it = next.find(v);
-      if(it == next.end() || cap.vertices.size() > next.size())
+      auto it = std::lower_bound(cap_edges_.begin(), cap_edges_.end(), std::make_pair(v, std::numeric_limits<int>::min()));
+      if(it == cap_edges_.end() || it->first != v || cap.vertices.size() > cap_edges_.size())
         throw std::logic_error("Convex_polytope_3: cap is not a cycle");
       v = it->second;
     } while(v != start);
-    if(cap.vertices.size() != next.size())
+    if(cap.vertices.size() != cap_edges_.size())
       throw std::logic_error("Convex_polytope_3: cap has several cycles");
     faces.push_back(std::move(cap));
   }

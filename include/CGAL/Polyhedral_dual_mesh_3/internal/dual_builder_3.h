@@ -57,7 +57,7 @@ public:
 
   Dual_builder_3(const Domain_3<EK>& d, const std::vector<Site>& sites,
                  const std::vector<std::vector<Cone<EK> > >& pieces)
-    : Base(sites), d_(d), pieces_(pieces) {}
+    : Base(sites), d_(d), pieces_(pieces) { this->registry_.exact_rounding = true; }
 
   bool merge_pieces = false;     // one cell per site: concave cells are kept (--concave none)
 
@@ -143,13 +143,14 @@ private:
     enum Kind : std::int8_t { CLASS, PLANES, EXACT };
     Kind kind;
     bool mark;
-    Cell_handle cell;
-    std::array<std::uint64_t, 3> key;
-    EPoint point;
+    Cell_handle cell;                   // CLASS: the Delaunay cell it was met in
+    std::array<std::uint64_t, 3> key;   // PLANES: the planes' names
+    std::size_t index;                  // CLASS: its class; PLANES, EXACT: index into `points`
   };
   struct Site_out
   {
     std::vector<Vref> verts;
+    std::vector<EPoint> points;
     std::vector<Raw_face> faces;     // vertices index `verts`
     std::size_t empty = 0;
     std::exception_ptr error;
@@ -211,9 +212,9 @@ private:
     for(std::size_t i = 0; i < o.verts.size(); ++i) {
       const Vref& r = o.verts[i];
       switch(r.kind) {
-        case Vref::CLASS: id[i] = this->class_vertex(r.cell); if(r.mark) registry_.marked[std::size_t(id[i])] = 1; break;
-        case Vref::PLANES: id[i] = registry_.plane_vertex(r.key, r.point, r.mark); break;
-        case Vref::EXACT: id[i] = registry_.exact_vertex(r.point, r.mark); break;
+        case Vref::CLASS: id[i] = class_vertex(r.index, r.cell); if(r.mark) registry_.marked[std::size_t(id[i])] = 1; break;
+        case Vref::PLANES: id[i] = registry_.plane_vertex(r.key, o.points[r.index], r.mark); break;
+        case Vref::EXACT: id[i] = registry_.exact_vertex(o.points[r.index], r.mark); break;
       }
     }
     for(Raw_face& f : o.faces) {
@@ -228,6 +229,23 @@ private:
   {
     out.verts.push_back(r);
     return int(out.verts.size()) - 1;
+  }
+  static int add_class_vref(Site_out& out, Cell_handle c, std::size_t cls, bool mark)
+  { return add_vref(out, Vref{Vref::CLASS, mark, c, {{0, 0, 0}}, cls}); }
+  static int add_point_vref(Site_out& out, typename Vref::Kind kind, const EPoint& p, bool mark,
+                            const std::array<std::uint64_t, 3>& key = {{0, 0, 0}})
+  {
+    out.points.push_back(p);
+    return add_vref(out, Vref{kind, mark, Cell_handle(), key, out.points.size() - 1});
+  }
+
+  // The registry id of the vertex of class cls, met in Delaunay cell c.
+  int class_vertex(std::size_t cls, Cell_handle c)
+  {
+    return registry_.class_vertex(cls, [c, this]() {
+      const typename IK::Point_3 cc = this->circumcenter(c);
+      return std::array<double, 3>{{cc.x(), cc.y(), cc.z()}};
+    });
   }
 
   Polytope voronoi_piece(std::size_t s, std::size_t p, const Bbox_3& box, const Star& st) const
@@ -275,24 +293,27 @@ private:
     const auto& vx = P.vertices[v];
     for(int k = 0; k < 3; ++k)
       if(P.labels[vx.planes[k]].kind == Plane_label::BOX) throw_unbounded(site);
-    Vref r{Vref::EXACT, vx.marked, Cell_handle(), {{0, 0, 0}}, vx.point};
-    r.cell = voronoi_cell_of(P, v, site, st);
-    if(r.cell != Cell_handle()) { r.kind = Vref::CLASS; return add_vref(out, r); }
+    const Cell_handle cell = voronoi_cell_of(P, v, site, st);
+    if(cell != Cell_handle()) return add_class_vref(out, cell, cell_class_[cell->info()], vx.marked);
+    std::array<std::uint64_t, 3> key{{0, 0, 0}};
     bool named = vx.by_planes;
     for(int k = 0; k < 3; ++k) {
       const Plane_label& l = P.labels[vx.planes[k]];
       if(l.kind == Plane_label::NEIGHBOR) {
         const std::uint64_t a = std::min<std::uint64_t>(site, std::uint64_t(l.id)), b = std::max<std::uint64_t>(site, std::uint64_t(l.id));
-        r.key[k] = ((a << 31 | b) << 2) | 0;
+        key[k] = ((a << 31 | b) << 2) | 0;
       } else if(l.kind == Plane_label::MODEL) {
-        r.key[k] = (std::uint64_t(l.id) << 2) | 1;
+        key[k] = (std::uint64_t(l.id) << 2) | 1;
       } else {
         named = false;          // cut planes: named by the exact point
       }
     }
-    if(named) { std::sort(r.key.begin(), r.key.end()); r.kind = Vref::PLANES; }
-    make_exact(r.point);     // here, in parallel: the registry compares it exactly (degenerate samples)
-    return add_vref(out, r);
+    if(named) {     // made exact by the registry if new (its coordinates are the exact point rounded)
+      std::sort(key.begin(), key.end());
+      return add_point_vref(out, Vref::PLANES, vx.point, vx.marked, key);
+    }
+    make_exact(vx.point);     // here, in parallel: the registry compares it exactly
+    return add_point_vref(out, Vref::EXACT, vx.point, vx.marked);
   }
 
   // An interior site none of whose neighbours is split: its cell is its
@@ -327,7 +348,7 @@ private:
         const std::size_t k = cell_class_[c->info()];
         if(cls.empty() || cls.back() != k) {
           cls.push_back(k);
-          rf.vertices.push_back(add_vref(out, Vref{Vref::CLASS, false, c, {{0, 0, 0}}, EPoint()}));
+          rf.vertices.push_back(add_class_vref(out, c, k, false));
         }
       }
       while(cls.size() > 1 && cls.front() == cls.back()) { cls.pop_back(); rf.vertices.pop_back(); }
@@ -420,7 +441,7 @@ private:
     for(std::size_t k = 0; k < poly.size(); ++k)
     {
       if(tags[k] < 0) make_exact(poly[k]);
-      rf.vertices.push_back(tags[k] >= 0 ? id_of(tags[k]) : add_vref(out, Vref{Vref::EXACT, true, Cell_handle(), {{0, 0, 0}}, poly[k]}));
+      rf.vertices.push_back(tags[k] >= 0 ? id_of(tags[k]) : add_point_vref(out, Vref::EXACT, poly[k], true));
     }
     out.faces.push_back(std::move(rf));
   }

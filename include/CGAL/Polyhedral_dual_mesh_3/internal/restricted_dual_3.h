@@ -102,7 +102,7 @@ public:
     std::vector<char> drop(n, 0);
     for(std::size_t v = 0; v < n; ++v) {
       if(branching[v] || nb[v][1] < 0) continue;
-      const EPoint a = registry_.exact_point(nb[v][0]), p = registry_.exact_point(int(v)), b = registry_.exact_point(nb[v][1]);
+      const EPoint a = this->exact_point(nb[v][0]), p = this->exact_point(int(v)), b = this->exact_point(nb[v][1]);
       drop[v] = CGAL::collinear(a, p, b) && CGAL::collinear_are_strictly_ordered_along_line(a, p, b);
     }
     for(const Raw_face& f : faces_) {   // a face keeps three points (degenerate faces are left alone)

@@ -16,7 +16,6 @@
 #include <array>
 #include <cstdint>
 #include <cmath>
-#include <functional>
 #include <map>
 #include <unordered_map>
 #include <vector>
@@ -61,19 +60,22 @@ public:
     }
   };
 
+  /// The coordinates of a new exact vertex are its exact point rounded (else
+  /// its interval's midpoint, as `to_double` gives it).
+  bool exact_rounding = false;
+
   std::vector<std::array<double, 3> > coordinates;
   std::vector<char> marked;                 // may lie inside another face's edge
 
-  /// `approx` is used as output coordinate of a new class vertex; `exact` is
-  /// computed only when asked for (T-vertex tests).
-  template <class ApproxFn, class ExactFn>
-  int class_vertex(std::size_t cls, const ApproxFn& approx, const ExactFn& exact)
+  /// `approx()` is the output coordinate of a new vertex of class `cls`; its
+  /// exact point is computed only when asked for (T-vertex tests).
+  template <class ApproxFn>
+  int class_vertex(std::size_t cls, const ApproxFn& approx)
   {
     if(cls >= class_id_.size()) class_id_.resize(std::max(cls + 1, 2 * class_id_.size()), -1);
     if(class_id_[cls] >= 0) return class_id_[cls];
-    const int id = new_vertex(approx(), false);
+    const int id = new_vertex(approx(), false, cls);
     class_id_[cls] = id;
-    exact_of_class_[std::size_t(id)] = exact;
     return id;
   }
 
@@ -82,10 +84,11 @@ public:
     Key key(p);
     auto it = exact_id_.lower_bound(key);
     if(it != exact_id_.end() && !Less()(key, it->first)) { if(mark) marked[it->second] = 1; return it->second; }
-    const int id = new_vertex({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}}, mark);
+    if(exact_rounding) make_exact(p);
+    const int id = new_vertex({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}}, mark,
+                              STORED | exact_store_.size());
+    exact_store_.push_back(p);
     exact_id_.emplace_hint(it, std::move(key), id);
-    has_exact_[std::size_t(id)] = 1;
-    exact_points_[std::size_t(id)] = p;
     return id;
   }
 
@@ -102,14 +105,17 @@ public:
     return id;
   }
 
-  EPoint exact_point(int id)
+  /// The exact point of vertex `id`; `exact_of_class(cls)` gives that of a class
+  /// vertex (computed once, then kept).
+  template <class ExactOfClass>
+  EPoint exact_point(int id, const ExactOfClass& exact_of_class)
   {
-    const std::size_t i = std::size_t(id);
-    if(has_exact_[i]) return exact_points_[i];
-    EPoint p = exact_of_class_[i]();
-    has_exact_[i] = 1;
-    exact_points_[i] = p;
-    return p;
+    std::size_t& src = source_[std::size_t(id)];
+    if(!(src & STORED)) {
+      exact_store_.push_back(exact_of_class(src));
+      src = STORED | (exact_store_.size() - 1);
+    }
+    return exact_store_[src & ~STORED];
   }
 
   std::size_t size() const { return coordinates.size(); }
@@ -120,20 +126,23 @@ private:
     std::size_t operator()(const std::array<std::uint64_t, 3>& k) const
     { return std::size_t(k[0] * 0x9E3779B97F4A7C15ull ^ k[1] * 0xC2B2AE3D27D4EB4Full ^ k[2] * 0x165667B19E3779F9ull); }
   };
+  static constexpr std::size_t STORED = std::size_t(1) << (8 * sizeof(std::size_t) - 1);
   std::vector<int> class_id_;                                  // class -> id, -1 if none yet
   std::map<Key, int, Less> exact_id_;
   std::unordered_map<std::array<std::uint64_t, 3>, int, Key_hash> plane_id_;
-  std::vector<char> has_exact_;                                // per id: exact_points_[id] is set
-  std::vector<EPoint> exact_points_;
-  std::vector<std::function<EPoint()> > exact_of_class_;      // per id of a class vertex
+  std::vector<std::size_t> source_;     // per id: STORED | index into exact_store_, or its class
+  std::vector<EPoint> exact_store_;
 
-  int new_vertex(const std::array<double, 3>& p, bool mark)
+  // Evaluates a lazy point exactly (a no-op for other kernels).
+  template <class T>
+  static auto make_exact(const T& x) -> decltype(CGAL::exact(x), void()) { CGAL::exact(x); }
+  static void make_exact(...) {}
+
+  int new_vertex(const std::array<double, 3>& p, bool mark, std::size_t source)
   {
     coordinates.push_back(p);
     marked.push_back(mark);
-    has_exact_.push_back(0);
-    exact_points_.emplace_back();
-    exact_of_class_.emplace_back();
+    source_.push_back(source);
     return int(coordinates.size()) - 1;
   }
 };

@@ -95,7 +95,9 @@ public:
   void group_cospherical_cells()
   {
     std::size_t n = 0;
-    for(auto c : dt_.all_cell_handles()) c->info() = n++;
+    cell_by_index_.clear();
+    cell_by_index_.reserve(dt_.number_of_cells());
+    for(auto c : dt_.all_cell_handles()) { c->info() = n++; cell_by_index_.push_back(c); }
     Union_find<std::size_t> uf;
     std::vector<typename Union_find<std::size_t>::handle> h;
     h.reserve(n);
@@ -280,6 +282,7 @@ protected:
   DT dt_;
   std::vector<Vertex_handle> handle_;
   std::vector<std::size_t> cell_class_;
+  std::vector<Cell_handle> cell_by_index_;     // the cells in the order of their info()
   Vertex_registry_3<EK> registry_;
   std::vector<Raw_face> faces_;
   std::size_t n_cells_ = 0;
@@ -335,12 +338,21 @@ protected:
 
   int class_vertex(Cell_handle c)
   {
-    auto approx = [c, this]() { const IK::Point_3 cc = circumcenter(c); return std::array<double, 3>{{cc.x(), cc.y(), cc.z()}}; };
-    auto exact = [c, this]() {
+    return registry_.class_vertex(cell_class_[c->info()], [c, this]() {
+      const IK::Point_3 cc = circumcenter(c);
+      return std::array<double, 3>{{cc.x(), cc.y(), cc.z()}};
+    });
+  }
+
+  /// The exact point of registry vertex `id` (a class vertex: the circumcentre
+  /// of the class's first cell).
+  EPoint exact_point(int id)
+  {
+    return registry_.exact_point(id, [this](std::size_t cls) {
+      const Cell_handle c = cell_by_index_[cls];
       return EK().construct_circumcenter_3_object()(epoint(c->vertex(0)->info()), epoint(c->vertex(1)->info()),
                                                      epoint(c->vertex(2)->info()), epoint(c->vertex(3)->info()));
-    };
-    return registry_.class_vertex(cell_class_[c->info()], approx, exact);
+    });
   }
 
   /// The circumcentre of a finite cell in double; a sliver so flat that its
@@ -473,11 +485,11 @@ protected:
         if(v != a && v != b && strictly_inside_edge(a, v, b)) on_edge.push_back(v);
       });
       if(on_edge.empty()) continue;
-      const EPoint A = registry_.exact_point(a);
+      const EPoint A = this->exact_point(a);
       std::sort(on_edge.begin(), on_edge.end());
       on_edge.erase(std::unique(on_edge.begin(), on_edge.end()), on_edge.end());
       std::sort(on_edge.begin(), on_edge.end(), [&](int u, int w) {
-        return CGAL::has_smaller_distance_to_point(A, registry_.exact_point(u), registry_.exact_point(w));
+        return CGAL::has_smaller_distance_to_point(A, this->exact_point(u), this->exact_point(w));
       });
       out.insert(out.end(), on_edge.begin(), on_edge.end());
       inserted += on_edge.size();
@@ -494,7 +506,7 @@ protected:
       const double slack = 1e-9 * (hi - lo) + 1e-7 * spacing_ + 1e-12 * (std::abs(lo) + std::abs(hi)) + 1e-300;
       if(pv[i] < lo - slack || pv[i] > hi + slack) return false;
     }
-    const EPoint A = registry_.exact_point(a), B = registry_.exact_point(b), V = registry_.exact_point(v);
+    const EPoint A = this->exact_point(a), B = this->exact_point(b), V = this->exact_point(v);
     return CGAL::collinear(A, V, B) && CGAL::collinear_are_strictly_ordered_along_line(A, V, B);
   }
 
