@@ -57,7 +57,7 @@ public:
 
   Dual_builder_3(const Domain_3<EK>& d, const std::vector<Site>& sites,
                  const std::vector<std::vector<Cone<EK> > >& pieces)
-    : Base(sites), d_(d), pieces_(pieces) { this->registry_.exact_rounding = true; }
+    : Base(sites), d_(d), pieces_(pieces) {}
 
   bool merge_pieces = false;     // one cell per site: concave cells are kept (--concave none)
 
@@ -144,7 +144,7 @@ private:
     Kind kind;
     bool mark;
     Cell_handle cell;                   // CLASS: the Delaunay cell it was met in
-    std::array<std::uint64_t, 3> key;   // PLANES: the planes' names
+    std::array<std::uint64_t, 4> key;   // PLANES: its name (Vertex_key)
     std::size_t index;                  // CLASS: its class; PLANES, EXACT: index into `points`
   };
   struct Site_out
@@ -231,9 +231,9 @@ private:
     return int(out.verts.size()) - 1;
   }
   static int add_class_vref(Site_out& out, Cell_handle c, std::size_t cls, bool mark)
-  { return add_vref(out, Vref{Vref::CLASS, mark, c, {{0, 0, 0}}, cls}); }
+  { return add_vref(out, Vref{Vref::CLASS, mark, c, {{0, 0, 0, 0}}, cls}); }
   static int add_point_vref(Site_out& out, typename Vref::Kind kind, const EPoint& p, bool mark,
-                            const std::array<std::uint64_t, 3>& key = {{0, 0, 0}})
+                            const std::array<std::uint64_t, 4>& key = {{0, 0, 0, 0}})
   {
     out.points.push_back(p);
     return add_vref(out, Vref{kind, mark, Cell_handle(), key, out.points.size() - 1});
@@ -295,23 +295,21 @@ private:
       if(P.labels[vx.planes[k]].kind == Plane_label::BOX) throw_unbounded(site);
     const Cell_handle cell = voronoi_cell_of(P, v, site, st);
     if(cell != Cell_handle()) return add_class_vref(out, cell, cell_class_[cell->info()], vx.marked);
-    std::array<std::uint64_t, 3> key{{0, 0, 0}};
+    Vertex_key key;
     bool named = vx.by_planes;
     for(int k = 0; k < 3; ++k) {
       const Plane_label& l = P.labels[vx.planes[k]];
       if(l.kind == Plane_label::NEIGHBOR) {
-        const std::uint64_t a = std::min<std::uint64_t>(site, std::uint64_t(l.id)), b = std::max<std::uint64_t>(site, std::uint64_t(l.id));
-        key[k] = ((a << 31 | b) << 2) | 0;
+        key.add_site(site);
+        key.add_site(std::size_t(l.id));
       } else if(l.kind == Plane_label::MODEL) {
-        key[k] = (std::uint64_t(l.id) << 2) | 1;
+        key.add_plane(std::uint64_t(l.id), 1);
       } else {
         named = false;          // cut planes: named by the exact point
       }
     }
-    if(named) {     // made exact by the registry if new (its coordinates are the exact point rounded)
-      std::sort(key.begin(), key.end());
-      return add_point_vref(out, Vref::PLANES, vx.point, vx.marked, key);
-    }
+    if(named)      // made exact by the registry if new
+      return add_point_vref(out, Vref::PLANES, vx.point, vx.marked, key.key());
     make_exact(vx.point);     // here, in parallel: the registry compares it exactly
     return add_point_vref(out, Vref::EXACT, vx.point, vx.marked);
   }

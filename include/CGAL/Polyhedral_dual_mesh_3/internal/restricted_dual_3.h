@@ -401,18 +401,18 @@ private:
 
   // ---- faces -----------------------------------------------------------------
   // A vertex is named by its three planes when it can be (no exact construction
-  // then), else by its exact point; both maps agree since a new plane triple is
-  // also looked up exactly (degenerate vertices on more than three planes).
+  // then, see Vertex_key), else by its exact point; both agree since a new name
+  // is also looked up exactly (degenerate vertices on more than three planes).
   int resolve(const Polytope& P, int v, std::size_t site)
   {
     int id = this->voronoi_vertex_id(P, v, site);
     const auto& vx = P.vertices[v];
     bool mark = vx.marked;
     int bisectors = 0, facets = 0;
-    std::array<std::uint64_t, 3> key;
+    Vertex_key key;
     for(int k = 0; k < 3; ++k) {
       const Plane_label& l = P.labels[vx.planes[k]];
-      key[k] = plane_key(l, site);
+      add_plane_name(key, l, site);
       if(l.kind == Plane_label::NEIGHBOR) ++bisectors;
       if(l.kind == Plane_label::MODEL) ++facets;
     }
@@ -420,40 +420,23 @@ private:
     // computed elsewhere (a fast cell's, another tet's) may lack the vertex: a
     // T-vertex candidate
     if(facets > 0 && bisectors >= 2) mark = true;
-    if(id < 0) {
-      std::sort(key.begin(), key.end());
-      auto it = plane_vertex_.find(key);
-      if(it != plane_vertex_.end()) id = it->second;
-      else {
-        id = registry_.exact_vertex(vx.point, mark);
-        plane_vertex_.emplace(key, id);
-      }
-    }
+    if(id < 0)
+      id = vx.by_planes ? registry_.plane_vertex(key.key(), vx.point, mark) : registry_.exact_vertex(vx.point, mark);
     if(mark) registry_.marked[std::size_t(id)] = 1;
     return id;
   }
 
-  // A global name of a plane: bisector of two sites, background facet (the same
-  // from both tets), or cut k of a site.
-  std::uint64_t plane_key(const Plane_label& l, std::size_t site) const
+  // The global name of a plane: bisector of the site and another, background
+  // facet (the same from both tets), or cut k of a site.
+  void add_plane_name(Vertex_key& key, const Plane_label& l, std::size_t site) const
   {
     switch(l.kind) {
-      case Plane_label::NEIGHBOR: {
-        const std::uint64_t a = std::min<std::uint64_t>(site, std::uint64_t(l.id)), b = std::max<std::uint64_t>(site, std::uint64_t(l.id));
-        return ((a << 31 | b) << 2) | 0;
-      }
-      case Plane_label::MODEL: return (std::uint64_t(bg_.canonical_facet(int(l.id / 4), int(l.id % 4))) << 2) | 1;
-      case Plane_label::CUT: return ((std::uint64_t(site) * 32 + std::uint64_t(l.id)) << 2) | 2;
-      default: return 3;
+      case Plane_label::NEIGHBOR: key.add_site(site); key.add_site(std::size_t(l.id)); break;
+      case Plane_label::MODEL: key.add_plane(std::uint64_t(bg_.canonical_facet(int(l.id / 4), int(l.id % 4))), 1); break;
+      case Plane_label::CUT: key.add_plane(std::uint64_t(site) * 32 + std::uint64_t(l.id), 2); break;
+      default: key.add_plane(0, 3); break;
     }
   }
-
-  struct Key_hash
-  {
-    std::size_t operator()(const std::array<std::uint64_t, 3>& k) const
-    { return std::size_t(k[0] * 0x9E3779B97F4A7C15ull ^ k[1] * 0xC2B2AE3D27D4EB4Full ^ k[2] * 0x165667B19E3779F9ull); }
-  };
-  std::unordered_map<std::array<std::uint64_t, 3>, int, Key_hash> plane_vertex_;
 
   void emit_piece_faces()
   {

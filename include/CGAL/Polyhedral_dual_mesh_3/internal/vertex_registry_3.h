@@ -24,6 +24,34 @@ namespace CGAL {
 namespace Polyhedral_dual_meshes_3 {
 namespace internal {
 
+/// The name of a vertex made by three independent planes through a site s: a
+/// bisector of s and a site x contributes the sites s and x, any other plane
+/// its own name. A vertex on bisectors is the point of the other planes
+/// equidistant to those sites, so it gets the same name from each of them
+/// (from s's cell, x's and y's for a vertex on a model face and the bisectors
+/// of s, x and s, y): it is looked up without any exact construction.
+class Vertex_key
+{
+public:
+  void add_site(std::size_t s) { add(std::uint64_t(s) << 2); }
+  /// `tag` in 1..3 tells the kinds of plane apart.
+  void add_plane(std::uint64_t name, unsigned tag) { add(name << 2 | tag); }
+  std::array<std::uint64_t, 4> key() const
+  {
+    std::array<std::uint64_t, 4> k = items_;
+    std::sort(k.begin(), k.begin() + n_);
+    return k;
+  }
+
+private:
+  std::array<std::uint64_t, 4> items_{{~std::uint64_t(0), ~std::uint64_t(0), ~std::uint64_t(0), ~std::uint64_t(0)}};
+  int n_ = 0;      // at most 4: the site, and one item per plane
+  void add(std::uint64_t item)
+  {
+    if(std::find(items_.begin(), items_.begin() + n_, item) == items_.begin() + n_) items_[std::size_t(n_++)] = item;
+  }
+};
+
 /// Numbers the mesh vertices. A Voronoi vertex is named by its class of
 /// cospherical Delaunay cells (no construction needed); any other vertex (on a
 /// model plane or a cut plane) by its exact point, compared exactly.
@@ -60,10 +88,6 @@ public:
     }
   };
 
-  /// The coordinates of a new exact vertex are its exact point rounded (else
-  /// its interval's midpoint, as `to_double` gives it).
-  bool exact_rounding = false;
-
   std::vector<std::array<double, 3> > coordinates;
   std::vector<char> marked;                 // may lie inside another face's edge
 
@@ -84,19 +108,17 @@ public:
     Key key(p);
     auto it = exact_id_.lower_bound(key);
     if(it != exact_id_.end() && !Less()(key, it->first)) { if(mark) marked[it->second] = 1; return it->second; }
-    if(exact_rounding) make_exact(p);
-    const int id = new_vertex({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}}, mark,
-                              STORED | exact_store_.size());
+    const int id = new_vertex(rounded(p), mark, STORED | exact_store_.size());
     exact_store_.push_back(p);
     exact_id_.emplace_hint(it, std::move(key), id);
     return id;
   }
 
-  /// A vertex made by three independent planes, `key` their global names
-  /// (sorted): the same key is the same point, found without any exact
+  /// A vertex made by three independent planes, named by `key` (see
+  /// `Vertex_key`): the same key is the same point, found without any exact
   /// comparison; a new key is looked up exactly (a point on more than three
   /// planes has several keys). Same ids as `exact_vertex(p, mark)`.
-  int plane_vertex(const std::array<std::uint64_t, 3>& key, const EPoint& p, bool mark)
+  int plane_vertex(const std::array<std::uint64_t, 4>& key, const EPoint& p, bool mark)
   {
     auto it = plane_id_.find(key);
     if(it != plane_id_.end()) { if(mark) marked[std::size_t(it->second)] = 1; return it->second; }
@@ -123,13 +145,13 @@ public:
 private:
   struct Key_hash
   {
-    std::size_t operator()(const std::array<std::uint64_t, 3>& k) const
-    { return std::size_t(k[0] * 0x9E3779B97F4A7C15ull ^ k[1] * 0xC2B2AE3D27D4EB4Full ^ k[2] * 0x165667B19E3779F9ull); }
+    std::size_t operator()(const std::array<std::uint64_t, 4>& k) const
+    { return std::size_t(k[0] * 0x9E3779B97F4A7C15ull ^ k[1] * 0xC2B2AE3D27D4EB4Full ^ k[2] * 0x165667B19E3779F9ull ^ k[3] * 0x27D4EB2F165667C5ull); }
   };
   static constexpr std::size_t STORED = std::size_t(1) << (8 * sizeof(std::size_t) - 1);
   std::vector<int> class_id_;                                  // class -> id, -1 if none yet
   std::map<Key, int, Less> exact_id_;
-  std::unordered_map<std::array<std::uint64_t, 3>, int, Key_hash> plane_id_;
+  std::unordered_map<std::array<std::uint64_t, 4>, int, Key_hash> plane_id_;
   std::vector<std::size_t> source_;     // per id: STORED | index into exact_store_, or its class
   std::vector<EPoint> exact_store_;
 
@@ -137,6 +159,23 @@ private:
   template <class T>
   static auto make_exact(const T& x) -> decltype(CGAL::exact(x), void()) { CGAL::exact(x); }
   static void make_exact(...) {}
+
+  // The output coordinates of a new exact vertex, within a relative 1e-12 of its
+  // exact point: its interval's midpoint when that is tight enough, else its
+  // exact point rounded (`to_double` alone only promises a relative 1e-5).
+  std::array<double, 3> rounded(const EPoint& p) const
+  {
+    const std::array<std::pair<double, double>, 3> i{{CGAL::to_interval(p.x()), CGAL::to_interval(p.y()), CGAL::to_interval(p.z())}};
+    std::array<double, 3> mid;
+    bool tight = true;
+    for(int k = 0; k < 3; ++k) {
+      mid[k] = 0.5 * (i[k].first + i[k].second);
+      tight = tight && i[k].second - i[k].first <= 1e-12 * std::abs(mid[k]);
+    }
+    if(tight) return mid;
+    make_exact(p);
+    return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  }
 
   int new_vertex(const std::array<double, 3>& p, bool mark, std::size_t source)
   {
