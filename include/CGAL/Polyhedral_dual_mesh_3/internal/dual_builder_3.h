@@ -78,6 +78,7 @@ public:
   {
     faces_.clear();
     const std::size_t n = sites_.size();
+    faces_.reserve(8 * n);     // a Voronoi cell has about 14 faces, each listed once
     const std::size_t chunk = 8192;
     std::vector<Site_out> outs;
     // The planes the cells share, exact before any cell: the intervals of the

@@ -142,8 +142,12 @@ public:
     std::vector<std::ptrdiff_t> point_map(registry_.size(), -1);
     m.face_zones.resize(zone_names.size());
     for(std::size_t z = 0; z < zone_names.size(); ++z) m.face_zones[z].name = zone_names[z];
-    std::vector<Raw_face> loops;
-    auto add_face = [&](Raw_face f) {
+    // Faces are flushed a group at a time: those of one cell pair (or one cell and
+    // patch), the only ones that can fold onto each other.
+    std::vector<Raw_face> group;
+    std::vector<std::size_t> reps;          // registry vertices after merging those that round together
+    auto add_face = [&](const Raw_face& f0) {
+      Raw_face f = f0;
       if(f.neighbour >= 0 && cell_map[f.owner] > cell_map[std::size_t(f.neighbour)]) {   // owner < neighbour
         const std::size_t o = f.owner;
         f.owner = std::size_t(f.neighbour);
@@ -151,22 +155,28 @@ public:
         std::reverse(f.vertices.begin(), f.vertices.end());
         f.flip = !f.flip;
       }
-      std::vector<std::size_t> reps;          // registry vertices after merging those that round together
+      reps.clear();
       for(int v0 : f.vertices) {
         const std::size_t v = std::size_t(rep[v0]);
         if(reps.empty() || reps.back() != v) reps.push_back(v);
       }
       while(reps.size() > 1 && reps.front() == reps.back()) reps.pop_back();
+      if(reps.size() >= 3 && all_distinct(reps)) {
+        f.vertices.assign(reps.begin(), reps.end());
+        group.push_back(std::move(f));
+        return;
+      }
       for(const std::vector<std::size_t>& loop : pinched_loops(reps)) {   // each a face: nothing is lost
         Raw_face piece = f;
         piece.vertices.assign(loop.begin(), loop.end());
-        loops.push_back(std::move(piece));
+        group.push_back(std::move(piece));
       }
     };
     auto flush = [&]() {
-      drop_folds(loops);
-      for(const Raw_face& f : loops) {
+      drop_folds(group);
+      for(const Raw_face& f : group) {
         std::vector<std::size_t> ids;
+        ids.reserve(f.vertices.size());
         for(int v : f.vertices) {
           if(point_map[std::size_t(v)] < 0) {
             point_map[std::size_t(v)] = std::ptrdiff_t(m.points.size());
@@ -178,19 +188,31 @@ public:
           m.face_zones[std::size_t(f.zone)].faces.push_back(m.faces.size());
           m.face_zones[std::size_t(f.zone)].flip.push_back(f.flip);
         }
-        m.faces.push_back(ids);
+        m.faces.push_back(std::move(ids));
         m.owner.push_back(cell_map[f.owner]);
         if(f.neighbour >= 0) m.neighbour.push_back(cell_map[std::size_t(f.neighbour)]);
       }
-      loops.clear();
+      group.clear();
     };
-    for(std::size_t i : internal) add_face(faces_[i]);
+    m.faces.reserve(faces_.size());
+    m.owner.reserve(faces_.size());
+    m.neighbour.reserve(internal.size());
+    for(std::size_t k = 0; k < internal.size(); ++k) {
+      if(k > 0 && lo_hi(faces_[internal[k]]) != lo_hi(faces_[internal[k - 1]])) flush();
+      add_face(faces_[internal[k]]);
+    }
     flush();
     for(std::size_t p = 0; p < patch_names.size(); ++p) {
       Polyhedral_mesh_3::Patch patch;
       patch.name = patch_names[p];
       patch.start = m.faces.size();
-      for(std::size_t i : boundary) if(faces_[i].patch == p) add_face(faces_[i]);
+      std::size_t last_owner = std::size_t(-1);
+      for(std::size_t i : boundary) {
+        if(faces_[i].patch != p) continue;
+        if(faces_[i].owner != last_owner) flush();
+        last_owner = faces_[i].owner;
+        add_face(faces_[i]);
+      }
       flush();
       patch.size = m.faces.size() - patch.start;
       m.patches.push_back(patch);
@@ -205,6 +227,7 @@ public:
   /// closed since their edges cancel. Keeps the order of the other faces.
   static void drop_folds(std::vector<Raw_face>& faces)
   {
+    if(faces.size() < 2) return;
     // only faces sharing owner and neighbour (or patch) with another can fold
     std::vector<std::size_t> order(faces.size());
     for(std::size_t i = 0; i < faces.size(); ++i) order[i] = i;
@@ -252,6 +275,13 @@ public:
     std::size_t n = 0;
     for(std::size_t c = 0; c < used.size(); ++c) { map[c] = n; n += used[c]; }
     return map;
+  }
+
+  static bool all_distinct(const std::vector<std::size_t>& ids)
+  {
+    for(std::size_t a = 0; a < ids.size(); ++a)
+      for(std::size_t b = a + 1; b < ids.size(); ++b) if(ids[a] == ids[b]) return false;
+    return true;
   }
 
   /// Rounding can pinch a face where two of its exact vertices round together:
