@@ -93,8 +93,7 @@ public:
     for(std::size_t b = 0; b < n; b += chunk) {
       progress("cells", double(b) / n);
       const std::size_t e = std::min(n, b + chunk);
-      outs.clear();
-      outs.resize(e - b);
+      outs.resize(e - b);     // committed outputs are empty, their vectors keep their room
       auto work = [&](std::size_t lo, std::size_t hi) {
         for(std::size_t s = lo; s < hi; ++s) build_site(s, box, outs[s - b]);
       };
@@ -125,6 +124,7 @@ private:
   const std::vector<std::vector<Cone<EK> > >& pieces_;
   std::vector<std::size_t> cell_begin_;
   std::size_t empty_cells_ = 0;
+  std::vector<int> commit_ids_;      // scratch space of `commit`
 
   std::size_t cell_id(std::size_t site, std::size_t piece) const { return cell_begin_[site] + (merge_pieces ? 0 : piece); }
 
@@ -163,41 +163,53 @@ private:
   {
     std::vector<Cell_handle> cells;                         // all incident cells
     std::vector<std::pair<Vertex_handle, Cell_handle> > adj;  // each neighbour, with its first cell
+    std::vector<Cell_handle> stack;                         // scratch space
   };
 
   void star(Vertex_handle v, Star& st) const
   {
+    // marks by cell index and site, this thread's own, cleared after use
+    thread_local std::vector<char> cell_seen, site_seen;
+    if(cell_seen.size() < this->cell_by_index_.size()) cell_seen.resize(this->cell_by_index_.size(), 0);
+    if(site_seen.size() < sites_.size()) site_seen.resize(sites_.size(), 0);
     st.cells.clear();
     st.adj.clear();
-    std::vector<Cell_handle> stack;
+    std::vector<Cell_handle>& stack = st.stack;
     const Cell_handle d = v->cell();
     stack.push_back(d);
     st.cells.push_back(d);
+    cell_seen[d->info()] = 1;
     do {
       const Cell_handle c = stack.back();
       stack.pop_back();
       for(int i = 0; i < 4; ++i) {
         if(c->vertex(i) == v) continue;
         const Cell_handle next = c->neighbor(i);
-        if(std::find(st.cells.begin(), st.cells.end(), next) != st.cells.end()) continue;
+        if(cell_seen[next->info()]) continue;
+        cell_seen[next->info()] = 1;
         stack.push_back(next);
         st.cells.push_back(next);
       }
     } while(!stack.empty());
-    for(Cell_handle c : st.cells)
+    char infinite_seen = 0;
+    for(Cell_handle c : st.cells) {
+      cell_seen[c->info()] = 0;
       for(int j = 0; j < 4; ++j) {
         const Vertex_handle w = c->vertex(j);
         if(w == v) continue;
-        bool seen = false;
-        for(const auto& a : st.adj) if(a.first == w) { seen = true; break; }
-        if(!seen) st.adj.emplace_back(w, c);
+        char& seen = dt_.is_infinite(w) ? infinite_seen : site_seen[w->info()];
+        if(seen) continue;
+        seen = 1;
+        st.adj.emplace_back(w, c);
       }
+    }
+    for(const auto& a : st.adj) if(!dt_.is_infinite(a.first)) site_seen[a.first->info()] = 0;
   }
 
   void build_site(std::size_t s, const Bbox_3& box, Site_out& out) const
   {
     try {
-      Star st;
+      thread_local Star st;     // reused: its vectors keep their room
       star(handle_[s], st);
       if(is_fast(s, st)) build_voronoi_cell(s, st, out);
       else for(std::size_t p = 0; p < pieces_[s].size(); ++p) build_cell(s, p, box, st, out);
@@ -209,7 +221,8 @@ private:
   void commit(Site_out& o)
   {
     if(o.error) std::rethrow_exception(o.error);
-    std::vector<int> id(o.verts.size());
+    std::vector<int>& id = commit_ids_;
+    id.resize(o.verts.size());
     for(std::size_t i = 0; i < o.verts.size(); ++i) {
       const Vref& r = o.verts[i];
       switch(r.kind) {
@@ -223,7 +236,10 @@ private:
       faces_.push_back(std::move(f));
     }
     empty_cells_ += o.empty;
-    o = Site_out();
+    o.verts.clear();
+    o.points.clear();
+    o.faces.clear();
+    o.empty = 0;
   }
 
   static int add_vref(Site_out& out, const Vref& r)

@@ -20,7 +20,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
-#include <CGAL/Union_find.h>
 
 #include <algorithm>
 #include <cmath>
@@ -98,19 +97,23 @@ public:
     cell_by_index_.clear();
     cell_by_index_.reserve(dt_.number_of_cells());
     for(auto c : dt_.all_cell_handles()) { c->info() = n++; cell_by_index_.push_back(c); }
-    Union_find<std::size_t> uf;
-    std::vector<typename Union_find<std::size_t>::handle> h;
-    h.reserve(n);
-    for(std::size_t i = 0; i < n; ++i) h.push_back(uf.make_set(i));
+    std::vector<std::size_t> parent(n);       // union-find over the cells, by index
+    for(std::size_t i = 0; i < n; ++i) parent[i] = i;
+    auto find = [&](std::size_t i) {
+      while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
+      return i;
+    };
     for(auto c : dt_.finite_cell_handles())
       for(int i = 0; i < 4; ++i) {
         Cell_handle nb = c->neighbor(i);
         if(dt_.is_infinite(nb) || nb->info() < c->info()) continue;
         const IK::Point_3& p = nb->vertex(nb->index(c))->point();
-        if(dt_.side_of_sphere(c, p) == ON_BOUNDARY) uf.unify_sets(h[c->info()], h[nb->info()]);
+        if(dt_.side_of_sphere(c, p) != ON_BOUNDARY) continue;
+        const std::size_t a = find(c->info()), b = find(nb->info());
+        if(a != b) parent[std::max(a, b)] = std::min(a, b);
       }
     cell_class_.assign(n, 0);
-    for(std::size_t i = 0; i < n; ++i) cell_class_[i] = *uf.find(h[i]);
+    for(std::size_t i = 0; i < n; ++i) cell_class_[i] = find(i);
   }
 
   /// Where a cut ends inside the edge of a neighbouring face, that face gets the
