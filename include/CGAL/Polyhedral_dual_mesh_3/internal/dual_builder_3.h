@@ -79,6 +79,7 @@ public:
     faces_.clear();
     const std::size_t n = sites_.size();
     faces_.reserve(8 * n);     // a Voronoi cell has about 14 faces, each listed once
+    registry_.reserve(dt_.number_of_cells());     // about one vertex per Delaunay cell
     const std::size_t chunk = 8192;
     std::vector<Site_out> outs;
     // The planes the cells share, exact before any cell: the intervals of the

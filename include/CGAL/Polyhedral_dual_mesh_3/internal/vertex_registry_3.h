@@ -141,6 +141,7 @@ public:
   }
 
   std::size_t size() const { return coordinates.size(); }
+  void reserve(std::size_t n) { coordinates.reserve(n); marked.reserve(n); source_.reserve(n); }
 
 private:
   struct Key_hash
