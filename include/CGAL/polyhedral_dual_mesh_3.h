@@ -384,6 +384,37 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   return mesh;
 }
 
+/*!
+\ingroup PkgPolyhedralDualMesh3Functions
+\brief Meshes the solid bounded by `surface` from the vertices of the user's
+triangulation: they are the sites, as `Options::points` would be (which they
+replace).
+
+Where the vertices lie exactly on the model's faces and edges they are the
+boundary sample, and only the model's corners are added; a sample that then
+does not conform to the boundary is refused. Otherwise the boundary is sampled
+at `options.size` and the vertices strictly inside are the interior sites,
+except those within the protecting balls of the boundary sample, which would
+let a cell leave the model (`Report::sites` tells how many were kept). The
+triangulation itself is not changed: the sites are triangulated anew, with
+exact predicates.
+
+\tparam Triangulation a CGAL 3D triangulation (`Delaunay_triangulation_3`,
+`Triangulation_3`, ...) whose points have Cartesian coordinates
+*/
+template <class EK = Exact_predicates_exact_constructions_kernel, class Triangulation,
+          class = typename Triangulation::Finite_vertices_iterator>
+Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Triangulation& triangulation,
+                                         Options options = Options(), Report* report = nullptr)
+{
+  options.points.clear();
+  options.points.reserve(triangulation.number_of_vertices());
+  for(auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+    options.points.push_back({{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()),
+                               CGAL::to_double(v->point().z())}});
+  return polyhedral_dual_mesh_3<EK>(surface, options, report);
+}
+
 } // namespace Polyhedral_dual_meshes_3
 } // namespace CGAL
 

@@ -8,6 +8,8 @@
 // Prints one line per case and "N passed, M failed" last; exits non-zero if M > 0.
 
 #include <CGAL/polyhedral_dual_mesh_3.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
@@ -16,6 +18,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -655,6 +658,33 @@ int main(int argc, char** argv)
         return require(st, describe(st) + "; " + std::to_string(st.box_cells) + " of " + std::to_string(st.cells)
                              + " cells are boxes (6 faces, 8 points)");
       });
+    // the API that takes the user's triangulation: its vertices are the sites
+    run_case("box lattice 4^3 from a Delaunay_triangulation_3", [&box]() {
+      CGAL::Delaunay_triangulation_3<CGAL::Epick> dt;
+      for(int i = 0; i <= 4; ++i)
+        for(int j = 0; j <= 4; ++j)
+          for(int k = 0; k <= 4; ++k) dt.insert(CGAL::Epick::Point_3(i / 4.0, j / 4.0, k / 4.0));
+      PDM::Options o;
+      o.size = 0.25;
+      const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(box, dt, o);
+      Mesh_stats st = check_mesh(m, box, true);
+      if(st.cells != 125 || st.box_cells != 125) st.errors.push_back(std::to_string(st.box_cells) + " of " + std::to_string(st.cells) + " cells are boxes, expected 125 of 125");
+      return require(st, describe(st) + "; " + std::to_string(st.box_cells) + " of " + std::to_string(st.cells) + " cells are boxes");
+    });
+    run_case("box size 0.1 from a Delaunay_triangulation_3 of interior points", [&box]() {
+      CGAL::Delaunay_triangulation_3<CGAL::Epick> dt;
+      std::uint32_t seed = 12345;
+      auto next = [&seed]() { seed = seed * 1664525u + 1013904223u; return (seed >> 8) / double(1 << 24); };
+      for(int i = 0; i < 1000; ++i) { const double x = next(), y = next(), z = next(); dt.insert(CGAL::Epick::Point_3(x, y, z)); }
+      PDM::Options o;
+      o.size = 0.1;
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(box, dt, o, &r);
+      Mesh_stats st = check_mesh(m, box, true);
+      const std::size_t kept = r.sites - r.boundary_sites;
+      if(kept == 0 || kept > 1000) st.errors.push_back(std::to_string(kept) + " of the 1000 points kept");
+      return require(st, describe(st) + "; " + std::to_string(kept) + " of the 1000 points kept");
+    });
   }
   else
     skip_case("box", "no " + geometry + "/box/box.stl");
