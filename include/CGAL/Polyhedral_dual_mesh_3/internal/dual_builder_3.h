@@ -359,6 +359,7 @@ private:
       auto cc = dt_.incident_cells(e), done = cc;
       do { cells.push_back(cc); } while(++cc != done);
       Raw_face rf{{}, c1, std::ptrdiff_t(c2), 0};
+      rf.vertices.reserve(cells.size());
       cls.clear();
       for(Cell_handle c : cells) {
         const std::size_t k = cell_class_[c->info()];
@@ -396,6 +397,7 @@ private:
       if(l.kind == Plane_label::BOX) throw_unbounded(s);
       if(l.kind == Plane_label::MODEL) {
         Raw_face rf{{}, c1, -1, d_.faces[std::size_t(l.id)].patch};
+        rf.vertices.reserve(f.vertices.size());
         for(int v : f.vertices) rf.vertices.push_back(id_of(v));
         out.faces.push_back(std::move(rf));
       } else if(l.kind == Plane_label::NEIGHBOR) {
@@ -437,6 +439,7 @@ private:
   void emit_face(const typename Polytope::Face& f, std::size_t c1, std::size_t c2, IdOf& id_of, Site_out& out) const
   {
     Raw_face rf{{}, c1, std::ptrdiff_t(c2), 0};
+    rf.vertices.reserve(f.vertices.size());
     for(int v : f.vertices) rf.vertices.push_back(id_of(v));
     out.faces.push_back(std::move(rf));
   }

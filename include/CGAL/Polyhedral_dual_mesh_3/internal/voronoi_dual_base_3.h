@@ -131,13 +131,21 @@ public:
   {
     Polyhedral_mesh_3 m;
     std::vector<std::size_t> internal, boundary;
+    internal.reserve(faces_.size());
+    m.points.reserve(registry_.size());
     for(std::size_t i = 0; i < faces_.size(); ++i) (faces_[i].neighbour >= 0 ? internal : boundary).push_back(i);
     const std::vector<std::size_t> cell_map = dense_cells();
     auto lo_hi = [&](const Raw_face& f) {
       const std::size_t a = cell_map[f.owner], b = cell_map[std::size_t(f.neighbour)];
       return std::make_pair(std::min(a, b), std::max(a, b));
     };
-    std::sort(internal.begin(), internal.end(), [&](std::size_t a, std::size_t b) { return lo_hi(faces_[a]) < lo_hi(faces_[b]); });
+    {     // by cell pair, then by index: a total order, whatever the sort
+      std::vector<std::pair<std::pair<std::size_t, std::size_t>, std::size_t> > keyed;
+      keyed.reserve(internal.size());
+      for(std::size_t i : internal) keyed.emplace_back(lo_hi(faces_[i]), i);
+      std::sort(keyed.begin(), keyed.end());
+      for(std::size_t k = 0; k < keyed.size(); ++k) internal[k] = keyed[k].second;
+    }
     std::stable_sort(boundary.begin(), boundary.end(), [&](std::size_t a, std::size_t b) {
       return std::make_pair(faces_[a].patch, cell_map[faces_[a].owner]) < std::make_pair(faces_[b].patch, cell_map[faces_[b].owner]);
     });
