@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_MESH_QUALITY_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/foam_face_checks_3.h>
 
 #include <algorithm>
 #include <array>
@@ -77,29 +78,9 @@ inline Vec3 face_average_point(const Polyhedral_mesh_3& mesh, const std::vector<
 inline void face_centre_and_area(const Polyhedral_mesh_3& mesh, const std::vector<std::size_t>& f,
                                  Vec3& centre, Vec3& area)
 {
-  const std::vector<std::array<double, 3> >& p = mesh.points;
-  if(f.size() == 3)
-  {
-    centre = (1.0 / 3.0) * (p[f[0]] + p[f[1]] + p[f[2]]);
-    area = 0.5 * cross(p[f[1]] - p[f[0]], p[f[2]] - p[f[0]]);
-    return;
-  }
-  const Vec3 average = face_average_point(mesh, f);
-  Vec3 sum_n = {{0, 0, 0}}, sum_ac = {{0, 0, 0}};
-  double sum_a = 0;
-  for(std::size_t i = 0; i < f.size(); ++i)
-  {
-    const Vec3& here = p[f[i]];
-    const Vec3& next = p[f[(i + 1) % f.size()]];
-    const Vec3 c = here + next + average;
-    const Vec3 n = cross(next - here, average - here);
-    const double a = norm(n);
-    sum_n = sum_n + n;
-    sum_a += a;
-    sum_ac = sum_ac + a * c;
-  }
-  if(sum_a < foam_root_v_small) { centre = average; area = {{0, 0, 0}}; }
-  else { centre = (1.0 / (3.0 * sum_a)) * sum_ac; area = 0.5 * sum_n; }
+  const Foam_face_geometry g = foam_face_geometry(mesh.points, f);
+  centre = g.centre;
+  area = g.area;
 }
 
 /// Max angle between the normals of the fan triangles (around the average point) and the face normal.

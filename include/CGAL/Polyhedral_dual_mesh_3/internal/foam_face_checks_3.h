@@ -29,24 +29,37 @@ struct Foam_face_geometry { Foam_vec centre, area; };
 
 inline double foam_dot(const Foam_vec& a, const Foam_vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-/// Centre and area vector as OpenFOAM computes them: triangles fanned around the
-/// mean of the points.
-template <class Points>
-Foam_face_geometry foam_face_geometry(const Points& points, const std::vector<int>& face)
+/// Centre and area vector of a face as OpenFOAM computes them
+/// (primitiveMeshFaceCentresAndAreas.C): a triangle directly, a larger face by the
+/// triangles fanned around the mean of its points. `face` holds indices into `points`.
+template <class Points, class Indices>
+Foam_face_geometry foam_face_geometry(const Points& points, const Indices& face)
 {
-  Foam_vec mean{{0, 0, 0}};
-  for(int v : face) for(int k = 0; k < 3; ++k) mean[k] += points[std::size_t(v)][k] / double(face.size());
+  const std::size_t n = face.size();
+  auto at = [&](std::size_t i) -> const auto& { return points[std::size_t(face[i])]; };
   Foam_face_geometry g{{{0, 0, 0}}, {{0, 0, 0}}};
-  double total = 0;
-  for(std::size_t i = 0; i < face.size(); ++i) {
-    const auto &a = points[std::size_t(face[i])], &b = points[std::size_t(face[(i + 1) % face.size()])];
-    const Foam_vec u{{a[0] - mean[0], a[1] - mean[1], a[2] - mean[2]}}, w{{b[0] - mean[0], b[1] - mean[1], b[2] - mean[2]}};
-    const Foam_vec n{{0.5 * (u[1] * w[2] - u[2] * w[1]), 0.5 * (u[2] * w[0] - u[0] * w[2]), 0.5 * (u[0] * w[1] - u[1] * w[0])}};
-    const double m = std::sqrt(foam_dot(n, n));
-    for(int k = 0; k < 3; ++k) { g.area[k] += n[k]; g.centre[k] += m * (a[k] + b[k] + mean[k]) / 3; }
-    total += m;
+  if(n == 3) {
+    const auto &a = at(0), &b = at(1), &c = at(2);
+    const Foam_vec u{{b[0] - a[0], b[1] - a[1], b[2] - a[2]}}, w{{c[0] - a[0], c[1] - a[1], c[2] - a[2]}};
+    for(int k = 0; k < 3; ++k) g.centre[k] = (1.0 / 3.0) * (a[k] + b[k] + c[k]);
+    g.area = {{0.5 * (u[1] * w[2] - u[2] * w[1]), 0.5 * (u[2] * w[0] - u[0] * w[2]), 0.5 * (u[0] * w[1] - u[1] * w[0])}};
+    return g;
   }
-  for(int k = 0; k < 3; ++k) g.centre[k] = total > 0 ? g.centre[k] / total : mean[k];
+  Foam_vec mean{{0, 0, 0}};
+  for(std::size_t i = 0; i < n; ++i) for(int k = 0; k < 3; ++k) mean[k] += at(i)[k];
+  for(int k = 0; k < 3; ++k) mean[k] *= 1.0 / double(n);
+  Foam_vec sum_n{{0, 0, 0}}, sum_ac{{0, 0, 0}};
+  double sum_a = 0;
+  for(std::size_t i = 0; i < n; ++i) {
+    const auto &a = at(i), &b = at((i + 1) % n);
+    const Foam_vec u{{b[0] - a[0], b[1] - a[1], b[2] - a[2]}}, w{{mean[0] - a[0], mean[1] - a[1], mean[2] - a[2]}};
+    const Foam_vec t{{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}};
+    const double m = std::sqrt(foam_dot(t, t));
+    sum_a += m;
+    for(int k = 0; k < 3; ++k) { sum_n[k] += t[k]; sum_ac[k] += m * (a[k] + b[k] + mean[k]); }
+  }
+  if(sum_a < 1e-150) { g.centre = mean; return g; }      // OpenFOAM's ROOTVSMALL
+  for(int k = 0; k < 3; ++k) { g.centre[k] = (1.0 / (3.0 * sum_a)) * sum_ac[k]; g.area[k] = 0.5 * sum_n[k]; }
   return g;
 }
 
