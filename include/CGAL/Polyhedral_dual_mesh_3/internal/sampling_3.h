@@ -88,6 +88,32 @@ private:
   std::unique_ptr<Side_of_triangle_mesh<Mesh, IK> > side_;
 };
 
+/// A vertical column of the interior lattice: points (x, y, z(k)), k < n.
+struct Bcc_column
+{
+  double x, y, zmin, a, shift;
+  int n;
+  double z(int k) const { return zmin + (k + 0.5 * shift + 0.231) * a; }
+};
+
+/// The interior lattice over box `b`: body-centred cubic with one point per h^3
+/// (two cubic lattices of side a = cbrt(2) h, the second shifted by a/2 along
+/// each axis), offset by generic fractions of a so that its planes miss the
+/// model's axis-aligned planes. Calls `column(c)` for each column, in a fixed order.
+template <class Column>
+void for_each_bcc_column(const Bbox_3& b, double h, const Column& column)
+{
+  const double a = std::cbrt(2.0) * h;        // two lattice points per cube of side a: one per h^3
+  const int nx = int(std::ceil((b.xmax() - b.xmin()) / a)) + 1;
+  const int ny = int(std::ceil((b.ymax() - b.ymin()) / a)) + 1;
+  const int nz = int(std::ceil((b.zmax() - b.zmin()) / a)) + 1;
+  for(int shift = 0; shift < 2; ++shift)
+    for(int i = 0; i < nx; ++i)
+      for(int j = 0; j < ny; ++j)
+        column(Bcc_column{b.xmin() + (i + 0.5 * shift + 0.123) * a, b.ymin() + (j + 0.5 * shift + 0.377) * a,
+                          b.zmin(), a, double(shift), nz});
+}
+
 /// Samples model vertices, model edges (spacing H), model faces (hexagonal
 /// lattice of spacing H, kept `face_margin` H away from the model edges) and
 /// the interior (body-centred cubic lattice of the same density, kept
@@ -113,16 +139,7 @@ public:
 
   void sample_interior(std::vector<Site>& out) const
   {
-    const Bbox_3 b = bbox();
-    const double a = std::cbrt(2.0) * h_;        // two lattice points per cube of side a: one per h^3
-    const int nx = int(std::ceil((b.xmax() - b.xmin()) / a)) + 1;
-    const int ny = int(std::ceil((b.ymax() - b.ymin()) / a)) + 1;
-    const int nz = int(std::ceil((b.zmax() - b.zmin()) / a)) + 1;
-    for(int shift = 0; shift < 2; ++shift)
-      for(int i = 0; i < nx; ++i)
-        for(int j = 0; j < ny; ++j)
-          sample_column(b.xmin() + (i + 0.5 * shift + 0.123) * a, b.ymin() + (j + 0.5 * shift + 0.377) * a,
-                        b.zmin() + (0.5 * shift + 0.231) * a, a, nz, out);
+    for_each_bcc_column(bbox(), h_, [&](const Bcc_column& c) { sample_column(c, out); });
   }
 
   /// User points on the boundary (exactly on a model face or edge; model vertices are
@@ -176,18 +193,18 @@ private:
     return b;
   }
 
-  void sample_column(double x, double y, double z0, double a, int nz, std::vector<Site>& out) const
+  void sample_column(const Bcc_column& c, std::vector<Site>& out) const
   {
     bool known = false, inside = false;
     double known_z = 0, known_d = 0;
-    for(int k = 0; k < nz; ++k) {
-      const double z = z0 + k * a;
-      const Surface_queries::Point_3 p(x, y, z);
+    for(int k = 0; k < c.n; ++k) {
+      const double z = c.z(k);
+      const Surface_queries::Point_3 p(c.x, c.y, z);
       const double dist = q_.distance_to_surface(p);
       if(dist < interior_margin * h_) { known = false; continue; }
       // the ball of radius known_d around the last tested point holds no surface
       if(!(known && std::abs(z - known_z) < known_d)) { inside = q_.is_inside(p); known = true; known_z = z; known_d = dist; }
-      if(inside && admit({{x, y, z}})) out.push_back({{{x, y, z}}, Site::INTERIOR, -1});
+      if(inside && admit({{c.x, c.y, z}})) out.push_back({{{c.x, c.y, z}}, Site::INTERIOR, -1});
     }
   }
 

@@ -67,15 +67,9 @@ public:
   {
     Bbox_3 b;
     for(const auto& p : s_.points) b += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
-    const double a = std::cbrt(2.0) * h_;
-    const int nx = int(std::ceil((b.xmax() - b.xmin()) / a)) + 1, ny = int(std::ceil((b.ymax() - b.ymin()) / a)) + 1,
-              nz = int(std::ceil((b.zmax() - b.zmin()) / a)) + 1;
-    for(int shift = 0; shift < 2; ++shift)
-      for(int i = 0; i < nx; ++i) for(int j = 0; j < ny; ++j) for(int k = 0; k < nz; ++k) {
-        const Vec p{{b.xmin() + (i + 0.5 * shift + 0.123) * a, b.ymin() + (j + 0.5 * shift + 0.377) * a,
-                     b.zmin() + (k + 0.5 * shift + 0.231) * a}};
-        add_interior(p, out);
-      }
+    for_each_bcc_column(b, h_, [&](const Bcc_column& c) {
+      for(int k = 0; k < c.n; ++k) add_interior({{c.x, c.y, c.z(k)}}, out);
+    });
   }
 
   void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
