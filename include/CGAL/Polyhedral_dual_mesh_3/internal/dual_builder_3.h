@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -80,6 +81,8 @@ public:
     const std::size_t n = sites_.size();
     faces_.reserve(8 * n);     // a Voronoi cell has about 14 faces, each listed once
     registry_.reserve(dt_.number_of_cells());     // about one vertex per Delaunay cell
+    if(dt_.number_of_cells() >= std::size_t(std::numeric_limits<int>::max()))
+      throw std::length_error("too many Delaunay cells for this build (the faces hold cell indices as int)");
     const std::size_t chunk = 8192;
     std::vector<Site_out> outs;
     // The planes the cells share, exact before any cell: the intervals of the
@@ -137,23 +140,25 @@ private:
   static void make_exact(...) {}
 
   // ---- per-site output, numbered afterwards ----------------------------------
-  // A vertex of a cell before it has a registry id: a Voronoi vertex (its
-  // Delaunay cell), a vertex of three named planes, or an exact point. `commit`
-  // asks the registry for them in the order the sequential code did.
+  // A vertex of a cell before it has a registry id. A Voronoi vertex is written
+  // into its face as -(c + 1), c the index of the Delaunay cell it was met in; any
+  // other vertex as an index into `verts`: a vertex of three named planes or an
+  // exact point. `commit` asks the registry for them in the order the faces list
+  // them, as the sequential code did.
   struct Vref
   {
-    enum Kind : std::int8_t { CLASS, PLANES, EXACT };
+    enum Kind : std::int8_t { PLANES, EXACT };
     Kind kind;
     bool mark;
-    Cell_handle cell;                   // CLASS: the Delaunay cell it was met in
     std::array<std::uint64_t, 4> key;   // PLANES: its name (Vertex_key)
-    std::size_t index;                  // CLASS: its class; PLANES, EXACT: index into `points`
+    std::size_t index;                  // index into `points`
   };
   struct Site_out
   {
     std::vector<Vref> verts;
     std::vector<EPoint> points;
-    std::vector<Raw_face> faces;     // vertices index `verts`
+    std::vector<Raw_face> faces;
+    std::vector<std::size_t> marked_cells;   // Voronoi vertices that may lie inside another face's edge
     std::size_t empty = 0;
     std::exception_ptr error;
   };
@@ -223,47 +228,40 @@ private:
   {
     if(o.error) std::rethrow_exception(o.error);
     std::vector<int>& id = commit_ids_;
-    id.resize(o.verts.size());
-    for(std::size_t i = 0; i < o.verts.size(); ++i) {
-      const Vref& r = o.verts[i];
-      switch(r.kind) {
-        case Vref::CLASS: id[i] = class_vertex(r.index, r.cell); if(r.mark) registry_.marked[std::size_t(id[i])] = 1; break;
-        case Vref::PLANES: id[i] = registry_.plane_vertex(r.key, o.points[r.index], r.mark); break;
-        case Vref::EXACT: id[i] = registry_.exact_vertex(o.points[r.index], r.mark); break;
-      }
-    }
+    id.assign(o.verts.size(), -1);
     for(Raw_face& f : o.faces) {
-      for(int& v : f.vertices) v = id[std::size_t(v)];
+      for(int& v : f.vertices) {
+        if(v < 0) { v = this->class_vertex(this->cell_by_index_[std::size_t(-(v + 1))]); continue; }
+        int& r = id[std::size_t(v)];
+        if(r < 0) {
+          const Vref& x = o.verts[std::size_t(v)];
+          r = x.kind == Vref::PLANES ? registry_.plane_vertex(x.key, o.points[x.index], x.mark)
+                                     : registry_.exact_vertex(o.points[x.index], x.mark);
+        }
+        v = r;
+      }
       faces_.push_back(std::move(f));
     }
+    for(std::size_t c : o.marked_cells) registry_.marked[std::size_t(this->class_vertex(this->cell_by_index_[c]))] = 1;
     empty_cells_ += o.empty;
     o.verts.clear();
     o.points.clear();
     o.faces.clear();
+    o.marked_cells.clear();
     o.empty = 0;
   }
 
-  static int add_vref(Site_out& out, const Vref& r)
+  static int add_class_vref(Site_out& out, Cell_handle c, bool mark)
   {
-    out.verts.push_back(r);
-    return int(out.verts.size()) - 1;
+    if(mark) out.marked_cells.push_back(c->info());
+    return -int(c->info()) - 1;
   }
-  static int add_class_vref(Site_out& out, Cell_handle c, std::size_t cls, bool mark)
-  { return add_vref(out, Vref{Vref::CLASS, mark, c, {{0, 0, 0, 0}}, cls}); }
   static int add_point_vref(Site_out& out, typename Vref::Kind kind, const EPoint& p, bool mark,
                             const std::array<std::uint64_t, 4>& key = {{0, 0, 0, 0}})
   {
     out.points.push_back(p);
-    return add_vref(out, Vref{kind, mark, Cell_handle(), key, out.points.size() - 1});
-  }
-
-  // The registry id of the vertex of class cls, met in Delaunay cell c.
-  int class_vertex(std::size_t cls, Cell_handle c)
-  {
-    return registry_.class_vertex(cls, [c, this]() {
-      const typename IK::Point_3 cc = this->circumcenter(c);
-      return std::array<double, 3>{{cc.x(), cc.y(), cc.z()}};
-    });
+    out.verts.push_back(Vref{kind, mark, key, out.points.size() - 1});
+    return int(out.verts.size()) - 1;
   }
 
   Polytope voronoi_piece(std::size_t s, std::size_t p, const Bbox_3& box, const Star& st) const
@@ -312,7 +310,7 @@ private:
     for(int k = 0; k < 3; ++k)
       if(P.labels[vx.planes[k]].kind == Plane_label::BOX) throw_unbounded(site);
     const Cell_handle cell = voronoi_cell_of(P, v, site, st);
-    if(cell != Cell_handle()) return add_class_vref(out, cell, cell_class_[cell->info()], vx.marked);
+    if(cell != Cell_handle()) return add_class_vref(out, cell, vx.marked);
     Vertex_key key;
     bool named = vx.by_planes;
     for(int k = 0; k < 3; ++k) {
@@ -365,7 +363,7 @@ private:
         const std::size_t k = cell_class_[c->info()];
         if(cls.empty() || cls.back() != k) {
           cls.push_back(k);
-          rf.vertices.push_back(add_class_vref(out, c, k, false));
+          rf.vertices.push_back(add_class_vref(out, c, false));
         }
       }
       while(cls.size() > 1 && cls.front() == cls.back()) { cls.pop_back(); rf.vertices.pop_back(); }
