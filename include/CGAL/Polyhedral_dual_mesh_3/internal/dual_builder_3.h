@@ -20,6 +20,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 #include <tbb/task_arena.h>
 #endif
 
@@ -84,33 +85,53 @@ public:
     if(dt_.number_of_cells() >= std::size_t(std::numeric_limits<int>::max()))
       throw std::length_error("too many Delaunay cells for this build (the faces hold cell indices as int)");
     const std::size_t chunk = 8192;
-    std::vector<Site_out> outs;
     // The planes the cells share, exact before any cell: the intervals of the
     // points cut from them (hence their rounded coordinates) do not depend on
     // which thread evaluated a plane first.
     for(const auto& site_pieces : pieces_)
       for(const auto& cone : site_pieces)
         for(const auto& c : cone) make_exact(c.plane);
-#ifdef CGAL_LINKED_WITH_TBB
-    tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-#endif
-    for(std::size_t b = 0; b < n; b += chunk) {
-      progress("cells", double(b) / n);
+    auto build_chunk = [&](std::size_t b, std::vector<Site_out>& out) {
       const std::size_t e = std::min(n, b + chunk);
-      outs.resize(e - b);     // committed outputs are empty, their vectors keep their room
+      out.resize(e - b);     // committed outputs are empty, their vectors keep their room
       auto work = [&](std::size_t lo, std::size_t hi) {
-        for(std::size_t s = lo; s < hi; ++s) build_site(s, box, outs[s - b]);
+        for(std::size_t s = lo; s < hi; ++s) build_site(s, box, out[s - b]);
       };
 #ifdef CGAL_LINKED_WITH_TBB
       if(threads != 1)
-        arena.execute([&] {
-          tbb::parallel_for(tbb::blocked_range<std::size_t>(b, e, 32),
-                            [&](const tbb::blocked_range<std::size_t>& r) { work(r.begin(), r.end()); });
-        });
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(b, e, 32),
+                          [&](const tbb::blocked_range<std::size_t>& r) { work(r.begin(), r.end()); });
       else
 #endif
         work(b, e);
-      for(Site_out& o : outs) commit(o);
+    };
+    std::vector<Site_out> outs[2];
+#ifdef CGAL_LINKED_WITH_TBB
+    if(threads != 1) {
+      // Chunk k is committed (in site order) while chunk k+1 is being built: the
+      // commit touches only the registry and the face list, which no cell reads.
+      tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+      arena.execute([&] {
+        tbb::task_group next;
+        build_chunk(0, outs[0]);
+        for(std::size_t b = 0, k = 0; b < n; b += chunk, k ^= 1) {
+          progress("cells", double(b) / n);
+          if(b + chunk < n) next.run([&, b, k] { build_chunk(b + chunk, outs[k ^ 1]); });
+          try {
+            for(Site_out& o : outs[k]) commit(o);
+          } catch(...) {
+            next.wait();
+            throw;
+          }
+          next.wait();
+        }
+      });
+    } else
+#endif
+    for(std::size_t b = 0; b < n; b += chunk) {
+      progress("cells", double(b) / n);
+      build_chunk(b, outs[0]);
+      for(Site_out& o : outs[0]) commit(o);
     }
     progress("cells", 1.0);
   }
