@@ -252,7 +252,7 @@ private:
     id.assign(o.verts.size(), -1);
     for(Raw_face& f : o.faces) {
       for(int& v : f.vertices) {
-        if(v < 0) { v = this->class_vertex(this->cell_by_index_[std::size_t(-(v + 1))]); continue; }
+        if(v < 0) { v = this->class_vertex_of_cell(std::size_t(-(v + 1))); continue; }
         int& r = id[std::size_t(v)];
         if(r < 0) {
           const Vref& x = o.verts[std::size_t(v)];
@@ -263,7 +263,7 @@ private:
       }
       faces_.push_back(std::move(f));
     }
-    for(std::size_t c : o.marked_cells) registry_.marked[std::size_t(this->class_vertex(this->cell_by_index_[c]))] = 1;
+    for(std::size_t c : o.marked_cells) registry_.marked[std::size_t(this->class_vertex_of_cell(c))] = 1;
     empty_cells_ += o.empty;
     o.verts.clear();
     o.points.clear();

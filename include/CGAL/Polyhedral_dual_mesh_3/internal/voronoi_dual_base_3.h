@@ -377,10 +377,13 @@ protected:
     return -1;
   }
 
-  int class_vertex(Cell_handle c)
+  int class_vertex(Cell_handle c) { return class_vertex_of_cell(c->info()); }
+
+  /// The same, by the index of the cell (touches the cell only for a new vertex).
+  int class_vertex_of_cell(std::size_t index)
   {
-    return registry_.class_vertex(cell_class_[c->info()], [c, this]() {
-      const IK::Point_3 cc = circumcenter(c);
+    return registry_.class_vertex(cell_class_[index], [index, this]() {
+      const IK::Point_3 cc = circumcenter(cell_by_index_[index]);
       return std::array<double, 3>{{cc.x(), cc.y(), cc.z()}};
     });
   }
