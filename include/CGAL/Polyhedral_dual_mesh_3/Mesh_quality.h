@@ -57,11 +57,6 @@ inline Vec3 cross(const Vec3& a, const Vec3& b)
 { return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}}; }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 
-/// OpenFOAM's constants (doubleScalar.H).
-const double foam_small = 1e-15;
-const double foam_v_small = 1e-300;
-const double foam_root_v_small = 1e-150;
-
 inline double angle_degrees(const Vec3& a, const Vec3& b)
 {
   return std::atan2(norm(cross(a, b)), dot(a, b)) * 180.0 / 3.14159265358979323846;

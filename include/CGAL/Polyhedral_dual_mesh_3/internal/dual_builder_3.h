@@ -153,13 +153,6 @@ private:
 
   std::size_t cell_id(std::size_t site, std::size_t piece) const { return cell_begin_[site] + (merge_pieces ? 0 : piece); }
 
-  // Evaluates a lazy object exactly (a no-op for other kernels): its interval,
-  // hence its rounded coordinates, are then the tightest, whatever was done with
-  // it before, and on any thread.
-  template <class T>
-  static auto make_exact(const T& x) -> decltype(CGAL::exact(x), void()) { CGAL::exact(x); }
-  static void make_exact(...) {}
-
   // ---- per-site output, numbered afterwards ----------------------------------
   // A vertex of a cell before it has a registry id. A Voronoi vertex is written
   // into its face as -(c + 1), c the index of the Delaunay cell it was met in; any

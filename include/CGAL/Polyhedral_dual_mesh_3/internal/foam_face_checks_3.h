@@ -25,6 +25,11 @@ namespace internal {
 
 typedef std::array<double, 3> Foam_vec;
 
+/// OpenFOAM's constants (doubleScalar.H).
+const double foam_small = 1e-15;
+const double foam_v_small = 1e-300;
+const double foam_root_v_small = 1e-150;
+
 struct Foam_face_geometry { Foam_vec centre, area; };
 
 inline double foam_dot(const Foam_vec& a, const Foam_vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -58,7 +63,7 @@ Foam_face_geometry foam_face_geometry(const Points& points, const Indices& face)
     sum_a += m;
     for(int k = 0; k < 3; ++k) { sum_n[k] += t[k]; sum_ac[k] += m * (a[k] + b[k] + mean[k]); }
   }
-  if(sum_a < 1e-150) { g.centre = mean; return g; }      // OpenFOAM's ROOTVSMALL
+  if(sum_a < foam_root_v_small) { g.centre = mean; return g; }
   for(int k = 0; k < 3; ++k) { g.centre[k] = (1.0 / (3.0 * sum_a)) * sum_ac[k]; g.area[k] = 0.5 * sum_n[k]; }
   return g;
 }

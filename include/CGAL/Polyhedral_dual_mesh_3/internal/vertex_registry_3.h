@@ -24,6 +24,13 @@ namespace CGAL {
 namespace Polyhedral_dual_meshes_3 {
 namespace internal {
 
+/// Evaluates a lazy object exactly (a no-op for other kernels): its interval,
+/// hence its rounded coordinates, are then the tightest, whatever was done with
+/// it before, and on any thread.
+template <class T>
+auto make_exact(const T& x) -> decltype(CGAL::exact(x), void()) { CGAL::exact(x); }
+inline void make_exact(...) {}
+
 /// The name of a vertex made by three independent planes through a site s: a
 /// bisector of s and a site x contributes the sites s and x, any other plane
 /// its own name. A vertex on bisectors is the point of the other planes
@@ -155,11 +162,6 @@ private:
   std::unordered_map<std::array<std::uint64_t, 4>, int, Key_hash> plane_id_;
   std::vector<std::size_t> source_;     // per id: STORED | index into exact_store_, or its class
   std::vector<EPoint> exact_store_;
-
-  // Evaluates a lazy point exactly (a no-op for other kernels).
-  template <class T>
-  static auto make_exact(const T& x) -> decltype(CGAL::exact(x), void()) { CGAL::exact(x); }
-  static void make_exact(...) {}
 
   // The output coordinates of a new exact vertex, within a relative 1e-12 of its
   // exact point: its interval's midpoint when that is tight enough, else its

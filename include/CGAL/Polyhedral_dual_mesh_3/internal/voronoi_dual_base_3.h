@@ -139,13 +139,11 @@ public:
       const std::size_t a = cell_map[f.owner], b = cell_map[std::size_t(f.neighbour)];
       return std::make_pair(std::min(a, b), std::max(a, b));
     };
-    {     // by cell pair, then by index: a total order, whatever the sort
-      std::vector<std::pair<std::pair<std::size_t, std::size_t>, std::size_t> > keyed;
-      keyed.reserve(internal.size());
-      for(std::size_t i : internal) keyed.emplace_back(lo_hi(faces_[i]), i);
-      std::sort(keyed.begin(), keyed.end());
-      for(std::size_t k = 0; k < keyed.size(); ++k) internal[k] = keyed[k].second;
-    }
+    // by cell pair, then by index: a total order, whatever the sort
+    std::vector<std::pair<std::pair<std::size_t, std::size_t>, std::size_t> > by_pair;
+    by_pair.reserve(internal.size());
+    for(std::size_t i : internal) by_pair.emplace_back(lo_hi(faces_[i]), i);
+    std::sort(by_pair.begin(), by_pair.end());
     std::stable_sort(boundary.begin(), boundary.end(), [&](std::size_t a, std::size_t b) {
       return std::make_pair(faces_[a].patch, cell_map[faces_[a].owner]) < std::make_pair(faces_[b].patch, cell_map[faces_[b].owner]);
     });
@@ -208,9 +206,9 @@ public:
     m.faces.reserve(faces_.size());
     m.owner.reserve(faces_.size());
     m.neighbour.reserve(internal.size());
-    for(std::size_t k = 0; k < internal.size(); ++k) {
-      if(k > 0 && lo_hi(faces_[internal[k]]) != lo_hi(faces_[internal[k - 1]])) flush();
-      add_face(faces_[internal[k]]);
+    for(std::size_t k = 0; k < by_pair.size(); ++k) {
+      if(k > 0 && by_pair[k].first != by_pair[k - 1].first) flush();
+      add_face(faces_[by_pair[k].second]);
     }
     flush();
     for(std::size_t p = 0; p < patch_names.size(); ++p) {
