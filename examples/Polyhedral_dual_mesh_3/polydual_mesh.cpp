@@ -316,7 +316,9 @@ int main(int argc, char** argv)
   if(!a.quiet) {
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
               << report.concave_edges << " concave), " << report.model_vertices << " model vertices; "
-              << report.sites << " sites, " << report.tetrahedra << " Delaunay tetrahedra\n"
+              << report.sites << " sites, " << report.tetrahedra << " Delaunay tetrahedra"
+              << (report.general_pipeline ? "; " + std::to_string(report.flattened_faces) + " rejected faces flattened" : "")
+              << "\n"
               << "time: classify " << report.time_classify << " s, sample " << report.time_sample << " s, delaunay "
               << report.time_delaunay << " s, cells " << report.time_cells << " s, assemble " << report.time_assemble << " s\n";
     PDM::print_mesh_quality(std::cout, q, mesh);

@@ -12,6 +12,7 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/collapse_skewed_faces_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/corner_decomposition_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/dual_builder_3.h>
@@ -76,6 +77,7 @@ struct Report
   std::size_t model_faces = 0, model_edges = 0, concave_edges = 0, model_vertices = 0;
   std::size_t sites = 0, boundary_sites = 0, tetrahedra = 0, cells = 0, t_vertices = 0, empty_cells = 0;
   std::size_t regions = 1, background_tetrahedra = 0, cut_sites = 0;
+  std::size_t flattened_faces = 0;  ///< general pipeline: rejected faces flattened onto a line
   bool general_pipeline = false;
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
 };
@@ -312,6 +314,7 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   const std::vector<std::size_t> dense = builder.dense_cells();
   mesh.cell_region.assign(mesh.number_of_cells, 0);
   for(std::size_t c = 0; c < dense.size(); ++c) mesh.cell_region[dense[c]] = builder.cell_regions()[c];
+  r.flattened_faces = Skewed_face_collapser(mesh, 3.75).run();
   phase(r.time_assemble);
 
   std::size_t concave = 0;

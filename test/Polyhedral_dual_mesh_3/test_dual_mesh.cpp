@@ -828,6 +828,38 @@ int main(int argc, char** argv)
       also(st, [&]() { check_with_openfoam(m, "mergedPipes"); });
       return require(st, describe(st));
     });
+    run_case("mergedPipes default size (fillet smaller than H: rejected faces flattened)", [&]() {
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(pipes, 0, PDM::Concave_method::CUT, &r);
+      Mesh_stats st = check_mesh(m, pipes, false, 3e-2);   // faceting of glued faces as large as H
+      also(st, [&]() {
+        PDM3_CHECK_MSG(r.flattened_faces > 0, "nothing flattened: the case no longer exercises it");
+        const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+        PDM3_CHECK_MSG(q.max_skewness < 4 && q.wrongly_oriented_faces == 0,
+                       "max skewness " + str(q.max_skewness) + ", " + std::to_string(q.wrongly_oriented_faces) + " inverted");
+        check_with_openfoam(m, "mergedPipes_default");
+      });
+      return require(st, describe(st) + ", " + std::to_string(r.flattened_faces) + " faces flattened");
+    });
+  }
+
+  if(have_geometry && fs::exists(geometry + "/external/decimated-knight.off"))
+  {
+    PDM::Triangle_surface_3 knight;
+    std::string error;
+    PDM3_CHECK_MSG(PDM::IO::read_triangle_surface(geometry + "/external/decimated-knight.off", knight, error), error);
+    run_case("decimated-knight default size (organic, detail finer than H)", [&]() {
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(knight, 0, PDM::Concave_method::CUT, &r);
+      Mesh_stats st = check_mesh(m, knight, false, 3e-2);
+      also(st, [&]() {
+        const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+        PDM3_CHECK_MSG(q.max_skewness < 4 && q.wrongly_oriented_faces == 0,
+                       "max skewness " + str(q.max_skewness) + ", " + std::to_string(q.wrongly_oriented_faces) + " inverted");
+        check_with_openfoam(m, "decimated_knight");
+      });
+      return require(st, describe(st) + ", " + std::to_string(r.flattened_faces) + " faces flattened");
+    });
   }
 
   // (3) surfaces built here

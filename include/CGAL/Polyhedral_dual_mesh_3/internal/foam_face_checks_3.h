@@ -102,11 +102,11 @@ std::vector<Foam_vec> foam_cell_centres(const Points& points, const std::vector<
 }
 
 // The face's reach from its centre along the unit direction `t`, at least `least`.
-template <class Points>
-double foam_reach(const Points& points, const std::vector<int>& face, const Foam_vec& centre, const Foam_vec& t, double least)
+template <class Points, class Indices>
+double foam_reach(const Points& points, const Indices& face, const Foam_vec& centre, const Foam_vec& t, double least)
 {
   double reach = least;
-  for(int v : face) {
+  for(const auto v : face) {
     const auto& p = points[std::size_t(v)];
     const Foam_vec r{{p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]}};
     reach = std::max(reach, std::abs(foam_dot(t, r)));
@@ -118,8 +118,8 @@ double foam_reach(const Points& points, const std::vector<int>& face, const Foam
 /// volume and the face centre's offset from the normal through the cell centre,
 /// over the face's reach in that direction (at least 0.4 times the distance along
 /// the normal), is at most `max_skewness`.
-template <class Points>
-bool foam_boundary_face_ok(const Points& points, const std::vector<int>& face, const Foam_vec& cell, double max_skewness)
+template <class Points, class Indices>
+bool foam_boundary_face_ok(const Points& points, const Indices& face, const Foam_vec& cell, double max_skewness)
 {
   const Foam_face_geometry g = foam_face_geometry(points, face);
   const Foam_vec d{{g.centre[0] - cell[0], g.centre[1] - cell[1], g.centre[2] - cell[2]}};
@@ -139,8 +139,8 @@ bool foam_boundary_face_ok(const Points& points, const std::vector<int>& face, c
 /// and the face centre's offset from the line through the cell centres, over the
 /// face's reach in that direction (at least 0.2 times the distance between the
 /// centres), is at most `max_skewness`.
-template <class Points>
-bool foam_internal_face_ok(const Points& points, const std::vector<int>& face, const Foam_vec& own, const Foam_vec& nei,
+template <class Points, class Indices>
+bool foam_internal_face_ok(const Points& points, const Indices& face, const Foam_vec& own, const Foam_vec& nei,
                            double max_skewness)
 {
   const Foam_face_geometry g = foam_face_geometry(points, face);
