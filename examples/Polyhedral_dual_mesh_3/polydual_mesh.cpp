@@ -35,6 +35,10 @@ const char* usage =
   "\n"
   "  -o, --output CASE_DIR   output OpenFOAM case directory (written atomically)\n"
   "  --size H                target cell size (default: bounding-box diagonal / 20)\n"
+  "  --min-size HMIN         general pipeline: where the surface or a feature edge bends\n"
+  "                          faster (a cell would span more than about 30 degrees of it),\n"
+  "                          the spacing shrinks down to HMIN, graded into the interior\n"
+  "                          (default H/2; HMIN >= H: uniform spacing H)\n"
   "  --feature-angle DEG     where the surface bends by more than DEG (default 30), or where\n"
   "                          patches or regions meet, there is a model edge\n"
   "  --pipeline auto|planar|general   force a pipeline (default auto)\n"
@@ -120,6 +124,7 @@ Arguments parse(int argc, char** argv)
     if(s == "-h" || s == "--help") { std::cout << usage; std::exit(0); }
     else if(s == "-o" || s == "--output") a.output = value();
     else if(s == "--size") a.options.size = number(s, value());
+    else if(s == "--min-size") a.options.min_size = number(s, value());
     else if(s == "--feature-angle") a.options.feature_angle = number(s, value());
     else if(s == "--threads") {
       const double n = number(s, value());
@@ -317,7 +322,9 @@ int main(int argc, char** argv)
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
               << report.concave_edges << " concave), " << report.model_vertices << " model vertices; "
               << report.sites << " sites, " << report.tetrahedra << " Delaunay tetrahedra"
-              << (report.general_pipeline ? "; " + std::to_string(report.flattened_faces) + " rejected faces flattened" : "")
+              << (report.general_pipeline ? "; finest spacing " + std::to_string(report.finest_size) + ", "
+                                                  + std::to_string(report.flattened_faces) + " rejected faces flattened"
+                                              : "")
               << "\n"
               << "time: classify " << report.time_classify << " s, sample " << report.time_sample << " s, delaunay "
               << report.time_delaunay << " s, cells " << report.time_cells << " s, assemble " << report.time_assemble << " s\n";

@@ -60,6 +60,10 @@ enum class Pipeline
 struct Options
 {
   double size = 0;                       ///< target cell size H; 0: bounding-box diagonal / 20
+  /// general pipeline: the smallest spacing where the surface or a feature edge bends
+  /// faster than H allows (a boundary cell spans at most about 30 degrees of it);
+  /// 0: H / 2; H or more: uniform spacing H
+  double min_size = 0;
   double feature_angle = 30;             ///< degrees: where the surface bends more, there is a model (feature) edge
   Concave_method concave = Concave_method::CUT;
   std::vector<std::array<double, 3> > points;  ///< user interior points (replace the lattice if not empty)
@@ -78,6 +82,7 @@ struct Report
   std::size_t sites = 0, boundary_sites = 0, tetrahedra = 0, cells = 0, t_vertices = 0, empty_cells = 0;
   std::size_t regions = 1, background_tetrahedra = 0, cut_sites = 0;
   std::size_t flattened_faces = 0;  ///< general pipeline: rejected faces flattened onto a line
+  double finest_size = 0;           ///< general pipeline: the smallest spacing the sizing field asks for
   bool general_pipeline = false;
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
 };
@@ -282,7 +287,9 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   phase(r.time_classify);
 
   progress("sample", 0);
-  Surface_sampler_3 sampler(surface, features, bg, h);
+  const Sizing_field_3 sizing(surface, features, h, options.min_size > 0 ? options.min_size : h / 2);
+  r.finest_size = sizing.finest();
+  Surface_sampler_3 sampler(surface, features, bg, sizing);
   std::vector<Site> sites;
   sampler.sample_boundary(sites);
   r.boundary_sites = sites.size();
@@ -362,6 +369,8 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   Real_timer timer;
   if(!(options.size >= 0) || !std::isfinite(options.size))
     throw std::invalid_argument("the cell size must be a positive number (0 for the default)");
+  if(!(options.min_size >= 0) || !std::isfinite(options.min_size))
+    throw std::invalid_argument("the smallest cell size must be a positive number (0 for the default)");
   const double h = options.size > 0 ? options.size : default_size(surface);
   if(!(h > 0)) throw std::invalid_argument("the cell size must be a positive number");
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};

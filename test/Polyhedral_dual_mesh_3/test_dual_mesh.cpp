@@ -828,19 +828,31 @@ int main(int argc, char** argv)
       also(st, [&]() { check_with_openfoam(m, "mergedPipes"); });
       return require(st, describe(st));
     });
-    run_case("mergedPipes default size (fillet smaller than H: rejected faces flattened)", [&]() {
-      PDM::Report r;
-      const PDM::Polyhedral_mesh_3 m = mesh(pipes, 0, PDM::Concave_method::CUT, &r);
-      Mesh_stats st = check_mesh(m, pipes, false, 3e-2);   // faceting of glued faces as large as H
-      also(st, [&]() {
-        PDM3_CHECK_MSG(r.flattened_faces > 0, "nothing flattened: the case no longer exercises it");
-        const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
-        PDM3_CHECK_MSG(q.max_skewness < 4 && q.wrongly_oriented_faces == 0,
-                       "max skewness " + str(q.max_skewness) + ", " + std::to_string(q.wrongly_oriented_faces) + " inverted");
-        check_with_openfoam(m, "mergedPipes_default");
+    // At the default size H the fillet is smaller than H: the sizing field refines it;
+    // with uniform spacing (min_size = H) two cells there touch in tiny faces only, which
+    // get flattened.
+    for(const bool uniform : {true, false}) {
+      const std::string name = uniform ? "mergedPipes default size, uniform spacing (rejected faces flattened)"
+                                       : "mergedPipes default size, curvature-aware spacing";
+      run_case(name, [&]() {
+        PDM::Options o;
+        o.size = PDM::internal::default_size(pipes);
+        o.min_size = uniform ? o.size : 0;
+        PDM::Report r;
+        const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(pipes, o, &r);
+        Mesh_stats st = check_mesh(m, pipes, false, 3e-2);   // faceting of glued faces as large as H
+        also(st, [&]() {
+          if(uniform) PDM3_CHECK_MSG(r.flattened_faces > 0, "nothing flattened: the case no longer exercises it");
+          else PDM3_CHECK_MSG(r.finest_size < 0.75 * o.size, "finest spacing " + str(r.finest_size) + " vs H " + str(o.size));
+          const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+          PDM3_CHECK_MSG(q.max_skewness < 4 && q.wrongly_oriented_faces == 0,
+                         "max skewness " + str(q.max_skewness) + ", " + std::to_string(q.wrongly_oriented_faces) + " inverted");
+          check_with_openfoam(m, uniform ? "mergedPipes_uniform" : "mergedPipes_graded");
+        });
+        return require(st, describe(st) + ", finest spacing " + str(r.finest_size) + ", " + std::to_string(r.flattened_faces)
+                             + " faces flattened");
       });
-      return require(st, describe(st) + ", " + std::to_string(r.flattened_faces) + " faces flattened");
-    });
+    }
   }
 
   if(have_geometry && fs::exists(geometry + "/external/decimated-knight.off"))
@@ -868,6 +880,26 @@ int main(int argc, char** argv)
   PDM::Triangle_surface_3 rotated_l = voxel_solid({{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}}, 1.0);
   transform(rotated_l, 0.3, 0.5, 0.7, 0.8, {{0.1, -0.2, 0.3}});
   const PDM::Triangle_surface_3 notch = prism({{{0, 0}}, {{3, 0}}, {{3, 2}}, {{1.5, 0.8}}, {{0, 2}}}, 3, 1.0);
+
+  run_case("sizing field of a 64-sided cylinder of radius 1 at H = 1 (curvature-aware spacing)", [&]() {
+    std::vector<std::array<double, 2> > circle;
+    for(int k = 0; k < 64; ++k) circle.push_back({{std::cos(k * 3.14159265358979323846 / 32), std::sin(k * 3.14159265358979323846 / 32)}});
+    const PDM::Triangle_surface_3 cylinder = prism(circle, 0, 3);   // side quads 3 long: no vertex at mid-height
+    PDM::internal::Background_mesh_3 bg(cylinder);
+    bg.build();
+    PDM::internal::Surface_features_3 features(cylinder, bg, 30);
+    features.build();
+    const PDM::internal::Sizing_field_3 size(cylinder, features, 1.0, 0.25);
+    double lo = 1e300, hi = 0;
+    for(std::size_t v = 0; v < cylinder.points.size(); ++v) { lo = std::min(lo, size.at_vertex(v)); hi = std::max(hi, size.at_vertex(v)); }
+    // radius 1, a cell spans 0.5 radians: spacing 0.5 on the side and along the rims
+    PDM3_CHECK_MSG(lo > 0.49 && hi < 0.51, "vertex spacing in [" + str(lo) + ", " + str(hi) + "]");
+    const double side = size({{0.95, 0, 1.5}}), axis = size({{0, 0, 1.5}}), far = size({{0, 0, 10}});
+    PDM3_CHECK_MSG(side < 0.6, "spacing beside the wall at mid-height " + str(side));   // fine along the long triangles
+    PDM3_CHECK_MSG(axis > 0.95 && axis <= 1.0, "spacing on the axis " + str(axis));     // graded: 0.5 + 0.5 * 1
+    PDM3_CHECK(far == 1.0 && !size.uniform() && std::abs(size.finest() - 0.5) < 0.01);
+    return "vertices " + str(lo) + " to " + str(hi) + ", beside the wall " + str(side) + ", on the axis " + str(axis);
+  });
 
   struct Built
   {

@@ -81,24 +81,15 @@ private:
     for(std::size_t c = 0; c < m_.number_of_cells; ++c) centre_[c] = cell_centre(c);
   }
 
-  // OpenFOAM's cell centre (as foam_cell_centres(), for one cell).
   Vec cell_centre(std::size_t c) const
   {
-    Vec mean{{0, 0, 0}}, centre{{0, 0, 0}};
     std::vector<Foam_face_geometry> g;
-    for(std::size_t f : cell_faces_[c]) g.push_back(foam_face_geometry(m_.points, m_.faces[f]));
-    for(const auto& x : g) for(int k = 0; k < 3; ++k) mean[k] += x.centre[k] / double(g.size());
-    double volume = 0;
-    for(std::size_t i = 0; i < g.size(); ++i) {
-      const Vec d{{g[i].centre[0] - mean[0], g[i].centre[1] - mean[1], g[i].centre[2] - mean[2]}};
-      const double sign = m_.owner[cell_faces_[c][i]] == c ? 1.0 : -1.0;
-      const double v = std::max(0.0, sign * foam_dot(g[i].area, d) / 3);
-      volume += v;
-      for(int k = 0; k < 3; ++k) centre[k] += v * (0.75 * g[i].centre[k] + 0.25 * mean[k]);
+    std::vector<char> owned;
+    for(std::size_t f : cell_faces_[c]) {
+      g.push_back(foam_face_geometry(m_.points, m_.faces[f]));
+      owned.push_back(m_.owner[f] == c);
     }
-    if(!(volume > 0)) return mean;
-    for(double& x : centre) x /= volume;
-    return centre;
+    return foam_cell_centre(g, owned);
   }
 
   bool face_ok(std::size_t f) const
@@ -108,13 +99,15 @@ private:
                        : foam_boundary_face_ok(m_.points, m_.faces[f], own, max_skewness_);
   }
 
-  std::size_t failures(const Loop& cells) const
+  // The faces of the cells that fail, in increasing order.
+  Loop failures(const Loop& cells) const
   {
-    Loop faces;
+    Loop faces, failing;
     for(std::size_t c : cells) faces.insert(faces.end(), cell_faces_[c].begin(), cell_faces_[c].end());
     std::sort(faces.begin(), faces.end());
     faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-    return std::size_t(std::count_if(faces.begin(), faces.end(), [&](std::size_t f) { return !face_ok(f); }));
+    for(std::size_t f : faces) if(!face_ok(f)) failing.push_back(f);
+    return failing;
   }
 
   // Every edge of the cell's faces (turned outwards) is met once each way.
@@ -270,7 +263,8 @@ private:
   }
 
   // Applies the edit if the cells it touches stay closed (four faces at least) and
-  // fewer of their faces fail than before; else leaves the mesh as it was.
+  // fewer of their faces fail than before, none of them newly; else leaves the mesh
+  // as it was.
   bool accept(const Edit& e)
   {
     Loop cells;
@@ -280,7 +274,7 @@ private:
     }
     std::sort(cells.begin(), cells.end());
     cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    const std::size_t before = failures(cells);
+    const Loop before = failures(cells);
     std::vector<Vec> old_points;
     for(const auto& mv : e.moves) { old_points.push_back(m_.points[mv.first]); m_.points[mv.first] = mv.second; }
     std::vector<Loop> old_loops;
@@ -293,7 +287,11 @@ private:
     for(std::size_t c : cells) { old_centres.push_back(centre_[c]); centre_[c] = cell_centre(c); }
     bool ok = true;
     for(std::size_t c : cells) ok = ok && cell_faces_[c].size() >= 4 && closed(c);
-    if(ok && failures(cells) < before) {
+    if(ok) {
+      const Loop after = failures(cells);
+      ok = after.size() < before.size() && std::includes(before.begin(), before.end(), after.begin(), after.end());
+    }
+    if(ok) {
       for(const auto& fl : e.loops)
         for(std::size_t v : fl.second) {
           Loop& pf = point_faces_[v];

@@ -68,36 +68,45 @@ Foam_face_geometry foam_face_geometry(const Points& points, const Indices& face)
   return g;
 }
 
-/// Cell centres as OpenFOAM estimates them: pyramids from the mean of the face
-/// centres, those facing away weighing nothing. `Face` has `vertices`, `owner` and
+/// The centre of one cell as OpenFOAM computes it (primitiveMeshCellCentresAndVols.C):
+/// the mean of its face centres estimates it, and the pyramids from there to the faces,
+/// with their signed volumes, weigh their centres. `g[i]` is the geometry of its face i,
+/// `owned[i]` whether the cell owns that face (its area vector points out).
+inline Foam_vec foam_cell_centre(const std::vector<Foam_face_geometry>& g, const std::vector<char>& owned)
+{
+  Foam_vec mean{{0, 0, 0}}, centre{{0, 0, 0}};
+  for(const Foam_face_geometry& x : g) for(int k = 0; k < 3; ++k) mean[k] += x.centre[k];
+  if(g.empty()) return mean;
+  for(double& x : mean) x /= double(g.size());
+  double volume = 0;
+  for(std::size_t i = 0; i < g.size(); ++i) {
+    const Foam_vec d{{g[i].centre[0] - mean[0], g[i].centre[1] - mean[1], g[i].centre[2] - mean[2]}};
+    const double v = (owned[i] ? 1.0 : -1.0) * foam_dot(g[i].area, d);
+    volume += v;
+    for(int k = 0; k < 3; ++k) centre[k] += v * (0.75 * g[i].centre[k] + 0.25 * mean[k]);
+  }
+  if(!(std::abs(volume) > foam_v_small)) return mean;
+  for(double& x : centre) x /= volume;
+  return centre;
+}
+
+/// The centres of all cells (see foam_cell_centre()). `Face` has `vertices`, `owner` and
 /// `neighbour` (negative on the boundary).
 template <class Points, class Face>
 std::vector<Foam_vec> foam_cell_centres(const Points& points, const std::vector<Face>& faces, std::size_t n_cells)
 {
-  std::vector<Foam_vec> mean(n_cells, Foam_vec{{0, 0, 0}}), centre(n_cells, Foam_vec{{0, 0, 0}});
-  std::vector<double> count(n_cells, 0), volume(n_cells, 0);
-  std::vector<Foam_face_geometry> g(faces.size());
-  for(std::size_t i = 0; i < faces.size(); ++i) {
-    g[i] = foam_face_geometry(points, faces[i].vertices);
-    for(std::ptrdiff_t c : {std::ptrdiff_t(faces[i].owner), std::ptrdiff_t(faces[i].neighbour)}) {
-      if(c < 0) continue;
-      for(int k = 0; k < 3; ++k) mean[std::size_t(c)][k] += g[i].centre[k];
-      count[std::size_t(c)] += 1;
-    }
+  std::vector<std::vector<Foam_face_geometry> > g(n_cells);
+  std::vector<std::vector<char> > owned(n_cells);
+  for(const Face& f : faces) {
+    const Foam_face_geometry x = foam_face_geometry(points, f.vertices);
+    g[std::size_t(f.owner)].push_back(x);
+    owned[std::size_t(f.owner)].push_back(1);
+    if(f.neighbour < 0) continue;
+    g[std::size_t(f.neighbour)].push_back(x);
+    owned[std::size_t(f.neighbour)].push_back(0);
   }
-  for(std::size_t c = 0; c < n_cells; ++c) if(count[c] > 0) for(double& x : mean[c]) x /= count[c];
-  for(std::size_t i = 0; i < faces.size(); ++i)
-    for(std::ptrdiff_t c : {std::ptrdiff_t(faces[i].owner), std::ptrdiff_t(faces[i].neighbour)}) {
-      if(c < 0) continue;
-      const Foam_vec& m = mean[std::size_t(c)];
-      const Foam_vec d{{g[i].centre[0] - m[0], g[i].centre[1] - m[1], g[i].centre[2] - m[2]}};
-      const double sign = std::ptrdiff_t(faces[i].owner) == c ? 1.0 : -1.0;
-      const double v = std::max(0.0, sign * foam_dot(g[i].area, d) / 3);
-      volume[std::size_t(c)] += v;
-      for(int k = 0; k < 3; ++k) centre[std::size_t(c)][k] += v * (0.75 * g[i].centre[k] + 0.25 * m[k]);
-    }
-  for(std::size_t c = 0; c < n_cells; ++c)
-    for(int k = 0; k < 3; ++k) centre[c][k] = volume[c] > 0 ? centre[c][k] / volume[c] : mean[c][k];
+  std::vector<Foam_vec> centre(n_cells);
+  for(std::size_t c = 0; c < n_cells; ++c) centre[c] = foam_cell_centre(g[c], owned[c]);
   return centre;
 }
 

@@ -54,6 +54,10 @@ public:
   Surface_features_3(const Triangle_surface_3& s, const Background_mesh_3& bg, double feature_angle)
     : s_(s), bg_(bg), cos_feature_(std::cos(feature_angle * 3.14159265358979323846 / 180)) {}
 
+  /// The triangles at each edge (vertex pair, smaller first); after `build()`.
+  const std::map<std::pair<int, int>, std::vector<int> >& edge_triangles() const { return edge_triangles_; }
+  bool is_feature_edge(int a, int b) const { return feature_.count({std::min(a, b), std::max(a, b)}) != 0; }
+
   void build()
   {
     build_edge_map();

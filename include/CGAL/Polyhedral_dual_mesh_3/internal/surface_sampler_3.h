@@ -12,6 +12,7 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/sizing_field_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
 
 #include <CGAL/AABB_traits.h>
@@ -30,10 +31,11 @@ namespace Polyhedral_dual_meshes_3 {
 namespace internal {
 
 /// Sites for any triangle surface (curved faces, several regions): corners,
-/// feature chains at spacing H, each smooth patch by greedy Poisson-disk
-/// sampling (radius `face_radius` H, candidates on a fine grid of every
-/// triangle), and the interior on a body-centred cubic lattice kept
-/// `interior_margin` H away from the surface.
+/// feature chains at the local spacing h (the sizing field: H, or less where the
+/// surface bends faster), each smooth patch by greedy Poisson-disk sampling
+/// (radius `face_radius` h, candidates on a fine grid of every triangle), and the
+/// interior on nested body-centred cubic lattices (spacing H, H/2, ... where h
+/// asks for it) kept `interior_margin` h away from the surface.
 class Surface_sampler_3
 {
 public:
@@ -47,8 +49,9 @@ public:
   double interior_margin = 0.5;
   double protection_factor = 1.2;
 
-  Surface_sampler_3(const Triangle_surface_3& s, const Surface_features_3& f, const Background_mesh_3& bg, double h)
-    : s_(s), f_(f), bg_(bg), h_(h)
+  Surface_sampler_3(const Triangle_surface_3& s, const Surface_features_3& f, const Background_mesh_3& bg,
+                    const Sizing_field_3& size)
+    : s_(s), f_(f), bg_(bg), size_(size), h_(size.size())
   {
     for(const auto& t : s.triangles) triangles_.emplace_back(P(t[0]), P(t[1]), P(t[2]));
     tree_.insert(triangles_.begin(), triangles_.end());
@@ -70,6 +73,10 @@ public:
     for_each_bcc_column(b, h_, [&](const Bcc_column& c) {
       for(int k = 0; k < c.n; ++k) add_interior({{c.x, c.y, c.z(k)}}, out);
     });
+    const double a = std::cbrt(2.0) * h_;   // the lattice's origin and cube side, as for_each_bcc_column's
+    const Vec origin{{b.xmin() + 0.123 * a, b.ymin() + 0.377 * a, b.zmin() + 0.231 * a}};
+    for(int level = 1; level <= 4 && 0.75 * h_ / double(1 << (level - 1)) > size_.finest(); ++level)
+      sample_finer_level(level, origin, a, out);
   }
 
   void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
@@ -81,6 +88,7 @@ private:
   const Triangle_surface_3& s_;
   const Surface_features_3& f_;
   const Background_mesh_3& bg_;
+  const Sizing_field_3& size_;
   double h_;
   std::vector<IK::Triangle_3> triangles_;
   Tri_tree tree_;
@@ -107,7 +115,7 @@ private:
   bool free(const Vec& p, int patch) const
   {
     const long cx = cell(p[0]), cy = cell(p[1]), cz = cell(p[2]);
-    const double re = edge_clearance * h_, rf = face_radius * h_;
+    const double local = size_(p), re = edge_clearance * local, rf = face_radius * local;
     for(long x = cx - 1; x <= cx + 1; ++x) for(long y = cy - 1; y <= cy + 1; ++y) for(long z = cz - 1; z <= cz + 1; ++z) {
       auto it = grid_.find(key(x, y, z));
       if(it == grid_.end()) continue;
@@ -127,9 +135,13 @@ private:
   void sample_chain(int c, std::vector<Site>& out)
   {
     const auto& chain = f_.chains[std::size_t(c)];
+    // arc length, in units of the local spacing times H (plain length where it is H)
     std::vector<double> arc(1, 0.0);
-    for(std::size_t k = 0; k + 1 < chain.size(); ++k)
-      arc.push_back(arc.back() + length(s_.points[std::size_t(chain[k])], s_.points[std::size_t(chain[k + 1])]));
+    for(std::size_t k = 0; k + 1 < chain.size(); ++k) {
+      const std::size_t a = std::size_t(chain[k]), b = std::size_t(chain[k + 1]);
+      const double l = length(s_.points[a], s_.points[b]);
+      arc.push_back(arc.back() + (size_.uniform() ? l : l * h_ / (0.5 * (size_.at_vertex(a) + size_.at_vertex(b)))));
+    }
     const double L = arc.back();
     for(std::size_t k = 0; k + 1 < chain.size(); ++k) {     // protection probes along the chain
       const Vec &a = s_.points[std::size_t(chain[k])], &b = s_.points[std::size_t(chain[k + 1])];
@@ -151,15 +163,47 @@ private:
     }
   }
 
+  // The points of the lattice 2^level times finer that the coarser ones lack, where
+  // the local spacing is below 0.75 of the next coarser lattice's spacing: in the
+  // lattice cubes (side a, from `origin`) around the finer parts of the field.
+  void sample_finer_level(int level, const Vec& origin, double a, std::vector<Site>& out) const
+  {
+    const int n = 1 << level;
+    const double wanted = 0.75 * h_ / double(n / 2);
+    std::vector<std::array<long, 3> > cubes;
+    size_.for_each_source_below(wanted, [&](const Vec& q, double radius) {
+      std::array<long, 3> lo, hi;
+      for(int k = 0; k < 3; ++k) {
+        lo[k] = long(std::floor((q[k] - radius - origin[k]) / a));
+        hi[k] = long(std::floor((q[k] + radius - origin[k]) / a));
+      }
+      for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z)
+        cubes.push_back({{x, y, z}});
+    });
+    std::sort(cubes.begin(), cubes.end());
+    cubes.erase(std::unique(cubes.begin(), cubes.end()), cubes.end());
+    const double step = a / double(n);
+    for(const auto& c : cubes)
+      for(int shift = 0; shift < 2; ++shift)
+        for(int i = 0; i < n; ++i) for(int j = 0; j < n; ++j) for(int m = 0; m < n; ++m) {
+          if(shift == 0 && i % 2 == j % 2 && j % 2 == m % 2) continue;   // on the coarser lattice
+          const double d = 0.5 * shift;
+          const Vec p{{origin[0] + (double(c[0] * n + i) + d) * step, origin[1] + (double(c[1] * n + j) + d) * step,
+                       origin[2] + (double(c[2] * n + m) + d) * step}};
+          if(size_(p) < wanted) add_interior(p, out);
+        }
+  }
+
   // Candidates on a grid of spacing h/4 in every triangle of the patch, visited
   // in a fixed pseudo-random order; each kept when free.
   void sample_patch(int patch, std::vector<Site>& out)
   {
     std::vector<Vec> cand;
-    const double step = 0.25 * h_;
     for(std::size_t t = 0; t < s_.triangles.size(); ++t) {
       if(f_.triangle_patch[t] != patch) continue;
-      const Vec &a = s_.points[s_.triangles[t][0]], &b = s_.points[s_.triangles[t][1]], &c = s_.points[s_.triangles[t][2]];
+      const auto& T = s_.triangles[t];
+      const Vec &a = s_.points[T[0]], &b = s_.points[T[1]], &c = s_.points[T[2]];
+      const double step = 0.25 * std::min({size_.at_vertex(T[0]), size_.at_vertex(T[1]), size_.at_vertex(T[2])});
       const int n = std::max(1, int(std::ceil(std::max({length(a, b), length(b, c), length(c, a)}) / step)));
       for(int i = 0; i <= n; ++i) for(int j = 0; i + j <= n; ++j) {
         if((i == 0 && j == 0) || i == n || j == n) continue;      // not on the triangle's corners
@@ -185,7 +229,7 @@ private:
     const IK::Point_3 x(p[0], p[1], p[2]);
     const IK::Point_3 q = tree_.closest_point(x);
     const double d = std::sqrt(CGAL::squared_distance(x, q));
-    if(d < interior_margin * h_) return;
+    if(d < interior_margin * size_(p)) return;
     if(d < protection_factor * nearest_boundary_site({{q.x(), q.y(), q.z()}}) || protected_point(p)) return;
     if(bg_.locate(p) < 0) return;
     out.push_back({p, Site::INTERIOR, -1});
