@@ -751,9 +751,13 @@ int main(int argc, char** argv)
   {
     PDM::Triangle_surface_3 checks = read("mergedChecks");
     checks.region_seeds = {{"check1", {{0.5, 0.5, 0.5}}}, {"check2", {{2.5, 1.5, 0.5}}}};   // as --region does
-    run_case("mergedChecks size 0.25 (two regions)", [&]() {
+    // at 0.089 two tiny interface faces are flattened: in the interface's plane, so the
+    // region volumes and the interface's area stay exact
+    for(const double size : {0.25, 0.089})
+    run_case("mergedChecks size " + str(size) + " (two regions)", [&]() {
       PDM::Report r;
-      const PDM::Polyhedral_mesh_3 m = mesh(checks, 0.25, PDM::Concave_method::CUT, &r);
+      const PDM::Polyhedral_mesh_3 m = mesh(checks, size, PDM::Concave_method::CUT, &r);
+      if(size < 0.1) PDM3_CHECK_MSG(r.flattened_faces > 0, "nothing flattened: the case no longer exercises it");
       PDM3_CHECK_MSG(std::find(m.region_names.begin(), m.region_names.end(), "check1") != m.region_names.end()
                      && std::find(m.region_names.begin(), m.region_names.end(), "check2") != m.region_names.end(),
                      "regions not named by their seeds");
@@ -781,11 +785,12 @@ int main(int argc, char** argv)
       }
       const double input_area = input_patch_areas(checks).at("interface");
       PDM3_CHECK_MSG(std::abs(zone_area - input_area) < 1e-9 * input_area, "interface area " + str(zone_area) + " vs " + str(input_area));
-      check_with_openfoam(m, "mergedChecks");
+      check_with_openfoam(m, "mergedChecks_" + str(size));
       std::ostringstream os;
       os << m.number_of_cells << " cells, region volumes " << str(region_volume[0]) << " " << str(region_volume[1])
          << ", interface " << m.face_zones[0].faces.size() << " faces of area " << str(zone_area) << " (input " << str(input_area)
-         << "), max non-orthogonality " << str(q.max_non_orthogonality) << ", max skewness " << str(q.max_skewness);
+         << "), max non-orthogonality " << str(q.max_non_orthogonality) << ", max skewness " << str(q.max_skewness) << ", "
+         << r.flattened_faces << " faces flattened";
       return os.str();
     });
   }
