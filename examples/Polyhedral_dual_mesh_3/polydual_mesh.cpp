@@ -38,7 +38,7 @@ const char* usage =
   "  --min-size HMIN         general pipeline: where the surface or a feature edge bends\n"
   "                          faster (a cell would span more than about 30 degrees of it),\n"
   "                          the spacing shrinks down to HMIN, graded into the interior\n"
-  "                          (default H/2; HMIN >= H: uniform spacing H)\n"
+  "                          (default H/2, at least H/16; HMIN >= H: uniform spacing H)\n"
   "  --feature-angle DEG     where the surface bends by more than DEG (default 30), or where\n"
   "                          patches or regions meet, there is a model edge\n"
   "  --pipeline auto|planar|general   force a pipeline (default auto)\n"

@@ -29,7 +29,8 @@ namespace internal {
 
 /// The target spacing in a solid bounded by a triangle surface: the size H,
 /// smaller where the surface or a feature edge bends faster (so that the spacing
-/// spans at most `max_turn` radians of it), never below `h_min`, and graded: it
+/// spans at most `max_turn` radians of it), never below `h_min` (nor H/16: the
+/// interior has four finer lattices at most), and graded: it
 /// grows by at most `grading` times the distance from where it is smaller.
 /// Curvature is estimated per surface edge inside a smooth patch (the angle
 /// between its triangles over their mean width across it) and per feature-chain
@@ -41,7 +42,7 @@ public:
 
   Sizing_field_3(const Triangle_surface_3& s, const Surface_features_3& f, double h, double h_min,
                  double max_turn = 0.5, double grading = 0.5)
-    : s_(s), f_(f), h_(h), h_min_(std::min(h, h_min)), max_turn_(max_turn), grading_(grading)
+    : s_(s), f_(f), h_(h), h_min_(std::max(h / 16, std::min(h, h_min))), max_turn_(max_turn), grading_(grading)
   {
     vertex_sizes();
     grade_on_surface();
