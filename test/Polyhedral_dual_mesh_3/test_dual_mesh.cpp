@@ -886,6 +886,18 @@ int main(int argc, char** argv)
   transform(rotated_l, 0.3, 0.5, 0.7, 0.8, {{0.1, -0.2, 0.3}});
   const PDM::Triangle_surface_3 notch = prism({{{0, 0}}, {{3, 0}}, {{3, 2}}, {{1.5, 0.8}}, {{0, 2}}}, 3, 1.0);
 
+  // A cube of 12 triangles through the general pipeline: TetGen's few tets have facets on
+  // the planes y = z etc., which are also bisectors of mirror edge sites: the cells end on
+  // background facets there (the faces between them were missing before).
+  run_case("cube of 12 triangles, general pipeline (cells ending on background facets)", [&]() {
+    const PDM::Triangle_surface_3 cube = voxel_solid({{{0, 0, 0}}}, 5.0);
+    PDM3_CHECK(cube.triangles.size() == 12);
+    const PDM::Polyhedral_mesh_3 m = mesh(cube, 0, PDM::Concave_method::CUT, nullptr, {}, PDM::Pipeline::GENERAL);
+    Mesh_stats st = check_mesh(m, cube, false);
+    also(st, [&]() { check_with_openfoam(m, "cube12_general"); });
+    return require(st, describe(st));
+  });
+
   run_case("sizing field of a 64-sided cylinder of radius 1 at H = 1 (curvature-aware spacing)", [&]() {
     std::vector<std::array<double, 2> > circle;
     for(int k = 0; k < 64; ++k) circle.push_back({{std::cos(k * 3.14159265358979323846 / 32), std::sin(k * 3.14159265358979323846 / 32)}});

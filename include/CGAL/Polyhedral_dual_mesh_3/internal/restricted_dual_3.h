@@ -466,7 +466,7 @@ private:
       } else if(l.kind == Plane_label::MODEL) {
         const int t = int(l.id / 4), k = int(l.id % 4);
         const int tri = bg_.facet_triangle[t][k];
-        if(tri < 0) continue;                   // inside the cell
+        if(tri < 0) { emit_on_internal_facet(A, f, id_of, t, k); continue; }
         const std::int64_t key = make_key(K_TRIANGLE, triangle_plane_[std::size_t(tri)]);
         const int nt = bg_.neighbour[t][k];
         if(nt < 0) add_face(f, id_of, A.cell, -1, std::size_t(patch_out_[std::size_t(tri)]), key);
@@ -475,6 +475,42 @@ private:
         throw std::logic_error("Restricted_dual_3: unexpected plane");
       }
     }
+  }
+
+  // A face on a background facet inside the region is inside its cell, unless the
+  // site has no piece beyond it: then the facet lies on the bisector of the site and
+  // a mirror neighbour (sites placed symmetrically about it), whose pieces lie beyond.
+  template <class IdOf>
+  void emit_on_internal_facet(const Piece& A, const typename Polytope::Face& f, IdOf& id_of, int t, int k)
+  {
+    const int nt = bg_.neighbour[t][k];
+    if(nt < 0 || find_piece_in(A.site, nt) >= 0) return;
+    const std::ptrdiff_t w = mirror_neighbour(A.site, t, k);
+    if(w < 0) throw std::logic_error("Restricted_dual_3: a cell ends on a background facet that is no bisector");
+    const std::int64_t key = make_key(K_NEIGHBOR, key_pair(A.site, std::size_t(w)));
+    if(fast_[std::size_t(w)]) add_face(f, id_of, A.cell, std::ptrdiff_t(fast_cell_[std::size_t(w)]), 0, key);
+    else if(A.site < std::size_t(w)) emit_shared(A, f, id_of, std::size_t(w), nt, Plane_label(), key);
+  }
+
+  std::ptrdiff_t find_piece_in(std::size_t s, int t) const
+  {
+    for(std::size_t i = first_piece_[s]; i < first_piece_[s + 1]; ++i)
+      if(pieces_[i].tet == t) return std::ptrdiff_t(i);
+    return -1;
+  }
+
+  // The Delaunay neighbour of s whose bisector with s holds facet k of tet t (exact), or -1.
+  std::ptrdiff_t mirror_neighbour(std::size_t s, int t, int k) const
+  {
+    const auto facet = bg_.facet(t, k);
+    const typename IK::Point_3& p = handle_[s]->point();
+    for(std::size_t w : this->neighbours_nearest_first(s)) {
+      const typename IK::Point_3& q = handle_[w]->point();
+      bool on = true;
+      for(int i = 0; i < 3 && on; ++i) on = CGAL::compare_distance_to_point(bg_.P(facet[i]), p, q) == EQUAL;
+      if(on) return std::ptrdiff_t(w);
+    }
+    return -1;
   }
 
   static std::int64_t key_pair(std::size_t a, std::size_t b)
