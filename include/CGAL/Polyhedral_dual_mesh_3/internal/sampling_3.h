@@ -89,12 +89,22 @@ private:
 };
 
 /// A vertical column of the interior lattice: points (x, y, z(k)), k < n.
+/// The interior lattice's offsets along x, y and z, in units of its cube side:
+/// generic fractions, so that its planes miss the model's axis-aligned planes.
+const double bcc_offset[3] = {0.123, 0.377, 0.231};
+
 struct Bcc_column
 {
   double x, y, zmin, a, shift;
   int n;
-  double z(int k) const { return zmin + (k + 0.5 * shift + 0.231) * a; }
+  double z(int k) const { return zmin + (k + 0.5 * shift + bcc_offset[2]) * a; }
 };
+
+/// The first lattice point of for_each_bcc_column() over box `b` with cube side `a`.
+inline std::array<double, 3> bcc_origin(const Bbox_3& b, double a)
+{
+  return {{b.xmin() + bcc_offset[0] * a, b.ymin() + bcc_offset[1] * a, b.zmin() + bcc_offset[2] * a}};
+}
 
 /// The interior lattice over box `b`: body-centred cubic with one point per h^3
 /// (two cubic lattices of side a = cbrt(2) h, the second shifted by a/2 along
@@ -110,7 +120,7 @@ void for_each_bcc_column(const Bbox_3& b, double h, const Column& column)
   for(int shift = 0; shift < 2; ++shift)
     for(int i = 0; i < nx; ++i)
       for(int j = 0; j < ny; ++j)
-        column(Bcc_column{b.xmin() + (i + 0.5 * shift + 0.123) * a, b.ymin() + (j + 0.5 * shift + 0.377) * a,
+        column(Bcc_column{b.xmin() + (i + 0.5 * shift + bcc_offset[0]) * a, b.ymin() + (j + 0.5 * shift + bcc_offset[1]) * a,
                           b.zmin(), a, double(shift), nz});
 }
 

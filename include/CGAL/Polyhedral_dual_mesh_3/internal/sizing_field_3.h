@@ -10,6 +10,7 @@
 #ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SIZING_FIELD_3_H
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SIZING_FIELD_3_H
 
+#include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
 
@@ -99,12 +100,7 @@ private:
   static std::uint64_t key(long x, long y, long z)
   { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
 
-  static Vec sub(const Vec& a, const Vec& b) { return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}}; }
-  static Vec cross(const Vec& a, const Vec& b)
-  { return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}}; }
-  static double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-  static double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
-  static double angle(const Vec& a, const Vec& b) { return std::atan2(norm(cross(a, b)), dot(a, b)); }
+  static double angle(const Vec& a, const Vec& b) { return std::atan2(norm(cross(a, b)), dot(a, b)); }   // radians
 
   void lower(std::size_t v, double turn, double length)
   {
@@ -121,7 +117,7 @@ private:
       const int t1 = et.second[0], t2 = et.second[1];
       if(f_.triangle_patch[std::size_t(t1)] != f_.triangle_patch[std::size_t(t2)]) continue;
       const Vec& pa = s_.points[std::size_t(a)];
-      const Vec e = sub(s_.points[std::size_t(b)], pa);
+      const Vec e = s_.points[std::size_t(b)] - pa;
       const double len = norm(e);
       const Vec n1 = normal(t1), n2 = normal(t2);
       const double width = (norm(n1) + norm(n2)) / (2 * len);   // mean height over the edge
@@ -136,7 +132,7 @@ private:
         const Vec& p = s_.points[std::size_t(chain[prev])];
         const Vec& q = s_.points[std::size_t(chain[k])];
         const Vec& r = s_.points[std::size_t(chain[k + 1])];
-        lower(std::size_t(chain[k]), angle(sub(q, p), sub(r, q)), 0.5 * (norm(sub(q, p)) + norm(sub(r, q))));
+        lower(std::size_t(chain[k]), angle(q - p, r - q), 0.5 * (norm(q - p) + norm(r - q)));
       }
     }
   }
@@ -144,7 +140,7 @@ private:
   Vec normal(int t) const   // twice the area, outwards
   {
     const auto& T = s_.triangles[std::size_t(t)];
-    return cross(sub(s_.points[T[1]], s_.points[T[0]]), sub(s_.points[T[2]], s_.points[T[0]]));
+    return cross(s_.points[T[1]] - s_.points[T[0]], s_.points[T[2]] - s_.points[T[0]]);
   }
 
   // h(v) <= h(u) + grading |uv| along the surface's edges (Dijkstra from the finest).
@@ -163,7 +159,7 @@ private:
       queue.pop();
       if(top.first > vertex_h_[top.second]) continue;
       for(std::size_t w : adj[top.second]) {
-        const double g = top.first + grading_ * norm(sub(s_.points[w], s_.points[top.second]));
+        const double g = top.first + grading_ * norm(s_.points[w] - s_.points[top.second]);
         if(g < vertex_h_[w]) { vertex_h_[w] = g; queue.push({g, w}); }
       }
     }
@@ -189,7 +185,7 @@ private:
       if(!(finest < h_)) continue;
       finest_ = std::min(finest_, finest);
       const Vec &a = s_.points[T[0]], &b = s_.points[T[1]], &c = s_.points[T[2]];
-      const double longest = std::max({norm(sub(b, a)), norm(sub(c, b)), norm(sub(a, c))});
+      const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
       const int n = std::max(1, int(std::ceil(longest / (0.5 * finest))));
       for(int i = 0; i <= n; ++i) for(int j = 0; i + j <= n; ++j) {
         const double u = double(i) / n, v = double(j) / n, w = 1 - u - v;

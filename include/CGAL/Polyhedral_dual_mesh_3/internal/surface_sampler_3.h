@@ -73,8 +73,8 @@ public:
     for_each_bcc_column(b, h_, [&](const Bcc_column& c) {
       for(int k = 0; k < c.n; ++k) add_interior({{c.x, c.y, c.z(k)}}, out);
     });
-    const double a = std::cbrt(2.0) * h_;   // the lattice's origin and cube side, as for_each_bcc_column's
-    const Vec origin{{b.xmin() + 0.123 * a, b.ymin() + 0.377 * a, b.zmin() + 0.231 * a}};
+    const double a = std::cbrt(2.0) * h_;   // the lattice's cube side, as for_each_bcc_column's
+    const Vec origin = bcc_origin(b, a);
     for(int level = 1; level <= 4 && 0.75 * h_ / double(1 << (level - 1)) > size_.finest(); ++level)
       sample_finer_level(level, origin, a, out);
   }
