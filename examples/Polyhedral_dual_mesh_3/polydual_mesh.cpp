@@ -279,8 +279,6 @@ int main(int argc, char** argv)
     std::cerr << "polydual_mesh: internal error, the mesh is not valid: " << problem << "\n";
     return 3;
   }
-  std::vector<std::string> internal;   // internal surfaces: their triangles bound no volume
-  for(const auto& z : mesh.face_zones) internal.push_back(z.name);
   std::vector<PDM::Polyhedral_mesh_3> regions;
   std::vector<std::string> notes;
   if(a.split_regions) {
@@ -317,7 +315,7 @@ int main(int argc, char** argv)
   }
   for(const std::string& n : notes) std::cerr << "note: " << n << "\n";
   const PDM::Mesh_quality q = PDM::compute_mesh_quality(mesh);
-  const double v = enclosed_volume(surface, internal);
+  const double v = report.domain_volume;
   if(!a.quiet) {
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
               << report.concave_edges << " concave), " << report.model_vertices << " model vertices; "

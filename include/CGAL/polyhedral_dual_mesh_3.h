@@ -83,6 +83,7 @@ struct Report
   std::size_t regions = 1, background_tetrahedra = 0, cut_sites = 0;
   std::size_t flattened_faces = 0;  ///< general pipeline: rejected faces flattened onto a line
   double finest_size = 0;           ///< general pipeline: the smallest spacing the sizing field asks for
+  double domain_volume = 0;         ///< the volume of the meshed regions, from the input triangles
   bool general_pipeline = false;
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
 };
@@ -231,6 +232,7 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   if(user_boundary) check_user_sample_conforms(mesh, surface);
   phase(r.time_assemble);
 
+  r.domain_volume = enclosed_volume(surface);
   r.model_faces = domain.faces.size();
   r.model_edges = domain.edges.size();
   r.concave_edges = std::size_t(domain.number_of_concave_edges());
@@ -258,6 +260,21 @@ inline void patches_and_zones(const Triangle_surface_3& s, const Background_mesh
     if(id[p] < 0) { id[p] = int(names.size()); names.push_back(s.patch_names[p]); }
     (internal ? tri_zone : tri_patch)[t] = id[p];
   }
+}
+
+// The regions' volume: triangles between a region and the outside (cavities
+// included) bound it; internal triangles bound none of the whole.
+inline double regions_volume(const Triangle_surface_3& s, const Background_mesh_3& bg)
+{
+  double v = 0;
+  for(std::size_t t = 0; t < s.triangles.size(); ++t) {
+    const std::array<int, 2>& r = bg.triangle_regions[t];
+    if((r[0] >= 0) == (r[1] >= 0)) continue;
+    const auto &a = s.points[s.triangles[t][0]], &b = s.points[s.triangles[t][1]], &c = s.points[s.triangles[t][2]];
+    const double six = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    v += (r[0] >= 0 ? six : -six) / 6;   // the region on the negative side: the normal points out of it
+  }
+  return v;
 }
 
 inline std::vector<std::string> region_names(const Triangle_surface_3& s, const Background_mesh_3& bg)
@@ -334,6 +351,7 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   r.tetrahedra = builder.triangulation().number_of_finite_cells();
   r.background_tetrahedra = bg.tets.size();
   r.regions = std::size_t(bg.number_of_regions);
+  r.domain_volume = regions_volume(surface, bg);
   r.cut_sites = builder.number_of_cut_cells();
   return mesh;
 }

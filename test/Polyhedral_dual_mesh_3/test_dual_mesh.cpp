@@ -183,7 +183,41 @@ PDM::Triangle_surface_3 voxel_solid(const std::vector<std::array<int, 3> >& voxe
   return b.s;
 }
 
-/// Applies p -> scale * R p + t, R = Rz(c) Ry(b) Rx(a).
+/// A cube of side `side` (patch "walls", centred at the origin) with a cavity: a ball of
+/// radius `radius` (patch "ball"), an octahedron subdivided `levels` times, its triangles
+/// facing into the ball.
+PDM::Triangle_surface_3 box_with_ball_cavity(double side, double radius, int levels)
+{
+  Surface_builder b;
+  const double a = side / 2;
+  for(int axis = 0; axis < 3; ++axis)
+    for(int sgn = -1; sgn <= 1; sgn += 2) {
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      auto corner = [&](double du, double dw) { Vec c{{0, 0, 0}}; c[axis] = sgn * a; c[u] = du * a; c[w] = dw * a; return c; };
+      if(sgn > 0) b.quad(corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1), "walls");
+      else b.quad(corner(-1, -1), corner(-1, 1), corner(1, 1), corner(1, -1), "walls");
+    }
+  std::vector<std::array<Vec, 3> > tris;
+  for(int k = 0; k < 8; ++k) {
+    const Vec x{{k & 1 ? -1. : 1., 0, 0}}, y{{0, k & 2 ? -1. : 1., 0}}, z{{0, 0, k & 4 ? -1. : 1.}};
+    const bool odd = ((k & 1) + ((k >> 1) & 1) + ((k >> 2) & 1)) % 2 == 1;
+    tris.push_back(odd ? std::array<Vec, 3>{{x, z, y}} : std::array<Vec, 3>{{x, y, z}});
+  }
+  auto on_ball = [&](const Vec& p) { return mul(radius / norm(p), p); };
+  for(int l = 0; l < levels; ++l) {
+    std::vector<std::array<Vec, 3> > finer;
+    for(const auto& t : tris) {
+      const Vec m01 = mul(0.5, add(t[0], t[1])), m12 = mul(0.5, add(t[1], t[2])), m20 = mul(0.5, add(t[2], t[0]));
+      finer.push_back({{t[0], m01, m20}}); finer.push_back({{m01, t[1], m12}});
+      finer.push_back({{m20, m12, t[2]}}); finer.push_back({{m01, m12, m20}});
+    }
+    tris.swap(finer);
+  }
+  for(const auto& t : tris) b.triangle(on_ball(t[0]), on_ball(t[2]), on_ball(t[1]), "ball");   // reversed: into the ball
+  return b.s;
+}
+
+/// Applies p -> scale * R p + t, R = Rz(c) Ry(b) Rx(a)./// Applies p -> scale * R p + t, R = Rz(c) Ry(b) Rx(a).
 void transform(PDM::Triangle_surface_3& s, double a, double b, double c, double scale, const Vec& t)
 {
   const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c),
@@ -523,6 +557,8 @@ std::vector<std::string> failures;
 
 void run_case(const std::string& name, const std::function<std::string()>& body)
 {
+  const char* only = std::getenv("PDM3_ONLY");   // developers: run the cases whose name contains it
+  if(only && name.find(only) == std::string::npos) return;
   const auto t0 = std::chrono::steady_clock::now();
   std::string line;
   bool ok = false;
@@ -895,6 +931,43 @@ int main(int argc, char** argv)
     const PDM::Polyhedral_mesh_3 m = mesh(cube, 0, PDM::Concave_method::CUT, nullptr, {}, PDM::Pipeline::GENERAL);
     Mesh_stats st = check_mesh(m, cube, false);
     also(st, [&]() { check_with_openfoam(m, "cube12_general"); });
+    return require(st, describe(st));
+  });
+
+  // Cavities: TetGen fills every enclosed component; a component that every triangle
+  // around it faces into is outside the model. The cube cavity's concave edges are cut,
+  // on planes that TetGen's facets also lie on.
+  run_case("box with a cube cavity, both pipelines (a hole, not a region; cuts on background facets)", [&]() {
+    std::vector<std::array<int, 3> > shell;
+    for(int i = 0; i < 27; ++i) if(i != 13) shell.push_back({{i % 3, (i / 3) % 3, i / 9}});
+    const PDM::Triangle_surface_3 box = voxel_solid(shell, 1.0);
+    validate_surface(box, "box_cube_cavity");
+    std::string line;
+    for(double h : {0.5, 0.3})
+      for(PDM::Pipeline p : {PDM::Pipeline::AUTOMATIC, PDM::Pipeline::GENERAL}) {
+        PDM::Report r;
+        const PDM::Polyhedral_mesh_3 m = mesh(box, h, PDM::Concave_method::CUT, &r, {}, p);
+        Mesh_stats st = check_mesh(m, box, false);
+        PDM3_CHECK_MSG(m.region_names.size() == 1 && m.face_zones.empty() && std::abs(r.domain_volume - 26) < 1e-12,
+                       std::to_string(m.region_names.size()) + " regions, domain volume " + str(r.domain_volume));
+        if(h == 0.3 && p == PDM::Pipeline::GENERAL) also(st, [&]() { check_with_openfoam(m, "box_cube_cavity"); });
+        line += (line.empty() ? "" : "; ") + std::string(r.general_pipeline ? "general " : "planar ") + str(h) + ": " + require(st, describe(st));
+      }
+    return line;
+  });
+
+  run_case("box with a ball cavity (flow around a ball: one region, the ball a wall)", [&]() {
+    const PDM::Triangle_surface_3 s = box_with_ball_cavity(5.0, 1.0, 4);
+    validate_surface(s, "box_ball_cavity");
+    PDM::Report r;
+    const PDM::Polyhedral_mesh_3 m = mesh(s, 0.4, PDM::Concave_method::CUT, &r);
+    // planar boundary faces chord the ball (sagitta ~ L^2 / 8R at spacing L): volume
+    // 0.2% and the ball's area 1.7% below the input's at H = 0.4 R
+    Mesh_stats st = check_mesh(m, s, false, 2.5e-2);
+    PDM3_CHECK_MSG(m.region_names.size() == 1 && m.face_zones.empty() && m.patches.size() == 2,
+                   std::to_string(m.region_names.size()) + " regions, " + std::to_string(m.face_zones.size()) + " face zones");
+    PDM3_CHECK_MSG(std::abs(r.domain_volume - input_volume(s)) < 1e-9 * input_volume(s), "domain volume " + str(r.domain_volume));
+    also(st, [&]() { check_with_openfoam(m, "box_ball_cavity"); });
     return require(st, describe(st));
   });
 

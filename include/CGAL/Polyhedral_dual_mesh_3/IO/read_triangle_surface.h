@@ -858,7 +858,7 @@ inline Point_array bounding_box_centre(const Triangle_surface_3& s)
 
 /// Orients every triangle with exactly one side on an outward shell towards that side.
 /// Returns false if some triangle has the outside on both sides.
-inline bool orient_towards_outside(Triangle_surface_3& s, Side_gluing& g, bool& flipped, std::string& problem)
+inline bool orient_towards_outside(Triangle_surface_3& s, Side_gluing& g, std::string& problem)
 {
   const Point_array c = bounding_box_centre(s);
   std::vector<double> shell_volume(2 * s.triangles.size(), 0.);
@@ -875,7 +875,7 @@ inline bool orient_towards_outside(Triangle_surface_3& s, Side_gluing& g, bool& 
     const bool plus_out = shell_volume[g.sides.find(side_index(t, true))] > 0;
     const bool minus_out = shell_volume[g.sides.find(side_index(t, false))] > 0;
     if(plus_out && minus_out) ++two_sided;
-    else if(minus_out) { std::swap(s.triangles[t][1], s.triangles[t][2]); flipped = true; }
+    else if(minus_out) std::swap(s.triangles[t][1], s.triangles[t][2]);
   }
   if(two_sided > 0)
   {
@@ -972,7 +972,7 @@ inline void copy_orientation(const Epick_surface_mesh& sm, Triangle_surface_3& s
 }
 
 /// For a 2-manifold surface of several pieces, orients nested pieces as cavities.
-inline void orient_nested_pieces(Triangle_surface_3& s, bool& flipped)
+inline void orient_nested_pieces(Triangle_surface_3& s)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   Epick_surface_mesh sm;
@@ -982,7 +982,6 @@ inline void orient_nested_pieces(Triangle_surface_3& s, bool& flipped)
   if(PMP::connected_components(sm, component) < 2 || PMP::does_bound_a_volume(sm)) return;
   PMP::orient_to_bound_a_volume(sm);
   copy_orientation(sm, s);
-  flipped = true;
 }
 
 /// Checks `s` (merged) and orients it outward. Returns false with `problem` set.
@@ -1007,8 +1006,12 @@ inline bool validate_and_orient(Triangle_surface_3& s, bool& flipped, std::strin
     }
     if(problems.empty())
     {
-      if(!orient_towards_outside(s, gluing, flipped, problem)) return false;
-      if(report.junctions == 0) orient_nested_pieces(s, flipped);
+      // each piece outward, then nested pieces as cavities: a cavity given facing
+      // into itself is flipped twice, and is not flipped in the end
+      const std::vector<std::array<std::size_t, 3> > given = s.triangles;
+      if(!orient_towards_outside(s, gluing, problem)) return false;
+      if(report.junctions == 0) orient_nested_pieces(s);
+      flipped = s.triangles != given;
     }
   }
   problem.clear();
@@ -1035,8 +1038,9 @@ across files.
 
 The result is checked: not empty, no degenerate triangles, closed, edge- and
 vertex-manifold, consistently oriented and free of self-intersections. It is then
-oriented outward (enclosed volume positive); `*flipped` (if not null) tells whether
-triangles were reversed. On failure `out` is left unchanged and `error` names the
+oriented outward (enclosed volume positive), pieces nested in another without
+sharing triangles as cavities (the meshes leave them out); `*flipped` (if not null)
+tells whether triangles were reversed. On failure `out` is left unchanged and `error` names the
 file and the problem.
 */
 inline bool read_triangle_surfaces(const std::vector<std::string>& paths, Triangle_surface_3& out,

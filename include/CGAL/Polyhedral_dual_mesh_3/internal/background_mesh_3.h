@@ -37,7 +37,8 @@ namespace internal {
 /// A constrained tetrahedralization of the input surface (TetGen, the surface
 /// kept as it is): it cuts every region into convex pieces, so that a
 /// restricted Voronoi cell is the union of (Voronoi cell ∩ tetrahedron). Tets
-/// are grouped into regions (components not separated by input triangles).
+/// are grouped into regions (components not separated by input triangles); components
+/// that every triangle around them faces into are cavities, and their tets are removed.
 class Background_mesh_3
 {
 public:
@@ -60,6 +61,7 @@ public:
     tetrahedralize_surface();
     classify_facets();
     flood_regions();
+    remove_holes();
     build_locator();
   }
 
@@ -239,6 +241,11 @@ private:
       }
       ++number_of_regions;
     }
+    assign_triangle_regions();
+  }
+
+  void assign_triangle_regions()
+  {
     triangle_regions.assign(surface_.triangles.size(), {{-1, -1}});
     for(std::size_t t = 0; t < tets.size(); ++t)
       for(int k = 0; k < 4; ++k) {
@@ -249,6 +256,55 @@ private:
         const bool negative = CGAL::orientation(P(int(T[0])), P(int(T[1])), P(int(T[2])), P(tets[t][k])) == NEGATIVE;
         triangle_regions[std::size_t(tri)][negative ? 0 : 1] = region[t];
       }
+  }
+
+  // A region is a hole (a cavity of the model, outside it) when every input
+  // triangle around it faces into it, unless a region seed lies in it.
+  std::vector<bool> hole_regions() const
+  {
+    std::vector<bool> hole(std::size_t(number_of_regions), true);
+    for(const auto& r : triangle_regions)
+      if(r[0] >= 0) hole[std::size_t(r[0])] = false;
+    for(const auto& seed : surface_.region_seeds) {
+      const IK::Point_3 q(seed.point[0], seed.point[1], seed.point[2]);
+      for(std::size_t t = 0; t < tets.size(); ++t) {
+        bool in = true;
+        for(int k = 0; k < 4 && in; ++k) {
+          const auto f = facet(int(t), k);
+          in = CGAL::orientation(P(f[0]), P(f[1]), P(f[2]), q) != POSITIVE;
+        }
+        if(in) hole[std::size_t(region[t])] = false;
+      }
+    }
+    return hole;
+  }
+
+  // TetGen fills every enclosed component, cavities too: their tets go.
+  void remove_holes()
+  {
+    const std::vector<bool> hole = hole_regions();
+    if(std::find(hole.begin(), hole.end(), true) == hole.end()) return;
+    std::vector<int> new_region(hole.size(), -1), new_tet(tets.size(), -1);
+    int regions = 0;
+    for(std::size_t r = 0; r < hole.size(); ++r) if(!hole[r]) new_region[r] = regions++;
+    std::size_t kept = 0;
+    for(std::size_t t = 0; t < tets.size(); ++t)
+      if(!hole[std::size_t(region[t])]) new_tet[t] = int(kept++);
+    if(kept == 0) throw std::runtime_error("the surface encloses no volume: every component faces inward");
+    for(std::size_t t = 0; t < tets.size(); ++t) {
+      if(new_tet[t] < 0) continue;
+      const std::size_t n = std::size_t(new_tet[t]);
+      tets[n] = tets[t];
+      facet_triangle[n] = facet_triangle[t];
+      region[n] = new_region[std::size_t(region[t])];
+      for(int k = 0; k < 4; ++k) neighbour[n][k] = neighbour[t][k] < 0 ? -1 : new_tet[std::size_t(neighbour[t][k])];
+    }
+    tets.resize(kept);
+    facet_triangle.resize(kept);
+    region.resize(kept);
+    neighbour.resize(kept);
+    number_of_regions = regions;
+    assign_triangle_regions();
   }
 
   long cell(double x, int a) const

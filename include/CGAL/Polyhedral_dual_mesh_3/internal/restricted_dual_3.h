@@ -478,13 +478,22 @@ private:
   }
 
   // A face on a background facet inside the region is inside its cell, unless the
-  // site has no piece beyond it: then the facet lies on the bisector of the site and
-  // a mirror neighbour (sites placed symmetrically about it), whose pieces lie beyond.
+  // site has no piece beyond it on the same side of its cuts. Then the facet lies on
+  // one of the site's cuts, with a piece beyond on the cut's other side (the cut goes
+  // on there, emitted from its negative side), or on the bisector of the site and a
+  // mirror neighbour (sites placed symmetrically about it), whose pieces lie beyond.
   template <class IdOf>
   void emit_on_internal_facet(const Piece& A, const typename Polytope::Face& f, IdOf& id_of, int t, int k)
   {
     const int nt = bg_.neighbour[t][k];
-    if(nt < 0 || find_piece_in(A.site, nt) >= 0) return;
+    if(nt < 0 || find_piece(A.site, nt, A.sign) >= 0) return;
+    const int cut = cut_on_facet(A.site, t, k);
+    if(cut >= 0 && find_piece(A.site, nt, A.sign ^ (1u << cut)) >= 0) {
+      if(A.sign & (1u << cut)) return;
+      Plane_label l; l.kind = Plane_label::CUT; l.id = cut;
+      emit_shared(A, f, id_of, A.site, nt, l, make_key(K_CUT, std::int64_t(A.site) * 32 + cut));
+      return;
+    }
     const std::ptrdiff_t w = mirror_neighbour(A.site, t, k);
     if(w < 0) throw std::logic_error("Restricted_dual_3: a cell ends on a background facet that is no bisector");
     const std::int64_t key = make_key(K_NEIGHBOR, key_pair(A.site, std::size_t(w)));
@@ -492,10 +501,19 @@ private:
     else if(A.site < std::size_t(w)) emit_shared(A, f, id_of, std::size_t(w), nt, Plane_label(), key);
   }
 
-  std::ptrdiff_t find_piece_in(std::size_t s, int t) const
+  // The cut of site s whose plane holds facet k of tet t (exact), or -1.
+  int cut_on_facet(std::size_t s, int t, int k) const
   {
-    for(std::size_t i = first_piece_[s]; i < first_piece_[s + 1]; ++i)
-      if(pieces_[i].tet == t) return std::ptrdiff_t(i);
+    const auto facet = bg_.facet(t, k);
+    for(std::size_t c = 0; c < cuts_[s].size(); ++c) {
+      if(cuts_[s][c].region != bg_.region[std::size_t(t)]) continue;
+      bool on = true;
+      for(int i = 0; i < 3 && on; ++i) {
+        const auto& q = bg_.points[std::size_t(facet[i])];
+        on = cuts_[s][c].plane.has_on(EPoint(q[0], q[1], q[2]));
+      }
+      if(on) return int(c);
+    }
     return -1;
   }
 
@@ -549,6 +567,7 @@ private:
       for(std::size_t k = 0; k < cuts_[w].size() && ok; ++k) {
         if(cuts_[w][k].region != bg_.region[std::size_t(t)]) continue;
         if(skip.kind == Plane_label::CUT && std::int64_t(k) == skip.id) continue;
+        if(lies_on(poly, cuts_[w][k].plane)) continue;   // on B's side of the cut: B ends there
         const bool pos = B.sign & (1u << k);
         ok = clip_polygon<EK>(poly, pos ? cuts_[w][k].plane.opposite() : cuts_[w][k].plane, &tags);
       }
@@ -559,6 +578,12 @@ private:
       faces_.push_back(std::move(rf));
       face_key_.push_back(key);
     }
+  }
+
+  static bool lies_on(const std::vector<EPoint>& poly, const EPlane& h)
+  {
+    for(const EPoint& p : poly) if(!h.has_on(p)) return false;
+    return true;
   }
 
   void emit_fast_cells()
