@@ -211,6 +211,7 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   builder.progress = progress;
   builder.merge_pieces = (options.concave == Concave_method::NONE);
   builder.threads = options.threads;
+  builder.sort_threads = options.threads;
   builder.triangulate();
   phase(r.time_delaunay);
   builder.group_cospherical_cells();

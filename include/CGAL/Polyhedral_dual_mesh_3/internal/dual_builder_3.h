@@ -359,8 +359,8 @@ private:
   {
     const Vertex_handle v = handle_[s];
     const std::size_t c1 = cell_id(s, 0);
-    std::vector<Cell_handle> cells;
-    std::vector<std::size_t> cls;
+    thread_local std::vector<Cell_handle> cells;     // scratch space, kept between sites
+    thread_local std::vector<std::size_t> cls;
     for(const auto& a : st.adj) {
       const Vertex_handle w = a.first;
       if(dt_.is_infinite(w)) continue;

@@ -21,6 +21,13 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+#include <tbb/task_arena.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -116,6 +123,9 @@ public:
     for(std::size_t i = 0; i < n; ++i) cell_class_[i] = find(i);
   }
 
+  /// Threads that sort and assemble in `assemble()`.
+  int sort_threads = 1;
+
   /// Where a cut ends inside the edge of a neighbouring face, that face gets the
   /// cut's vertex too, so that every cell closes edge by edge (exact tests).
   std::size_t insert_t_vertices()
@@ -129,12 +139,65 @@ public:
   Polyhedral_mesh_3 assemble(const std::vector<std::string>& patch_names,
                              const std::vector<std::string>& zone_names = {}) const
   {
-    Polyhedral_mesh_3 m;
+    const std::vector<std::size_t> cell_map = dense_cells();
+    Output_order out;
+    order_faces(cell_map, patch_names.size(), out);
+    const std::vector<int> rep = merge_rounded_duplicates(rounding_tolerance * spacing_);
+    // each chunk of groups becomes its output faces on its own (in parallel), then
+    // points are numbered in the order the faces first use them
+    const std::size_t groups = out.group_begin.size() - 1, per_chunk = 2048;
+    std::vector<Assembled> chunks((groups + per_chunk - 1) / per_chunk);
+    for_each_index(chunks.size(), [&](std::size_t c) {
+      const std::size_t g1 = std::min(groups, (c + 1) * per_chunk);
+      std::vector<Raw_face> group;
+      std::vector<std::size_t> reps;
+      for(std::size_t g = c * per_chunk; g < g1; ++g) {
+        for(std::size_t k = out.group_begin[g]; k < out.group_begin[g + 1]; ++k)
+          add_face(faces_[out.order[k]], cell_map, rep, reps, group);
+        drop_folds(group);
+        out.group_faces[g] = group.size();
+        for(const Raw_face& f : group) chunks[c].add(f, cell_map);
+        group.clear();
+      }
+    });
+    return collect(chunks, out, patch_names, zone_names);
+  }
+
+  // The faces in output order: internal faces by cell pair, then boundary faces by
+  // patch and cell; a group (one cell pair, or one cell and patch) holds the only
+  // faces that can fold onto each other.
+  struct Output_order
+  {
+    std::vector<std::size_t> order;            // into faces_
+    std::vector<std::size_t> group_begin;      // into order, one past the end last
+    std::vector<std::size_t> patch_group;      // per patch: its first group; internal groups before patch 0's
+    std::vector<std::size_t> group_faces;      // per group: how many faces it gives
+  };
+
+  // Output faces of a chunk of groups, flat: vertices as registry ids.
+  struct Assembled
+  {
+    std::vector<int> vertices;
+    std::vector<std::size_t> end, owner;       // per face: one past its last vertex, its dense owner
+    std::vector<std::ptrdiff_t> neighbour;
+    std::vector<int> zone;
+    std::vector<char> flip;
+    void add(const Raw_face& f, const std::vector<std::size_t>& cell_map)
+    {
+      vertices.insert(vertices.end(), f.vertices.begin(), f.vertices.end());
+      end.push_back(vertices.size());
+      owner.push_back(cell_map[f.owner]);
+      neighbour.push_back(f.neighbour < 0 ? -1 : std::ptrdiff_t(cell_map[std::size_t(f.neighbour)]));
+      zone.push_back(f.zone);
+      flip.push_back(f.flip);
+    }
+  };
+
+  void order_faces(const std::vector<std::size_t>& cell_map, std::size_t patches, Output_order& out) const
+  {
     std::vector<std::size_t> internal, boundary;
     internal.reserve(faces_.size());
-    m.points.reserve(registry_.size());
     for(std::size_t i = 0; i < faces_.size(); ++i) (faces_[i].neighbour >= 0 ? internal : boundary).push_back(i);
-    const std::vector<std::size_t> cell_map = dense_cells();
     auto lo_hi = [&](const Raw_face& f) {
       const std::size_t a = cell_map[f.owner], b = cell_map[std::size_t(f.neighbour)];
       return std::make_pair(std::min(a, b), std::max(a, b));
@@ -143,90 +206,107 @@ public:
     std::vector<std::pair<std::pair<std::size_t, std::size_t>, std::size_t> > by_pair;
     by_pair.reserve(internal.size());
     for(std::size_t i : internal) by_pair.emplace_back(lo_hi(faces_[i]), i);
-    std::sort(by_pair.begin(), by_pair.end());
+    parallel_sort(by_pair);
     std::stable_sort(boundary.begin(), boundary.end(), [&](std::size_t a, std::size_t b) {
       return std::make_pair(faces_[a].patch, cell_map[faces_[a].owner]) < std::make_pair(faces_[b].patch, cell_map[faces_[b].owner]);
     });
-    const std::vector<int> rep = merge_rounded_duplicates(rounding_tolerance * spacing_);
-    std::vector<std::ptrdiff_t> point_map(registry_.size(), -1);
-    m.face_zones.resize(zone_names.size());
-    for(std::size_t z = 0; z < zone_names.size(); ++z) m.face_zones[z].name = zone_names[z];
-    // Faces are flushed a group at a time: those of one cell pair (or one cell and
-    // patch), the only ones that can fold onto each other.
-    std::vector<Raw_face> group;
-    std::vector<std::size_t> reps;          // registry vertices after merging those that round together
-    auto add_face = [&](const Raw_face& f0) {
-      Raw_face f = f0;
-      if(f.neighbour >= 0 && cell_map[f.owner] > cell_map[std::size_t(f.neighbour)]) {   // owner < neighbour
-        const std::size_t o = f.owner;
-        f.owner = std::size_t(f.neighbour);
-        f.neighbour = std::ptrdiff_t(o);
-        std::reverse(f.vertices.begin(), f.vertices.end());
+    out.order.reserve(faces_.size());
+    for(std::size_t k = 0; k < by_pair.size(); ++k) {
+      if(k == 0 || by_pair[k].first != by_pair[k - 1].first) out.group_begin.push_back(out.order.size());
+      out.order.push_back(by_pair[k].second);
+    }
+    std::size_t b = 0;
+    for(std::size_t p = 0; p < patches; ++p) {
+      out.patch_group.push_back(out.group_begin.size());
+      for(std::size_t first = b; b < boundary.size() && faces_[boundary[b]].patch == p; ++b) {
+        if(b == first || faces_[boundary[b]].owner != faces_[boundary[b - 1]].owner) out.group_begin.push_back(out.order.size());
+        out.order.push_back(boundary[b]);
+      }
+    }
+    out.patch_group.push_back(out.group_begin.size());
+    out.group_begin.push_back(out.order.size());
+    out.group_faces.assign(out.group_begin.size() - 1, 0);
+  }
+
+  // Face f with owner < neighbour, on the representatives of its rounded vertices;
+  // a face that rounding pinched splits into loops (nothing is lost).
+  static void add_face(const Raw_face& f0, const std::vector<std::size_t>& cell_map, const std::vector<int>& rep,
+                       std::vector<std::size_t>& reps, std::vector<Raw_face>& group)
+  {
+    const bool swap = f0.neighbour >= 0 && cell_map[f0.owner] > cell_map[std::size_t(f0.neighbour)];
+    reps.clear();
+    auto take = [&](int v0) {
+      const std::size_t v = std::size_t(rep[std::size_t(v0)]);
+      if(reps.empty() || reps.back() != v) reps.push_back(v);
+    };
+    if(swap) std::for_each(f0.vertices.rbegin(), f0.vertices.rend(), take);
+    else std::for_each(f0.vertices.begin(), f0.vertices.end(), take);
+    while(reps.size() > 1 && reps.front() == reps.back()) reps.pop_back();
+    auto push = [&](const std::vector<std::size_t>& ids) {
+      Raw_face f{{}, f0.owner, f0.neighbour, f0.patch, f0.zone, f0.flip, f0.surface};
+      f.vertices.assign(ids.begin(), ids.end());
+      if(swap) {
+        f.owner = std::size_t(f0.neighbour);
+        f.neighbour = std::ptrdiff_t(f0.owner);
         f.flip = !f.flip;
       }
-      reps.clear();
-      for(int v0 : f.vertices) {
-        const std::size_t v = std::size_t(rep[v0]);
-        if(reps.empty() || reps.back() != v) reps.push_back(v);
-      }
-      while(reps.size() > 1 && reps.front() == reps.back()) reps.pop_back();
-      if(reps.size() >= 3 && all_distinct(reps)) {
-        f.vertices.assign(reps.begin(), reps.end());
-        group.push_back(std::move(f));
-        return;
-      }
-      for(const std::vector<std::size_t>& loop : pinched_loops(reps)) {   // each a face: nothing is lost
-        Raw_face piece = f;
-        piece.vertices.assign(loop.begin(), loop.end());
-        group.push_back(std::move(piece));
-      }
+      group.push_back(std::move(f));
     };
-    auto flush = [&]() {
-      drop_folds(group);
-      for(const Raw_face& f : group) {
-        std::vector<std::size_t> ids;
-        ids.reserve(f.vertices.size());
-        for(int v : f.vertices) {
-          if(point_map[std::size_t(v)] < 0) {
-            point_map[std::size_t(v)] = std::ptrdiff_t(m.points.size());
-            m.points.push_back(registry_.coordinates[std::size_t(v)]);
-          }
-          ids.push_back(std::size_t(point_map[std::size_t(v)]));
+    if(reps.size() >= 3 && all_distinct(reps)) push(reps);
+    else for(const std::vector<std::size_t>& loop : pinched_loops(reps)) push(loop);
+  }
+
+  Polyhedral_mesh_3 collect(std::vector<Assembled>& chunks, const Output_order& out,
+                            const std::vector<std::string>& patch_names, const std::vector<std::string>& zone_names) const
+  {
+    Polyhedral_mesh_3 m;
+    std::vector<std::size_t> first_face(chunks.size() + 1, 0);
+    for(std::size_t c = 0; c < chunks.size(); ++c) first_face[c + 1] = first_face[c] + chunks[c].owner.size();
+    std::vector<std::ptrdiff_t> point_map(registry_.size(), -1);
+    m.points.reserve(registry_.size());
+    for(const Assembled& a : chunks)
+      for(int v : a.vertices)
+        if(point_map[std::size_t(v)] < 0) {
+          point_map[std::size_t(v)] = std::ptrdiff_t(m.points.size());
+          m.points.push_back(registry_.coordinates[std::size_t(v)]);
         }
-        if(f.zone >= 0) {
-          m.face_zones[std::size_t(f.zone)].faces.push_back(m.faces.size());
-          m.face_zones[std::size_t(f.zone)].flip.push_back(f.flip);
-        }
-        m.faces.push_back(std::move(ids));
-        m.owner.push_back(cell_map[f.owner]);
-        if(f.neighbour >= 0) m.neighbour.push_back(cell_map[std::size_t(f.neighbour)]);
+    const std::size_t n = first_face.back();
+    std::size_t internal = 0;
+    for(std::size_t g = 0; g < out.patch_group.front(); ++g) internal += out.group_faces[g];
+    m.faces.resize(n);
+    m.owner.resize(n);
+    m.neighbour.resize(internal);
+    for_each_index(chunks.size(), [&](std::size_t c) {
+      Assembled& a = chunks[c];
+      for(std::size_t j = 0, begin = 0; j < a.owner.size(); begin = a.end[j++]) {
+        const std::size_t f = first_face[c] + j;
+        m.faces[f].reserve(a.end[j] - begin);
+        for(std::size_t k = begin; k < a.end[j]; ++k) m.faces[f].push_back(std::size_t(point_map[std::size_t(a.vertices[k])]));
+        m.owner[f] = a.owner[j];
+        if(f < internal) m.neighbour[f] = std::size_t(a.neighbour[j]);
       }
-      group.clear();
-    };
-    m.faces.reserve(faces_.size());
-    m.owner.reserve(faces_.size());
-    m.neighbour.reserve(internal.size());
-    for(std::size_t k = 0; k < by_pair.size(); ++k) {
-      if(k > 0 && by_pair[k].first != by_pair[k - 1].first) flush();
-      add_face(faces_[by_pair[k].second]);
-    }
-    flush();
+      a.vertices = std::vector<int>();
+    });
+    m.face_zones.resize(zone_names.size());
+    for(std::size_t z = 0; z < zone_names.size(); ++z) m.face_zones[z].name = zone_names[z];
+    for(std::size_t c = 0; c < chunks.size(); ++c)
+      for(std::size_t j = 0; j < chunks[c].zone.size(); ++j)
+        if(chunks[c].zone[j] >= 0) {
+          m.face_zones[std::size_t(chunks[c].zone[j])].faces.push_back(first_face[c] + j);
+          m.face_zones[std::size_t(chunks[c].zone[j])].flip.push_back(chunks[c].flip[j] != 0);
+        }
+    std::size_t start = internal;
     for(std::size_t p = 0; p < patch_names.size(); ++p) {
       Polyhedral_mesh_3::Patch patch;
       patch.name = patch_names[p];
-      patch.start = m.faces.size();
-      std::size_t last_owner = std::size_t(-1);
-      for(std::size_t i : boundary) {
-        if(faces_[i].patch != p) continue;
-        if(faces_[i].owner != last_owner) flush();
-        last_owner = faces_[i].owner;
-        add_face(faces_[i]);
-      }
-      flush();
-      patch.size = m.faces.size() - patch.start;
+      patch.start = start;
+      for(std::size_t g = out.patch_group[p]; g < out.patch_group[p + 1]; ++g) start += out.group_faces[g];
+      patch.size = start - patch.start;
       m.patches.push_back(patch);
     }
-    m.number_of_cells = cell_map.empty() ? 0 : *std::max_element(cell_map.begin(), cell_map.end()) + 1;
+    m.number_of_cells = 0;
+    for(std::size_t c : m.owner) m.number_of_cells = std::max(m.number_of_cells, c + 1);
+    for(std::size_t c : m.neighbour) m.number_of_cells = std::max(m.number_of_cells, c + 1);
     return m;
   }
 
@@ -552,6 +632,39 @@ protected:
     return CGAL::collinear(A, V, B) && CGAL::collinear_are_strictly_ordered_along_line(A, V, B);
   }
 
+  // fn(0), ..., fn(n - 1), on `sort_threads` threads: each writes its own output.
+  template <class Fn>
+  void for_each_index(std::size_t n, const Fn& fn) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(sort_threads != 1) {
+      tbb::task_arena arena(sort_threads > 0 ? sort_threads : tbb::task_arena::automatic);
+      arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+          for(std::size_t i = r.begin(); i < r.end(); ++i) fn(i);
+        });
+      });
+      return;
+    }
+#endif
+    for(std::size_t i = 0; i < n; ++i) fn(i);
+  }
+
+  // Sorts with `sort_threads` threads; the elements are distinct, so the result
+  // does not depend on them.
+  template <class T>
+  void parallel_sort(std::vector<T>& v) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(sort_threads != 1) {
+      tbb::task_arena arena(sort_threads > 0 ? sort_threads : tbb::task_arena::automatic);
+      arena.execute([&] { tbb::parallel_sort(v.begin(), v.end()); });
+      return;
+    }
+#endif
+    std::sort(v.begin(), v.end());
+  }
+
   std::vector<int> merge_rounded_duplicates(double tol) const
   {
     const std::size_t n = registry_.size();
@@ -574,7 +687,7 @@ protected:
       by_h[i] = std::make_pair(c[i][0] + 0.7548776662466927 * c[i][1] + 0.5698402909980532 * c[i][2], int(i));
       mag = std::max(mag, std::abs(c[i][0]) + std::abs(c[i][1]) + std::abs(c[i][2]));
     }
-    std::sort(by_h.begin(), by_h.end());
+    parallel_sort(by_h);
     const double window = 2.33 * tol + 1e-14 * mag;   // |dh| <= 2.3247 tol for points within tol, plus rounding
     std::vector<char> close(n, 0);
     for(std::size_t a = 0; a < n; ++a) {
