@@ -49,7 +49,7 @@ int main(int argc, char** argv)
     PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(s, o, &r);
     total.stop();
     const double end = peak_mb();
-    std::cout << o.size << " " << r.cells << " " << r.sites << std::fixed << std::setprecision(2) << " " << r.time_classify
+    std::cout << std::setprecision(6) << o.size << " " << r.cells << " " << r.sites << std::fixed << std::setprecision(2) << " " << r.time_classify
               << " " << r.time_sample << " " << r.time_delaunay << " " << r.time_cospherical << " " << r.time_cells << " "
               << r.time_assemble << " " << total.time() << " "
               << (r.time_cospherical + r.time_cells + r.time_assemble) / r.time_delaunay << " | " << std::setprecision(0)

@@ -30,7 +30,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -140,6 +142,8 @@ public:
                              const std::vector<std::string>& zone_names = {}) const
   {
     const std::vector<std::size_t> cell_map = dense_cells();
+    if(n_cells_ >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+      throw std::length_error("too many cells for this build (assembly holds cell indices in 32 bits)");
     Output_order out;
     order_faces(cell_map, patch_names.size(), out);
     const std::vector<int> rep = merge_rounded_duplicates(rounding_tolerance * spacing_);
@@ -174,20 +178,20 @@ public:
     std::vector<std::size_t> group_faces;      // per group: how many faces it gives
   };
 
-  // Output faces of a chunk of groups, flat: vertices as registry ids.
+  // Output faces of a chunk of groups, flat and small (they all live at once):
+  // vertices as registry ids, cells as dense indices (below 2^32, checked).
   struct Assembled
   {
     std::vector<int> vertices;
-    std::vector<std::size_t> end, owner;       // per face: one past its last vertex, its dense owner
-    std::vector<std::ptrdiff_t> neighbour;
+    std::vector<std::uint32_t> end, owner, neighbour;   // per face: one past its last vertex, its cells
     std::vector<int> zone;
     std::vector<char> flip;
     void add(const Raw_face& f, const std::vector<std::size_t>& cell_map)
     {
       vertices.insert(vertices.end(), f.vertices.begin(), f.vertices.end());
-      end.push_back(vertices.size());
-      owner.push_back(cell_map[f.owner]);
-      neighbour.push_back(f.neighbour < 0 ? -1 : std::ptrdiff_t(cell_map[std::size_t(f.neighbour)]));
+      end.push_back(std::uint32_t(vertices.size()));
+      owner.push_back(std::uint32_t(cell_map[f.owner]));
+      neighbour.push_back(f.neighbour < 0 ? std::uint32_t(-1) : std::uint32_t(cell_map[std::size_t(f.neighbour)]));
       zone.push_back(f.zone);
       flip.push_back(f.flip);
     }
@@ -283,7 +287,7 @@ public:
         m.faces[f].reserve(a.end[j] - begin);
         for(std::size_t k = begin; k < a.end[j]; ++k) m.faces[f].push_back(std::size_t(point_map[std::size_t(a.vertices[k])]));
         m.owner[f] = a.owner[j];
-        if(f < internal) m.neighbour[f] = std::size_t(a.neighbour[j]);
+        if(f < internal) m.neighbour[f] = a.neighbour[j];
       }
       a.vertices = std::vector<int>();
     });
