@@ -112,20 +112,30 @@ public:
       while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
       return i;
     };
-    for(auto c : dt_.finite_cell_handles())
+    // the exact tests in parallel (bit i: cell and neighbour i are cospherical), the
+    // union in sequence; a class is named by its smallest cell, whatever the order
+    std::vector<unsigned char> cospherical(n, 0);
+    for_each_index(n, [&](std::size_t k) {
+      const Cell_handle c = cell_by_index_[k];
+      if(dt_.is_infinite(c)) return;
       for(int i = 0; i < 4; ++i) {
-        Cell_handle nb = c->neighbor(i);
-        if(dt_.is_infinite(nb) || nb->info() < c->info()) continue;
+        const Cell_handle nb = c->neighbor(i);
+        if(dt_.is_infinite(nb) || nb->info() < k) continue;
         const IK::Point_3& p = nb->vertex(nb->index(c))->point();
-        if(dt_.side_of_sphere(c, p) != ON_BOUNDARY) continue;
-        const std::size_t a = find(c->info()), b = find(nb->info());
+        if(dt_.side_of_sphere(c, p) == ON_BOUNDARY) cospherical[k] |= (1u << i);
+      }
+    }, 4096);
+    for(std::size_t k = 0; k < n; ++k)
+      for(int i = 0; i < 4; ++i) {
+        if(!(cospherical[k] & (1u << i))) continue;
+        const std::size_t a = find(k), b = find(cell_by_index_[k]->neighbor(i)->info());
         if(a != b) parent[std::max(a, b)] = std::min(a, b);
       }
     cell_class_.assign(n, 0);
     for(std::size_t i = 0; i < n; ++i) cell_class_[i] = find(i);
   }
 
-  /// Threads that sort and assemble in `assemble()`.
+  /// Threads for `group_cospherical_cells()` and `assemble()`.
   int sort_threads = 1;
 
   /// Where a cut ends inside the edge of a neighbouring face, that face gets the
@@ -638,13 +648,13 @@ protected:
 
   // fn(0), ..., fn(n - 1), on `sort_threads` threads: each writes its own output.
   template <class Fn>
-  void for_each_index(std::size_t n, const Fn& fn) const
+  void for_each_index(std::size_t n, const Fn& fn, std::size_t grain = 1) const
   {
 #ifdef CGAL_LINKED_WITH_TBB
     if(sort_threads != 1) {
       tbb::task_arena arena(sort_threads > 0 ? sort_threads : tbb::task_arena::automatic);
       arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
           for(std::size_t i = r.begin(); i < r.end(); ++i) fn(i);
         });
       });
