@@ -212,7 +212,6 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   builder.progress = progress;
   builder.merge_pieces = (options.concave == Concave_method::NONE);
   builder.threads = options.threads;
-  builder.sort_threads = options.threads;
   builder.triangulate();
   phase(r.time_delaunay);
   builder.group_cospherical_cells();
@@ -272,9 +271,8 @@ inline double regions_volume(const Triangle_surface_3& s, const Background_mesh_
   for(std::size_t t = 0; t < s.triangles.size(); ++t) {
     const std::array<int, 2>& r = bg.triangle_regions[t];
     if((r[0] >= 0) == (r[1] >= 0)) continue;
-    const auto &a = s.points[s.triangles[t][0]], &b = s.points[s.triangles[t][1]], &c = s.points[s.triangles[t][2]];
-    const double six = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
-    v += (r[0] >= 0 ? six : -six) / 6;   // the region on the negative side: the normal points out of it
+    const double w = origin_tetrahedron_volume(s, t);
+    v += r[0] >= 0 ? w : -w;   // the region on the negative side: the normal points out of it
   }
   return v;
 }

@@ -45,6 +45,17 @@ struct Triangle_surface_3
   std::vector<Region_seed> region_seeds;     ///< optional: names the regions containing the points
 };
 
+namespace internal {
+
+// The signed volume of the tetrahedron (origin, triangle t of s).
+inline double origin_tetrahedron_volume(const Triangle_surface_3& s, std::size_t t)
+{
+  const auto &a = s.points[s.triangles[t][0]], &b = s.points[s.triangles[t][1]], &c = s.points[s.triangles[t][2]];
+  return (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgPolyhedralDualMesh3Classes
 \brief The volume `s` encloses (divergence theorem over its triangles), leaving out the
@@ -57,8 +68,7 @@ inline double enclosed_volume(const Triangle_surface_3& s, const std::vector<std
   for(std::size_t i = 0; i < s.triangles.size(); ++i) {
     if(!internal.empty() && std::find(internal.begin(), internal.end(), s.patch_names[s.triangle_patch[i]]) != internal.end())
       continue;
-    const auto &a = s.points[s.triangles[i][0]], &b = s.points[s.triangles[i][1]], &c = s.points[s.triangles[i][2]];
-    v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+    v += internal::origin_tetrahedron_volume(s, i);
   }
   return v;
 }

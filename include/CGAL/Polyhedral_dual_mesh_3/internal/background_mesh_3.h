@@ -102,17 +102,21 @@ public:
   int locate(const Vec& p) const
   {
     int found = -1;
+    const IK::Point_3 q(p[0], p[1], p[2]);
     for_each_tet_in(Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]), [&](int t) {
-      if(found >= 0) return;
-      const IK::Point_3 q(p[0], p[1], p[2]);
-      bool in = true;
-      for(int k = 0; k < 4 && in; ++k) {
-        const auto f = facet(t, k);
-        in = CGAL::orientation(P(f[0]), P(f[1]), P(f[2]), q) != POSITIVE;
-      }
-      if(in) found = t;
+      if(found < 0 && contains(t, q)) found = t;
     });
     return found;
+  }
+
+  /// Whether tet t contains q (closed; exact orientation tests).
+  bool contains(int t, const IK::Point_3& q) const
+  {
+    for(int k = 0; k < 4; ++k) {
+      const auto f = facet(t, k);
+      if(CGAL::orientation(P(f[0]), P(f[1]), P(f[2]), q) == POSITIVE) return false;
+    }
+    return true;
   }
 
   /// One id per facet, the same from both of its tets.
@@ -267,14 +271,8 @@ private:
       if(r[0] >= 0) hole[std::size_t(r[0])] = false;
     for(const auto& seed : surface_.region_seeds) {
       const IK::Point_3 q(seed.point[0], seed.point[1], seed.point[2]);
-      for(std::size_t t = 0; t < tets.size(); ++t) {
-        bool in = true;
-        for(int k = 0; k < 4 && in; ++k) {
-          const auto f = facet(int(t), k);
-          in = CGAL::orientation(P(f[0]), P(f[1]), P(f[2]), q) != POSITIVE;
-        }
-        if(in) hole[std::size_t(region[t])] = false;
-      }
+      for(std::size_t t = 0; t < tets.size(); ++t)   // the locator is built after the holes go
+        if(contains(int(t), q)) hole[std::size_t(region[t])] = false;
     }
     return hole;
   }

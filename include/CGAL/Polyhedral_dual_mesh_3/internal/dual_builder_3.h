@@ -55,6 +55,7 @@ public:
   typedef typename Base::EPoint EPoint;
   typedef typename Base::Polytope Polytope;
   using Base::progress;
+  using Base::threads;
   typedef typename Base::IK IK;
 
   Dual_builder_3(const Domain_3<EK>& d, const std::vector<Site>& sites,
@@ -70,11 +71,6 @@ public:
     for(std::size_t i = 0; i < sites_.size(); ++i) cell_begin_[i + 1] = cell_begin_[i] + (merge_pieces ? 1 : pieces_[i].size());
     this->n_cells_ = cell_begin_.back();
   }
-
-  /// Threads for the cells: 1 sequential, 0 all cores (with TBB). The mesh is
-  /// the same for any number: the cells are built in parallel, each into its
-  /// own list, and their vertices are numbered afterwards in site order.
-  int threads = 1;
 
   void build_cells(const Bbox_3& box)
   {

@@ -135,8 +135,11 @@ public:
     for(std::size_t i = 0; i < n; ++i) cell_class_[i] = find(i);
   }
 
-  /// Threads for `group_cospherical_cells()` and `assemble()`.
-  int sort_threads = 1;
+  /// Threads (with TBB): 1 sequential, 0 all cores. The mesh is the same for any
+  /// number: `group_cospherical_cells()` unites its parallel tests in order,
+  /// `assemble()` numbers points in face order, and a builder's cells are built
+  /// in parallel, each into its own list, their vertices numbered in site order.
+  int threads = 1;
 
   /// Where a cut ends inside the edge of a neighbouring face, that face gets the
   /// cut's vertex too, so that every cell closes edge by edge (exact tests).
@@ -646,13 +649,13 @@ protected:
     return CGAL::collinear(A, V, B) && CGAL::collinear_are_strictly_ordered_along_line(A, V, B);
   }
 
-  // fn(0), ..., fn(n - 1), on `sort_threads` threads: each writes its own output.
+  // fn(0), ..., fn(n - 1), on `threads` threads: each writes its own output.
   template <class Fn>
   void for_each_index(std::size_t n, const Fn& fn, std::size_t grain = 1) const
   {
 #ifdef CGAL_LINKED_WITH_TBB
-    if(sort_threads != 1) {
-      tbb::task_arena arena(sort_threads > 0 ? sort_threads : tbb::task_arena::automatic);
+    if(threads != 1) {
+      tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
       arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
           for(std::size_t i = r.begin(); i < r.end(); ++i) fn(i);
@@ -664,14 +667,14 @@ protected:
     for(std::size_t i = 0; i < n; ++i) fn(i);
   }
 
-  // Sorts with `sort_threads` threads; the elements are distinct, so the result
+  // Sorts with `threads` threads; the elements are distinct, so the result
   // does not depend on them.
   template <class T>
   void parallel_sort(std::vector<T>& v) const
   {
 #ifdef CGAL_LINKED_WITH_TBB
-    if(sort_threads != 1) {
-      tbb::task_arena arena(sort_threads > 0 ? sort_threads : tbb::task_arena::automatic);
+    if(threads != 1) {
+      tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
       arena.execute([&] { tbb::parallel_sort(v.begin(), v.end()); });
       return;
     }
