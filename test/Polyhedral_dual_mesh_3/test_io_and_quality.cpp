@@ -7,6 +7,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Polyhedral_dual_mesh_3/make_baffles.h>
 #include <CGAL/Polyhedral_dual_mesh_3/split_regions.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/huge_page_allocator.h>
 
 #include <algorithm>
 #include <array>
@@ -757,12 +758,32 @@ void test_split_regions(const fs::path& dir)
   std::cout << "split regions: " << parts[0].faces.size() << " + " << parts[1].faces.size() << " faces\n";
 }
 
+// The big arrays' allocator: blocks below and above its 4 MB threshold hold what
+// was written, keep it when they grow, and a copy is equal.
+static void test_huge_page_allocator()
+{
+  using CGAL::Polyhedral_dual_meshes_3::internal::Big_vector;
+  Big_vector<std::uint32_t> small(1000), big;
+  for(std::uint32_t i = 0; i < 1000; ++i) small[i] = i * 7u;
+  for(std::uint32_t i = 0; i < 3000000; ++i) big.push_back(i ^ 0x5a5a5au);    // grows through the threshold
+  bool same = true;
+  for(std::uint32_t i = 0; i < 1000; ++i) same = same && small[i] == i * 7u;
+  for(std::uint32_t i = 0; i < 3000000; ++i) same = same && big[i] == (i ^ 0x5a5a5au);
+  PDM3_CHECK(same);
+  const Big_vector<std::uint32_t> copy = big;
+  PDM3_CHECK(copy == big);
+  big.resize(10);
+  big.shrink_to_fit();
+  PDM3_CHECK(big.size() == 10 && big[9] == (9u ^ 0x5a5a5au));
+}
+
 int main(int argc, char** argv)
 {
   std::random_device device;
   const fs::path dir = fs::temp_directory_path() / ("pdm3_test_io_" + std::to_string(device()));
   fs::create_directories(dir);
 
+  test_huge_page_allocator();
   test_unit_cube();
   test_two_hexes();
   test_wrong_orientation();
