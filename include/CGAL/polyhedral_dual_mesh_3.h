@@ -25,6 +25,9 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Real_timer.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
 
 #include <array>
 #include <cmath>
@@ -136,6 +139,25 @@ inline void remove_duplicate_sites(std::vector<Site>& sites)
               sites.end());
 }
 
+// The sites along a Hilbert curve: neighbouring sites, hence their Delaunay stars
+// and Voronoi vertices, lie near each other in memory, and the cells are numbered
+// along the curve (a small bandwidth, as OpenFOAM's renumberMesh would make it).
+inline void sort_sites_along_hilbert_curve(std::vector<Site>& sites)
+{
+  typedef Exact_predicates_inexact_constructions_kernel K;
+  std::vector<K::Point_3> points;
+  points.reserve(sites.size());
+  for(const Site& s : sites) points.emplace_back(s.point[0], s.point[1], s.point[2]);
+  std::vector<std::size_t> order(sites.size());
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  typedef Spatial_sort_traits_adapter_3<K, Pointer_property_map<K::Point_3>::type> Traits;
+  hilbert_sort(order.begin(), order.end(), Traits(make_property_map(points)), Hilbert_sort_median_policy());
+  std::vector<Site> sorted;
+  sorted.reserve(sites.size());
+  for(std::size_t i : order) sorted.push_back(sites[i]);
+  sites.swap(sorted);
+}
+
 inline double default_size(const Triangle_surface_3& s)
 {
   Bbox_3 b;
@@ -204,6 +226,7 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
     else sampler.filter_user_points(options.points, sites);
   }
   remove_duplicate_sites(sites);
+  sort_sites_along_hilbert_curve(sites);
   std::vector<std::vector<Cone<EK> > > pieces = site_pieces(domain, queries, sites);
   phase(r.time_sample);
 
