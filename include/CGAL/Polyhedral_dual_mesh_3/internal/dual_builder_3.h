@@ -75,11 +75,16 @@ public:
   void build_cells(const Bbox_3& box)
   {
     faces_.clear();
+    this->flat_.clear();
     const std::size_t n = sites_.size();
-    faces_.reserve(8 * n);     // a Voronoi cell has about 14 faces, each listed once
+    this->flat_.end.reserve(8 * n);     // a Voronoi cell has about 14 faces, each listed once,
+    this->flat_.vertices.reserve(40 * n);     // of about 5 vertices
     registry_.reserve(dt_.number_of_cells());     // about one vertex per Delaunay cell
     if(dt_.number_of_cells() >= std::size_t(std::numeric_limits<int>::max()))
       throw std::length_error("too many Delaunay cells for this build (the faces hold cell indices as int)");
+    if(this->n_cells_ >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+      throw std::length_error("too many cells for this build (faces hold cell indices in 32 bits)");
+    this->number_class_vertices();
     const std::size_t chunk = 8192;
     // The planes the cells share, exact before any cell: the intervals of the
     // points cut from them (hence their rounded coordinates) do not depend on
@@ -168,6 +173,7 @@ private:
     std::vector<Vref> verts;
     std::vector<EPoint> points;
     std::vector<Raw_face> faces;
+    Flat_faces flat;                         // the faces of a whole Voronoi cell (final ids)
     std::vector<std::size_t> marked_cells;   // Voronoi vertices that may lie inside another face's edge
     std::size_t empty = 0;
     std::exception_ptr error;
@@ -253,10 +259,12 @@ private:
       faces_.push_back(std::move(f));
     }
     for(std::size_t c : o.marked_cells) registry_.marked[std::size_t(this->class_vertex_of_cell(c))] = 1;
+    this->flat_.append(o.flat);
     empty_cells_ += o.empty;
     o.verts.clear();
     o.points.clear();
     o.faces.clear();
+    o.flat.clear();
     o.marked_cells.clear();
     o.empty = 0;
   }
@@ -350,36 +358,40 @@ private:
     return true;
   }
 
-  // The faces of the Voronoi cell of s towards higher cells (as emit_voronoi_cell).
+  // The faces of the Voronoi cell of s towards higher cells (as emit_voronoi_cell),
+  // in the order of those cells, on the numbered Voronoi vertices.
   void build_voronoi_cell(std::size_t s, const Star& st, Site_out& out) const
   {
     const Vertex_handle v = handle_[s];
     const std::size_t c1 = cell_id(s, 0);
+    thread_local std::vector<std::pair<std::size_t, std::size_t> > up;   // (cell beyond, index into st.adj)
     thread_local std::vector<Cell_handle> cells;     // scratch space, kept between sites
-    thread_local std::vector<std::size_t> cls;
-    for(const auto& a : st.adj) {
-      const Vertex_handle w = a.first;
+    thread_local std::vector<int> ids;
+    up.clear();
+    for(std::size_t i = 0; i < st.adj.size(); ++i) {
+      const Vertex_handle w = st.adj[i].first;
       if(dt_.is_infinite(w)) continue;
       const std::size_t c2 = cell_id(w->info(), 0);
-      if(c2 < c1) continue;
-      const typename DT::Edge e(a.second, a.second->index(v), a.second->index(w));
+      if(c2 > c1) up.emplace_back(c2, i);
+    }
+    std::sort(up.begin(), up.end());
+    for(const auto& u : up) {
+      const Vertex_handle w = st.adj[u.second].first;
+      const Cell_handle first = st.adj[u.second].second;
+      const typename DT::Edge e(first, first->index(v), first->index(w));
       cells.clear();
       auto cc = dt_.incident_cells(e), done = cc;
       do { cells.push_back(cc); } while(++cc != done);
-      Raw_face rf{{}, c1, std::ptrdiff_t(c2), 0};
-      rf.vertices.reserve(cells.size());
-      cls.clear();
+      ids.clear();
       for(Cell_handle c : cells) {
-        const std::size_t k = cell_class_[c->info()];
-        if(cls.empty() || cls.back() != k) {
-          cls.push_back(k);
-          rf.vertices.push_back(add_class_vref(out, c, false));
-        }
+        const int id = registry_.class_id(cell_class_[c->info()]);
+        if(id < 0) throw std::logic_error("a Voronoi vertex has no number");
+        if(ids.empty() || ids.back() != id) ids.push_back(id);
       }
-      while(cls.size() > 1 && cls.front() == cls.back()) { cls.pop_back(); rf.vertices.pop_back(); }
-      if(cls.size() < 3) continue;
-      if(!this->turns_positively(cells[0], cells[1], v, w)) std::reverse(rf.vertices.begin(), rf.vertices.end());
-      out.faces.push_back(std::move(rf));
+      while(ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
+      if(ids.size() < 3) continue;
+      if(!this->turns_positively(cells[0], cells[1], v, w)) std::reverse(ids.begin(), ids.end());
+      out.flat.add(ids.data(), ids.size(), c1, u.first);
     }
   }
 

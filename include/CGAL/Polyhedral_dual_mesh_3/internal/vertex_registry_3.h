@@ -10,6 +10,8 @@
 #ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_VERTEX_REGISTRY_3_H
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_VERTEX_REGISTRY_3_H
 
+#include <CGAL/Polyhedral_dual_mesh_3/internal/huge_page_allocator.h>
+
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -95,8 +97,8 @@ public:
     }
   };
 
-  std::vector<std::array<double, 3> > coordinates;
-  std::vector<char> marked;                 // may lie inside another face's edge
+  Big_vector<std::array<double, 3> > coordinates;
+  Big_vector<char> marked;                  // may lie inside another face's edge
 
   /// `approx()` is the output coordinate of a new vertex of class `cls`; its
   /// exact point is computed only when asked for (T-vertex tests).
@@ -109,6 +111,30 @@ public:
     class_id_[cls] = id;
     return id;
   }
+
+  /// Makes room for `count` class vertices (of classes below `n_classes`) after
+  /// the vertices so far and returns the first id; `set_class_vertex()` then
+  /// fills each, on any thread. `class_vertex()` never grows its table after
+  /// this: threads may read `class_id()` while one thread numbers other vertices.
+  std::size_t add_class_slots(std::size_t count, std::size_t n_classes)
+  {
+    const std::size_t first = coordinates.size();
+    if(class_id_.size() < n_classes) class_id_.resize(n_classes, -1);
+    coordinates.resize(first + count);
+    marked.resize(first + count, 0);
+    source_.resize(first + count);
+    return first;
+  }
+
+  void set_class_vertex(std::size_t id, std::size_t cls, const std::array<double, 3>& p)
+  {
+    class_id_[cls] = int(id);
+    source_[id] = cls;
+    coordinates[id] = p;
+  }
+
+  /// The id of class `cls`, -1 if it has none yet.
+  int class_id(std::size_t cls) const { return cls < class_id_.size() ? class_id_[cls] : -1; }
 
   int exact_vertex(const EPoint& p, bool mark)
   {
@@ -157,10 +183,10 @@ private:
     { return std::size_t(k[0] * 0x9E3779B97F4A7C15ull ^ k[1] * 0xC2B2AE3D27D4EB4Full ^ k[2] * 0x165667B19E3779F9ull ^ k[3] * 0x27D4EB2F165667C5ull); }
   };
   static constexpr std::size_t STORED = std::size_t(1) << (8 * sizeof(std::size_t) - 1);
-  std::vector<int> class_id_;                                  // class -> id, -1 if none yet
+  Big_vector<int> class_id_;                                   // class -> id, -1 if none yet
   std::map<Key, int, Less> exact_id_;
   std::unordered_map<std::array<std::uint64_t, 4>, int, Key_hash> plane_id_;
-  std::vector<std::size_t> source_;     // per id: STORED | index into exact_store_, or its class
+  Big_vector<std::size_t> source_;     // per id: STORED | index into exact_store_, or its class
   std::vector<EPoint> exact_store_;
 
   // The output coordinates of a new exact vertex, within a relative 1e-12 of its

@@ -12,6 +12,7 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/convex_polytope_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/huge_page_allocator.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/vertex_registry_3.h>
 
@@ -24,6 +25,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 #endif
@@ -56,6 +58,35 @@ struct Raw_face
   int zone = -1;
   bool flip = false;      // the face points against the internal surface's triangles
   int surface = -1;       // smooth patch of the input surface it lies on (general pipeline), or -1
+};
+
+/// Internal faces between two whole Voronoi cells, flat: the bulk of a mesh, kept
+/// apart from `Raw_face` to spare an allocation per face. Vertices are registry ids;
+/// owner < neighbour, and the faces are in (owner, neighbour) order.
+struct Flat_faces
+{
+  Big_vector<int> vertices;
+  Big_vector<std::size_t> end;                      // per face: one past its last vertex
+  Big_vector<std::uint32_t> owner, neighbour;
+
+  std::size_t size() const { return owner.size(); }
+  std::size_t begin_of(std::size_t f) const { return f == 0 ? 0 : end[f - 1]; }
+  void add(const int* v, std::size_t n, std::size_t c1, std::size_t c2)
+  {
+    vertices.insert(vertices.end(), v, v + n);
+    end.push_back(vertices.size());
+    owner.push_back(std::uint32_t(c1));
+    neighbour.push_back(std::uint32_t(c2));
+  }
+  void append(const Flat_faces& o)
+  {
+    const std::size_t shift = vertices.size();
+    vertices.insert(vertices.end(), o.vertices.begin(), o.vertices.end());
+    for(std::size_t e : o.end) end.push_back(e + shift);
+    owner.insert(owner.end(), o.owner.begin(), o.owner.end());
+    neighbour.insert(neighbour.end(), o.neighbour.begin(), o.neighbour.end());
+  }
+  void clear() { vertices.clear(); end.clear(); owner.clear(); neighbour.clear(); }
 };
 
 /// What the dual builders share: CGAL's Delaunay triangulation of the sites,
@@ -106,7 +137,7 @@ public:
     cell_by_index_.clear();
     cell_by_index_.reserve(dt_.number_of_cells());
     for(auto c : dt_.all_cell_handles()) { c->info() = n++; cell_by_index_.push_back(c); }
-    std::vector<std::size_t> parent(n);       // union-find over the cells, by index
+    Big_vector<std::size_t> parent(n);        // union-find over the cells, by index
     for(std::size_t i = 0; i < n; ++i) parent[i] = i;
     auto find = [&](std::size_t i) {
       while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
@@ -114,7 +145,7 @@ public:
     };
     // the exact tests in parallel (bit i: cell and neighbour i are cospherical), the
     // union in sequence; a class is named by its smallest cell, whatever the order
-    std::vector<unsigned char> cospherical(n, 0);
+    Big_vector<unsigned char> cospherical(n, 0);
     for_each_index(n, [&](std::size_t k) {
       const Cell_handle c = cell_by_index_[k];
       if(dt_.is_infinite(c)) return;
@@ -132,7 +163,34 @@ public:
         if(a != b) parent[std::max(a, b)] = std::min(a, b);
       }
     cell_class_.assign(n, 0);
-    for(std::size_t i = 0; i < n; ++i) cell_class_[i] = find(i);
+    for_each_index(n, [&](std::size_t i) {      // the roots, read only: in parallel
+      std::size_t r = i;
+      while(parent[r] != r) r = parent[r];
+      cell_class_[i] = r;
+    }, 4096);
+  }
+
+  /// Numbers the Voronoi vertex of every finite class up front, in the order of
+  /// the classes, its circumcentre computed on `threads` threads: cells built in
+  /// parallel then write final ids.
+  void number_class_vertices()
+  {
+    const std::size_t n = cell_class_.size(), block = std::size_t(1) << 15, blocks = (n + block - 1) / block;
+    auto is_class = [&](std::size_t i) { return cell_class_[i] == i && !dt_.is_infinite(cell_by_index_[i]); };
+    std::vector<std::size_t> first(blocks + 1, 0);     // per block of cells: its first id
+    for_each_index(blocks, [&](std::size_t b) {
+      for(std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i) first[b + 1] += is_class(i);
+    });
+    for(std::size_t b = 0; b < blocks; ++b) first[b + 1] += first[b];
+    const std::size_t id0 = registry_.add_class_slots(first.back(), n);
+    for_each_index(blocks, [&](std::size_t b) {
+      std::size_t id = id0 + first[b];
+      for(std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i)
+        if(is_class(i)) {
+          const IK::Point_3 c = circumcenter(cell_by_index_[i]);
+          registry_.set_class_vertex(id++, i, {{c.x(), c.y(), c.z()}});
+        }
+    });
   }
 
   /// Threads (with TBB): 1 sequential, 0 all cores. The mesh is the same for any
@@ -146,8 +204,18 @@ public:
   std::size_t insert_t_vertices()
   {
     Marked_grid grid(registry_, spacing_);
+    if(grid.empty()) return 0;
     std::size_t inserted = 0;
-    for(Raw_face& f : faces_) inserted += insert_t_vertices(f, grid);
+    for(Raw_face& f : faces_) inserted += insert_t_vertices(f.vertices, grid);
+    if(flat_.size() == 0) return inserted;
+    Flat_faces out;
+    std::vector<int> face;
+    for(std::size_t f = 0; f < flat_.size(); ++f) {
+      face.assign(flat_.vertices.begin() + std::ptrdiff_t(flat_.begin_of(f)), flat_.vertices.begin() + std::ptrdiff_t(flat_.end[f]));
+      inserted += insert_t_vertices(face, grid);
+      out.add(face.data(), face.size(), flat_.owner[f], flat_.neighbour[f]);
+    }
+    flat_ = std::move(out);
     return inserted;
   }
 
@@ -158,8 +226,9 @@ public:
     if(n_cells_ >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
       throw std::length_error("too many cells for this build (assembly holds cell indices in 32 bits)");
     Output_order out;
-    order_faces(cell_map, patch_names.size(), out);
-    const std::vector<int> rep = merge_rounded_duplicates(rounding_tolerance * spacing_);
+    Big_vector<int> rep;
+    run_both([&] { order_faces(cell_map, patch_names.size(), out); },
+             [&] { rep = merge_rounded_duplicates(rounding_tolerance * spacing_); });
     // each chunk of groups becomes its output faces on its own (in parallel), then
     // points are numbered in the order the faces first use them
     const std::size_t groups = out.group_begin.size() - 1, per_chunk = 2048;
@@ -169,8 +238,16 @@ public:
       std::vector<Raw_face> group;
       std::vector<std::size_t> reps;
       for(std::size_t g = c * per_chunk; g < g1; ++g) {
-        for(std::size_t k = out.group_begin[g]; k < out.group_begin[g + 1]; ++k)
-          add_face(faces_[out.order[k]], cell_map, rep, reps, group);
+        const std::size_t k0 = out.group_begin[g], k1 = out.group_begin[g + 1];
+        if(k1 == k0 + 1 && out.order[k0] >= faces_.size() &&      // the common case: a whole Voronoi face
+           add_flat_face(out.order[k0] - faces_.size(), cell_map, rep, reps, chunks[c])) {
+          out.group_faces[g] = 1;
+          continue;
+        }
+        for(std::size_t k = k0; k < k1; ++k) {
+          if(out.order[k] < faces_.size()) add_face(faces_[out.order[k]], cell_map, rep, reps, group);
+          else add_face(flat_face(out.order[k] - faces_.size()), cell_map, rep, reps, group);
+        }
         drop_folds(group);
         out.group_faces[g] = group.size();
         for(const Raw_face& f : group) chunks[c].add(f, cell_map);
@@ -185,10 +262,10 @@ public:
   // faces that can fold onto each other.
   struct Output_order
   {
-    std::vector<std::size_t> order;            // into faces_
-    std::vector<std::size_t> group_begin;      // into order, one past the end last
+    Big_vector<std::size_t> order;             // into faces_, then flat_ (from faces_.size() on)
+    Big_vector<std::size_t> group_begin;       // into order, one past the end last
     std::vector<std::size_t> patch_group;      // per patch: its first group; internal groups before patch 0's
-    std::vector<std::size_t> group_faces;      // per group: how many faces it gives
+    Big_vector<std::size_t> group_faces;       // per group: how many faces it gives
   };
 
   // Output faces of a chunk of groups, flat and small (they all live at once):
@@ -212,25 +289,39 @@ public:
 
   void order_faces(const std::vector<std::size_t>& cell_map, std::size_t patches, Output_order& out) const
   {
+    typedef std::pair<std::size_t, std::size_t> Cell_pair;
     std::vector<std::size_t> internal, boundary;
     internal.reserve(faces_.size());
     for(std::size_t i = 0; i < faces_.size(); ++i) (faces_[i].neighbour >= 0 ? internal : boundary).push_back(i);
     auto lo_hi = [&](const Raw_face& f) {
       const std::size_t a = cell_map[f.owner], b = cell_map[std::size_t(f.neighbour)];
-      return std::make_pair(std::min(a, b), std::max(a, b));
+      return Cell_pair(std::min(a, b), std::max(a, b));
     };
-    // by cell pair, then by index: a total order, whatever the sort
-    std::vector<std::pair<std::pair<std::size_t, std::size_t>, std::size_t> > by_pair;
+    auto flat_pair = [&](std::size_t k) { return Cell_pair(cell_map[flat_.owner[k]], cell_map[flat_.neighbour[k]]); };
+    bool flat_sorted = true;
+    for(std::size_t k = 1; k < flat_.size() && flat_sorted; ++k) flat_sorted = flat_pair(k - 1) < flat_pair(k);
+    // by cell pair, then by index: a total order, whatever the sort; the flat faces,
+    // already in order, are merged in
+    std::vector<std::pair<Cell_pair, std::size_t> > by_pair;
     by_pair.reserve(internal.size());
     for(std::size_t i : internal) by_pair.emplace_back(lo_hi(faces_[i]), i);
+    if(!flat_sorted)
+      for(std::size_t k = 0; k < flat_.size(); ++k) by_pair.emplace_back(flat_pair(k), faces_.size() + k);
     parallel_sort(by_pair);
     std::stable_sort(boundary.begin(), boundary.end(), [&](std::size_t a, std::size_t b) {
       return std::make_pair(faces_[a].patch, cell_map[faces_[a].owner]) < std::make_pair(faces_[b].patch, cell_map[faces_[b].owner]);
     });
-    out.order.reserve(faces_.size());
-    for(std::size_t k = 0; k < by_pair.size(); ++k) {
-      if(k == 0 || by_pair[k].first != by_pair[k - 1].first) out.group_begin.push_back(out.order.size());
-      out.order.push_back(by_pair[k].second);
+    out.order.reserve(faces_.size() + flat_.size());
+    Cell_pair last(0, 0);
+    auto put = [&](const Cell_pair& pair, std::size_t ref) {
+      if(out.order.empty() || pair != last) out.group_begin.push_back(out.order.size());
+      last = pair;
+      out.order.push_back(ref);
+    };
+    const std::size_t flat_left = flat_sorted ? flat_.size() : 0;
+    for(std::size_t a = 0, b = 0; a < by_pair.size() || b < flat_left;) {
+      if(b == flat_left || (a < by_pair.size() && by_pair[a].first <= flat_pair(b))) { put(by_pair[a].first, by_pair[a].second); ++a; }
+      else { put(flat_pair(b), faces_.size() + b); ++b; }
     }
     std::size_t b = 0;
     for(std::size_t p = 0; p < patches; ++p) {
@@ -245,9 +336,37 @@ public:
     out.group_faces.assign(out.group_begin.size() - 1, 0);
   }
 
+  Raw_face flat_face(std::size_t k) const
+  {
+    Raw_face f{{}, flat_.owner[k], std::ptrdiff_t(flat_.neighbour[k]), 0};
+    f.vertices.assign(flat_.vertices.begin() + std::ptrdiff_t(flat_.begin_of(k)), flat_.vertices.begin() + std::ptrdiff_t(flat_.end[k]));
+    return f;
+  }
+
+  // Flat face k straight into the output, unless rounding pinched it (false: it
+  // then takes the general way, `add_face`).
+  bool add_flat_face(std::size_t k, const std::vector<std::size_t>& cell_map, const Big_vector<int>& rep,
+                     std::vector<std::size_t>& reps, Assembled& a) const
+  {
+    reps.clear();
+    for(std::size_t j = flat_.begin_of(k); j < flat_.end[k]; ++j) {
+      const std::size_t v = std::size_t(rep[std::size_t(flat_.vertices[j])]);
+      if(reps.empty() || reps.back() != v) reps.push_back(v);
+    }
+    while(reps.size() > 1 && reps.front() == reps.back()) reps.pop_back();
+    if(reps.size() < 3 || !all_distinct(reps)) return false;
+    for(std::size_t v : reps) a.vertices.push_back(int(v));
+    a.end.push_back(std::uint32_t(a.vertices.size()));
+    a.owner.push_back(std::uint32_t(cell_map[flat_.owner[k]]));
+    a.neighbour.push_back(std::uint32_t(cell_map[flat_.neighbour[k]]));
+    a.zone.push_back(-1);
+    a.flip.push_back(0);
+    return true;
+  }
+
   // Face f with owner < neighbour, on the representatives of its rounded vertices;
   // a face that rounding pinched splits into loops (nothing is lost).
-  static void add_face(const Raw_face& f0, const std::vector<std::size_t>& cell_map, const std::vector<int>& rep,
+  static void add_face(const Raw_face& f0, const std::vector<std::size_t>& cell_map, const Big_vector<int>& rep,
                        std::vector<std::size_t>& reps, std::vector<Raw_face>& group)
   {
     const bool swap = f0.neighbour >= 0 && cell_map[f0.owner] > cell_map[std::size_t(f0.neighbour)];
@@ -279,20 +398,23 @@ public:
     Polyhedral_mesh_3 m;
     std::vector<std::size_t> first_face(chunks.size() + 1, 0);
     for(std::size_t c = 0; c < chunks.size(); ++c) first_face[c + 1] = first_face[c] + chunks[c].owner.size();
-    std::vector<std::ptrdiff_t> point_map(registry_.size(), -1);
-    m.points.reserve(registry_.size());
-    for(const Assembled& a : chunks)
-      for(int v : a.vertices)
-        if(point_map[std::size_t(v)] < 0) {
-          point_map[std::size_t(v)] = std::ptrdiff_t(m.points.size());
-          m.points.push_back(registry_.coordinates[std::size_t(v)]);
-        }
     const std::size_t n = first_face.back();
     std::size_t internal = 0;
     for(std::size_t g = 0; g < out.patch_group.front(); ++g) internal += out.group_faces[g];
-    m.faces.resize(n);
-    m.owner.resize(n);
-    m.neighbour.resize(internal);
+    Big_vector<std::ptrdiff_t> point_map(registry_.size(), -1);
+    run_both([&] {     // the points by first use, while the face lists are made
+      m.points.reserve(registry_.size());
+      for(const Assembled& a : chunks)
+        for(int v : a.vertices)
+          if(point_map[std::size_t(v)] < 0) {
+            point_map[std::size_t(v)] = std::ptrdiff_t(m.points.size());
+            m.points.push_back(registry_.coordinates[std::size_t(v)]);
+          }
+    }, [&] {
+      m.faces.resize(n);
+      m.owner.resize(n);
+      m.neighbour.resize(internal);
+    });
     for_each_index(chunks.size(), [&](std::size_t c) {
       Assembled& a = chunks[c];
       for(std::size_t j = 0, begin = 0; j < a.owner.size(); begin = a.end[j++]) {
@@ -377,6 +499,7 @@ public:
   {
     std::vector<char> used(n_cells_, 0);
     for(const Raw_face& f : faces_) { used[f.owner] = 1; if(f.neighbour >= 0) used[std::size_t(f.neighbour)] = 1; }
+    for(std::size_t f = 0; f < flat_.size(); ++f) used[flat_.owner[f]] = used[flat_.neighbour[f]] = 1;
     std::vector<std::size_t> map(used.size(), 0);
     std::size_t n = 0;
     for(std::size_t c = 0; c < used.size(); ++c) { map[c] = n; n += used[c]; }
@@ -417,10 +540,11 @@ protected:
   const std::vector<Site>& sites_;
   DT dt_;
   std::vector<Vertex_handle> handle_;
-  std::vector<std::size_t> cell_class_;
-  std::vector<Cell_handle> cell_by_index_;     // the cells in the order of their info()
+  Big_vector<std::size_t> cell_class_;
+  Big_vector<Cell_handle> cell_by_index_;     // the cells in the order of their info()
   Vertex_registry_3<EK> registry_;
   std::vector<Raw_face> faces_;
+  Flat_faces flat_;                            // face k of it is face faces_.size() + k
   std::size_t n_cells_ = 0;
   double spacing_ = 1;
 
@@ -577,6 +701,7 @@ protected:
       for(std::size_t v = 0; v < r.size(); ++v)
         if(r.marked[v]) cells_[key(r.coordinates[v])].push_back(int(v));
     }
+    bool empty() const { return cells_.empty(); }
     template <class Fn>
     void for_each_near(const std::array<double, 3>& a, const std::array<double, 3>& b, const Fn& fn) const
     {
@@ -611,13 +736,13 @@ protected:
     return std::max(1e-300, std::cbrt(vol / n));
   }
 
-  std::size_t insert_t_vertices(Raw_face& f, const Marked_grid& grid)
+  std::size_t insert_t_vertices(std::vector<int>& face, const Marked_grid& grid)
   {
     std::vector<int> out;
     std::size_t inserted = 0;
-    const std::size_t n = f.vertices.size();
+    const std::size_t n = face.size();
     for(std::size_t k = 0; k < n; ++k) {
-      const int a = f.vertices[k], b = f.vertices[(k + 1) % n];
+      const int a = face[k], b = face[(k + 1) % n];
       out.push_back(a);
       std::vector<int> on_edge;
       grid.for_each_near(registry_.coordinates[a], registry_.coordinates[b], [&](int v) {
@@ -633,7 +758,7 @@ protected:
       out.insert(out.end(), on_edge.begin(), on_edge.end());
       inserted += on_edge.size();
     }
-    f.vertices.swap(out);
+    face.swap(out);
     return inserted;
   }
 
@@ -667,10 +792,25 @@ protected:
     for(std::size_t i = 0; i < n; ++i) fn(i);
   }
 
+  // f() and g() at once, on two threads if `threads` allows.
+  template <class F, class G>
+  void run_both(const F& f, const G& g) const
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(threads != 1) {
+      tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+      arena.execute([&] { tbb::parallel_invoke(f, g); });
+      return;
+    }
+#endif
+    f();
+    g();
+  }
+
   // Sorts with `threads` threads; the elements are distinct, so the result
   // does not depend on them.
-  template <class T>
-  void parallel_sort(std::vector<T>& v) const
+  template <class Vector>
+  void parallel_sort(Vector& v) const
   {
 #ifdef CGAL_LINKED_WITH_TBB
     if(threads != 1) {
@@ -682,10 +822,10 @@ protected:
     std::sort(v.begin(), v.end());
   }
 
-  std::vector<int> merge_rounded_duplicates(double tol) const
+  Big_vector<int> merge_rounded_duplicates(double tol) const
   {
     const std::size_t n = registry_.size();
-    std::vector<int> rep(n);
+    Big_vector<int> rep(n);
     for(std::size_t i = 0; i < n; ++i) rep[i] = int(i);
     std::unordered_map<std::uint64_t, std::vector<int> > grid;
     auto key = [&](const std::array<double, 3>& p, int dx, int dy, int dz) {
@@ -698,7 +838,7 @@ protected:
     // model plane or lattice row share x, not this height), and run the grid on
     // them alone: the same representatives as the grid on all points.
     const auto& c = registry_.coordinates;
-    std::vector<std::pair<double, int> > by_h(n);
+    Big_vector<std::pair<double, int> > by_h(n);
     double mag = 0;
     for(std::size_t i = 0; i < n; ++i) {
       by_h[i] = std::make_pair(c[i][0] + 0.7548776662466927 * c[i][1] + 0.5698402909980532 * c[i][2], int(i));
