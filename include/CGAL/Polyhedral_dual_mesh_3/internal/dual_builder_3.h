@@ -367,6 +367,11 @@ private:
     thread_local std::vector<std::pair<std::size_t, std::size_t> > up;   // (cell beyond, index into st.adj)
     thread_local std::vector<Cell_handle> cells;     // scratch space, kept between sites
     thread_local std::vector<int> ids;
+    auto number = [this](Cell_handle c) {     // numbered up front: read only
+      const int id = registry_.class_id(cell_class_[c->info()]);
+      if(id < 0) throw std::logic_error("a Voronoi vertex has no number");
+      return id;
+    };
     up.clear();
     for(std::size_t i = 0; i < st.adj.size(); ++i) {
       const Vertex_handle w = st.adj[i].first;
@@ -379,19 +384,7 @@ private:
       const Vertex_handle w = st.adj[u.second].first;
       const Cell_handle first = st.adj[u.second].second;
       const typename DT::Edge e(first, first->index(v), first->index(w));
-      cells.clear();
-      auto cc = dt_.incident_cells(e), done = cc;
-      do { cells.push_back(cc); } while(++cc != done);
-      ids.clear();
-      for(Cell_handle c : cells) {
-        const int id = registry_.class_id(cell_class_[c->info()]);
-        if(id < 0) throw std::logic_error("a Voronoi vertex has no number");
-        if(ids.empty() || ids.back() != id) ids.push_back(id);
-      }
-      while(ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
-      if(ids.size() < 3) continue;
-      if(!this->turns_positively(cells[0], cells[1], v, w)) std::reverse(ids.begin(), ids.end());
-      out.flat.add(ids.data(), ids.size(), c1, u.first);
+      if(this->voronoi_polygon(e, v, w, number, cells, ids)) out.flat.add(ids.data(), ids.size(), c1, u.first);
     }
   }
 

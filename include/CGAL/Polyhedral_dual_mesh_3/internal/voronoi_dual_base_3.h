@@ -276,14 +276,20 @@ public:
     std::vector<std::uint32_t> end, owner, neighbour;   // per face: one past its last vertex, its cells
     std::vector<int> zone;
     std::vector<char> flip;
+    template <class Ids>
+    void add(const Ids& ids, std::uint32_t o, std::uint32_t n, int z, bool fl)
+    {
+      vertices.insert(vertices.end(), ids.begin(), ids.end());
+      end.push_back(std::uint32_t(vertices.size()));
+      owner.push_back(o);
+      neighbour.push_back(n);
+      zone.push_back(z);
+      flip.push_back(fl);
+    }
     void add(const Raw_face& f, const std::vector<std::size_t>& cell_map)
     {
-      vertices.insert(vertices.end(), f.vertices.begin(), f.vertices.end());
-      end.push_back(std::uint32_t(vertices.size()));
-      owner.push_back(std::uint32_t(cell_map[f.owner]));
-      neighbour.push_back(f.neighbour < 0 ? std::uint32_t(-1) : std::uint32_t(cell_map[std::size_t(f.neighbour)]));
-      zone.push_back(f.zone);
-      flip.push_back(f.flip);
+      add(f.vertices, std::uint32_t(cell_map[f.owner]),
+          f.neighbour < 0 ? std::uint32_t(-1) : std::uint32_t(cell_map[std::size_t(f.neighbour)]), f.zone, f.flip);
     }
   };
 
@@ -343,24 +349,29 @@ public:
     return f;
   }
 
+  // The representatives of the registry vertices [first, last) after the rounding
+  // merge, without repeats along the loop; true if they are a face as they are
+  // (else rounding pinched it).
+  template <class It>
+  static bool rounded_face(It first, It last, const Big_vector<int>& rep, std::vector<std::size_t>& reps)
+  {
+    reps.clear();
+    for(; first != last; ++first) {
+      const std::size_t v = std::size_t(rep[std::size_t(*first)]);
+      if(reps.empty() || reps.back() != v) reps.push_back(v);
+    }
+    while(reps.size() > 1 && reps.front() == reps.back()) reps.pop_back();
+    return reps.size() >= 3 && all_distinct(reps);
+  }
+
   // Flat face k straight into the output, unless rounding pinched it (false: it
   // then takes the general way, `add_face`).
   bool add_flat_face(std::size_t k, const std::vector<std::size_t>& cell_map, const Big_vector<int>& rep,
                      std::vector<std::size_t>& reps, Assembled& a) const
   {
-    reps.clear();
-    for(std::size_t j = flat_.begin_of(k); j < flat_.end[k]; ++j) {
-      const std::size_t v = std::size_t(rep[std::size_t(flat_.vertices[j])]);
-      if(reps.empty() || reps.back() != v) reps.push_back(v);
-    }
-    while(reps.size() > 1 && reps.front() == reps.back()) reps.pop_back();
-    if(reps.size() < 3 || !all_distinct(reps)) return false;
-    for(std::size_t v : reps) a.vertices.push_back(int(v));
-    a.end.push_back(std::uint32_t(a.vertices.size()));
-    a.owner.push_back(std::uint32_t(cell_map[flat_.owner[k]]));
-    a.neighbour.push_back(std::uint32_t(cell_map[flat_.neighbour[k]]));
-    a.zone.push_back(-1);
-    a.flip.push_back(0);
+    const auto v = flat_.vertices.begin();
+    if(!rounded_face(v + std::ptrdiff_t(flat_.begin_of(k)), v + std::ptrdiff_t(flat_.end[k]), rep, reps)) return false;
+    a.add(reps, std::uint32_t(cell_map[flat_.owner[k]]), std::uint32_t(cell_map[flat_.neighbour[k]]), -1, false);
     return true;
   }
 
@@ -370,14 +381,8 @@ public:
                        std::vector<std::size_t>& reps, std::vector<Raw_face>& group)
   {
     const bool swap = f0.neighbour >= 0 && cell_map[f0.owner] > cell_map[std::size_t(f0.neighbour)];
-    reps.clear();
-    auto take = [&](int v0) {
-      const std::size_t v = std::size_t(rep[std::size_t(v0)]);
-      if(reps.empty() || reps.back() != v) reps.push_back(v);
-    };
-    if(swap) std::for_each(f0.vertices.rbegin(), f0.vertices.rend(), take);
-    else std::for_each(f0.vertices.begin(), f0.vertices.end(), take);
-    while(reps.size() > 1 && reps.front() == reps.back()) reps.pop_back();
+    const bool whole = swap ? rounded_face(f0.vertices.rbegin(), f0.vertices.rend(), rep, reps)
+                            : rounded_face(f0.vertices.begin(), f0.vertices.end(), rep, reps);
     auto push = [&](const std::vector<std::size_t>& ids) {
       Raw_face f{{}, f0.owner, f0.neighbour, f0.patch, f0.zone, f0.flip, f0.surface};
       f.vertices.assign(ids.begin(), ids.end());
@@ -388,7 +393,7 @@ public:
       }
       group.push_back(std::move(f));
     };
-    if(reps.size() >= 3 && all_distinct(reps)) push(reps);
+    if(whole) push(reps);
     else for(const std::vector<std::size_t>& loop : pinched_loops(reps)) push(loop);
   }
 
@@ -632,22 +637,25 @@ protected:
     return IK::Point_3(CGAL::to_double(e.x()), CGAL::to_double(e.y()), CGAL::to_double(e.z()));
   }
 
-  // The Voronoi face of Delaunay edge (v,w), oriented from v towards w; cospherical
-  // neighbours around the edge are one vertex.
-  std::vector<int> voronoi_polygon(const typename DT::Edge& e, Vertex_handle v, Vertex_handle w)
+  // The Voronoi face of Delaunay edge (v,w) into `ids`, oriented from v towards w,
+  // its vertices named by `id_of(cell)`: cospherical neighbours around the edge are
+  // one vertex. False (ids empty) if fewer than three are left. `cells` is scratch.
+  template <class IdOf>
+  bool voronoi_polygon(const typename DT::Edge& e, Vertex_handle v, Vertex_handle w, const IdOf& id_of,
+                       std::vector<Cell_handle>& cells, std::vector<int>& ids) const
   {
-    std::vector<Cell_handle> cells;
+    cells.clear();
     auto cc = dt_.incident_cells(e), done = cc;
     do { cells.push_back(cc); } while(++cc != done);
-    std::vector<int> ids;
+    ids.clear();
     for(Cell_handle c : cells) {
-      const int id = class_vertex(c);
+      const int id = id_of(c);
       if(ids.empty() || ids.back() != id) ids.push_back(id);
     }
     while(ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
-    if(ids.size() < 3) return {};
+    if(ids.size() < 3) { ids.clear(); return false; }
     if(!turns_positively(cells[0], cells[1], v, w)) std::reverse(ids.begin(), ids.end());
-    return ids;
+    return true;
   }
 
   /// Emits the faces of the whole Voronoi cell of interior site s (no construction);
@@ -658,13 +666,15 @@ protected:
     const Vertex_handle v = handle_[s];
     std::vector<typename DT::Edge> edges;
     dt_.finite_incident_edges(v, std::back_inserter(edges));
+    std::vector<Cell_handle> cells;
     for(const auto& e : edges) {
       const Vertex_handle a = e.first->vertex(e.second), b = e.first->vertex(e.third);
       const Vertex_handle w = (a == v) ? b : a;
       const std::ptrdiff_t c2 = cell_of(w->info());
       if(c2 < 0) continue;
-      Raw_face rf{voronoi_polygon(e, v, w), c1, c2, 0};
-      if(rf.vertices.size() >= 3) faces_.push_back(std::move(rf));
+      Raw_face rf{{}, c1, c2, 0};
+      if(voronoi_polygon(e, v, w, [this](Cell_handle c) { return class_vertex(c); }, cells, rf.vertices))
+        faces_.push_back(std::move(rf));
     }
   }
 
@@ -774,21 +784,34 @@ protected:
     return CGAL::collinear(A, V, B) && CGAL::collinear_are_strictly_ordered_along_line(A, V, B);
   }
 
-  // fn(0), ..., fn(n - 1), on `threads` threads: each writes its own output.
-  template <class Fn>
-  void for_each_index(std::size_t n, const Fn& fn, std::size_t grain = 1) const
+  // Runs `parallel()` in an arena of `threads` threads and returns true, or returns
+  // false (one thread, or no TBB): the caller then does the work in sequence.
+  template <class F>
+  bool in_arena(const F& parallel) const
   {
 #ifdef CGAL_LINKED_WITH_TBB
     if(threads != 1) {
       tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-      arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
-          for(std::size_t i = r.begin(); i < r.end(); ++i) fn(i);
-        });
-      });
-      return;
+      arena.execute(parallel);
+      return true;
     }
 #endif
+    (void)parallel;
+    return false;
+  }
+
+  // fn(0), ..., fn(n - 1), on `threads` threads: each writes its own output.
+  template <class Fn>
+  void for_each_index(std::size_t n, const Fn& fn, std::size_t grain = 1) const
+  {
+    if(in_arena([&] {
+#ifdef CGAL_LINKED_WITH_TBB
+         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
+           for(std::size_t i = r.begin(); i < r.end(); ++i) fn(i);
+         });
+#endif
+       }))
+      return;
     for(std::size_t i = 0; i < n; ++i) fn(i);
   }
 
@@ -796,13 +819,12 @@ protected:
   template <class F, class G>
   void run_both(const F& f, const G& g) const
   {
+    if(in_arena([&] {
 #ifdef CGAL_LINKED_WITH_TBB
-    if(threads != 1) {
-      tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-      arena.execute([&] { tbb::parallel_invoke(f, g); });
-      return;
-    }
+         tbb::parallel_invoke(f, g);
 #endif
+       }))
+      return;
     f();
     g();
   }
@@ -812,13 +834,12 @@ protected:
   template <class Vector>
   void parallel_sort(Vector& v) const
   {
+    if(in_arena([&] {
 #ifdef CGAL_LINKED_WITH_TBB
-    if(threads != 1) {
-      tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-      arena.execute([&] { tbb::parallel_sort(v.begin(), v.end()); });
-      return;
-    }
+         tbb::parallel_sort(v.begin(), v.end());
 #endif
+       }))
+      return;
     std::sort(v.begin(), v.end());
   }
 
