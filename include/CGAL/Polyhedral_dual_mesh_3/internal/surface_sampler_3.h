@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SURFACE_SAMPLER_3_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/graded_lattice_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sizing_field_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
@@ -70,13 +71,7 @@ public:
   {
     Bbox_3 b;
     for(const auto& p : s_.points) b += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
-    for_each_bcc_column(b, h_, [&](const Bcc_column& c) {
-      for(int k = 0; k < c.n; ++k) add_interior({{c.x, c.y, c.z(k)}}, out);
-    });
-    const double a = std::cbrt(2.0) * h_;   // the lattice's cube side, as for_each_bcc_column's
-    const Vec origin = bcc_origin(b, a);
-    for(int level = 1; level <= 4 && 0.75 * h_ / double(1 << (level - 1)) > size_.finest(); ++level)
-      sample_finer_level(level, origin, a, out);
+    for_each_graded_lattice_point(b, size_, [&](const Vec& p) { add_interior(p, out); });
   }
 
   void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
@@ -161,37 +156,6 @@ private:
       const Vec &a = s_.points[std::size_t(chain[seg])], &b = s_.points[std::size_t(chain[seg + 1])];
       add(out, {{{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])}}, Site::EDGE, c}, -1);
     }
-  }
-
-  // The points of the lattice 2^level times finer that the coarser ones lack, where
-  // the local spacing is below 0.75 of the next coarser lattice's spacing: in the
-  // lattice cubes (side a, from `origin`) around the finer parts of the field.
-  void sample_finer_level(int level, const Vec& origin, double a, std::vector<Site>& out) const
-  {
-    const int n = 1 << level;
-    const double wanted = 0.75 * h_ / double(n / 2);
-    std::vector<std::array<long, 3> > cubes;
-    size_.for_each_source_below(wanted, [&](const Vec& q, double radius) {
-      std::array<long, 3> lo, hi;
-      for(int k = 0; k < 3; ++k) {
-        lo[k] = long(std::floor((q[k] - radius - origin[k]) / a));
-        hi[k] = long(std::floor((q[k] + radius - origin[k]) / a));
-      }
-      for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z)
-        cubes.push_back({{x, y, z}});
-    });
-    std::sort(cubes.begin(), cubes.end());
-    cubes.erase(std::unique(cubes.begin(), cubes.end()), cubes.end());
-    const double step = a / double(n);
-    for(const auto& c : cubes)
-      for(int shift = 0; shift < 2; ++shift)
-        for(int i = 0; i < n; ++i) for(int j = 0; j < n; ++j) for(int m = 0; m < n; ++m) {
-          if(shift == 0 && i % 2 == j % 2 && j % 2 == m % 2) continue;   // on the coarser lattice
-          const double d = 0.5 * shift;
-          const Vec p{{origin[0] + (double(c[0] * n + i) + d) * step, origin[1] + (double(c[1] * n + j) + d) * step,
-                       origin[2] + (double(c[2] * n + m) + d) * step}};
-          if(size_(p) < wanted) add_interior(p, out);
-        }
   }
 
   // Candidates on a grid of spacing h/4 in every triangle of the patch, visited
