@@ -623,18 +623,24 @@ protected:
     });
   }
 
-  /// The circumcentre of a finite cell in double; a sliver so flat that its
-  /// determinant vanishes in double gets its exact circumcentre, rounded.
+  /// The circumcentre of a finite cell in double. In double its error is about
+  /// 1e-16 L^4 / |det| (L its longest edge): a sliver flatter than 1e-4 L^3 (nearly
+  /// cospherical sites, as the seed pairs of the crust construction make them) gets
+  /// its exact circumcentre, rounded, which lies where the Delaunay property says.
   IK::Point_3 circumcenter(Cell_handle c) const
   {
     const IK::Point_3 &p = c->vertex(0)->point(), &q = c->vertex(1)->point(), &r = c->vertex(2)->point(),
                       &t = c->vertex(3)->point();
     const double den = CGAL::determinant(q.x() - p.x(), q.y() - p.y(), q.z() - p.z(), r.x() - p.x(), r.y() - p.y(),
                                          r.z() - p.z(), t.x() - p.x(), t.y() - p.y(), t.z() - p.z());
-    if(den != 0 && std::isfinite(den)) return dt_.dual(c);
+    const double l2 = std::max({CGAL::squared_distance(p, q), CGAL::squared_distance(p, r), CGAL::squared_distance(p, t),
+                                CGAL::squared_distance(q, r), CGAL::squared_distance(q, t), CGAL::squared_distance(r, t)});
+    if(std::isfinite(den) && std::abs(den) > 1e-4 * l2 * std::sqrt(l2)) return dt_.dual(c);
     const EPoint e = EK().construct_circumcenter_3_object()(epoint(c->vertex(0)->info()), epoint(c->vertex(1)->info()),
                                                            epoint(c->vertex(2)->info()), epoint(c->vertex(3)->info()));
-    return IK::Point_3(CGAL::to_double(e.x()), CGAL::to_double(e.y()), CGAL::to_double(e.z()));
+    // rounded from the exact value (a lazy number's to_double may stop at a wide interval)
+    return IK::Point_3(CGAL::to_double(CGAL::exact(e.x())), CGAL::to_double(CGAL::exact(e.y())),
+                       CGAL::to_double(CGAL::exact(e.z())));
   }
 
   // The Voronoi face of Delaunay edge (v,w) into `ids`, oriented from v towards w,
