@@ -41,7 +41,10 @@ const char* usage =
   "                          (default H/2, at least H/16; HMIN >= H: uniform spacing H)\n"
   "  --feature-angle DEG     where the surface bends by more than DEG (default 30), or where\n"
   "                          patches or regions meet, there is a model edge\n"
-  "  --pipeline auto|planar|general   force a pipeline (default auto)\n"
+  "  --pipeline auto|planar|general|crust   force a pipeline (default auto). crust (any\n"
+  "                          surface, several regions): seeds in pairs across the surface\n"
+  "                          at the corners of a union of balls on it (VoroCrust), whole\n"
+  "                          Voronoi cells: every cell convex, every face planar\n"
   "  --region NAME=x,y,z     name the region containing the point (repeatable; else .smesh\n"
   "                          region attributes, else region0, region1, ...)\n"
   "  --concave cut|none      cut: cut-along-concave-edge, every cell convex (default);\n"
@@ -143,7 +146,8 @@ Arguments parse(int argc, char** argv)
       if(m == "auto") a.options.pipeline = PDM::Pipeline::AUTOMATIC;
       else if(m == "planar") a.options.pipeline = PDM::Pipeline::PLANAR;
       else if(m == "general") a.options.pipeline = PDM::Pipeline::GENERAL;
-      else usage_error("--pipeline takes auto, planar or general, got '" + m + "'");
+      else if(m == "crust") a.options.pipeline = PDM::Pipeline::CRUST;
+      else usage_error("--pipeline takes auto, planar, general or crust, got '" + m + "'");
     }
     else if(s == "--points") a.points = value();
     else if(s == "--region") a.regions.push_back(region_seed(value()));
@@ -323,6 +327,9 @@ int main(int argc, char** argv)
               << report.sites << " sites, " << report.tetrahedra << " Delaunay tetrahedra"
               << (report.general_pipeline ? "; finest spacing " + std::to_string(report.finest_size) + ", "
                                                   + std::to_string(report.flattened_faces) + " rejected faces flattened"
+                                                  + (report.balls ? ", " + std::to_string(report.balls) + " surface balls, "
+                                                     + std::to_string(report.uncovered_points) + " surface points uncovered, "
+                                                     + std::to_string(report.removed_sites) + " sites removed" : std::string())
                                               : "")
               << "\n"
               << "time: classify " << report.time_classify << " s, sample " << report.time_sample << " s, delaunay "

@@ -14,7 +14,11 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/collapse_skewed_faces_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/corner_decomposition_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/crust_dual_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/crust_filter_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/crust_sampler_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/lloyd_relaxation_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/dual_builder_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/protection_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
@@ -32,6 +36,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -54,8 +59,10 @@ enum class Pipeline
 {
   AUTOMATIC,   ///< planar faces and one region: PLANAR, else GENERAL
   PLANAR,      ///< model faces are planes: cells cut from the local cone at each site, corners merged
-  GENERAL      ///< any triangle surface, curved or with several regions: cells glued from exact
+  GENERAL,     ///< any triangle surface, curved or with several regions: cells glued from exact
                ///< pieces (Voronoi cell ∩ tetrahedron of a TetGen tetrahedralization of the surface)
+  CRUST        ///< any triangle surface: whole Voronoi cells of seeds in pairs across the surface
+               ///< (VoroCrust): every cell convex, every face planar
 };
 
 /// \ingroup PkgPolyhedralDualMesh3Functions
@@ -86,7 +93,10 @@ struct Report
   std::size_t sites = 0, boundary_sites = 0, tetrahedra = 0, cells = 0, t_vertices = 0, empty_cells = 0;
   std::size_t regions = 1, background_tetrahedra = 0, cut_sites = 0;
   std::size_t flattened_faces = 0;  ///< general pipeline: rejected faces flattened onto a line
-  double finest_size = 0;           ///< general pipeline: the smallest spacing the sizing field asks for
+  double finest_size = 0;           ///< general and crust pipelines: the smallest spacing the sizing field asks for
+  std::size_t balls = 0;            ///< crust pipeline: surface balls
+  std::size_t uncovered_points = 0; ///< crust pipeline: surface candidates no ball covers
+  std::size_t removed_sites = 0;    ///< crust pipeline: sites removed to mend faces OpenFOAM would reject
   double domain_volume = 0;         ///< the volume of the meshed regions, from the input triangles
   bool general_pipeline = false;
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
@@ -379,6 +389,117 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   return mesh;
 }
 
+// Rounds of the crust pipeline that remove the sites of rejected faces.
+constexpr int crust_mending_rounds = 8;
+
+// The balls each site lies on (seeds; none for the other sites), found by point.
+inline std::vector<std::vector<int> > balls_of_sites(const std::vector<Site>& sites,
+                                                     const std::vector<Crust_sampler_3::Seed>& seeds)
+{
+  std::map<std::array<double, 3>, std::size_t> seed_at;
+  for(std::size_t k = 0; k < seeds.size(); ++k) seed_at.emplace(seeds[k].point, k);
+  std::vector<std::vector<int> > balls(sites.size());
+  for(std::size_t i = 0; i < sites.size(); ++i) {
+    if(sites[i].kind != Site::FACE) continue;
+    auto it = seed_at.find(sites[i].point);
+    if(it != seed_at.end()) balls[i] = seeds[it->second].balls;
+  }
+  return balls;
+}
+
+// The crust pipeline: balls on the surface, seeds at the corners of their union
+// (in pairs across the surface), the graded lattice inside; the whole Voronoi
+// cells of the seeds and lattice points of the regions.
+template <class EK>
+Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Options& options, double h,
+                                 Report& r, Real_timer& timer)
+{
+  auto phase = [&](double& t) { t = timer.time(); timer.reset(); };
+  auto progress = options.progress ? options.progress : [](const std::string&, double) {};
+  r.general_pipeline = true;
+  progress("tetgen", 0);
+  Background_mesh_3 bg(surface);
+  bg.build();
+  Surface_features_3 features(surface, bg, options.feature_angle);
+  features.build();
+  phase(r.time_classify);
+
+  progress("sample", 0);
+  const Sizing_field_3 sizing(surface, features, h, options.min_size > 0 ? options.min_size : h / 2);
+  r.finest_size = sizing.finest();
+  Crust_sampler_3 sampler(surface, features, bg, sizing);
+  sampler.sample_balls();
+  r.balls = sampler.balls().size();
+  r.uncovered_points = sampler.uncovered_points();
+  std::vector<Site> sites;
+  const std::vector<Crust_sampler_3::Seed> seeds = sampler.seeds();
+  for(const auto& s : seeds) sites.push_back({s.point, Site::FACE, s.region});
+  r.boundary_sites = sites.size();
+  if(options.points.empty()) sampler.sample_interior(sites);
+  else sampler.filter_user_points(options.points, sites);
+  if(options.points.empty()) {     // the lattice next to the seeds relaxes (Lloyd), the seeds stay
+    std::vector<char> movable(sites.size(), 0);
+    for(std::size_t i = seeds.size(); i < sites.size(); ++i) movable[i] = sampler.near_balls(sites[i].point, 0.9);
+    relax_sites(sites, movable, 3, [&](std::size_t i, const std::array<double, 3>& p) {
+      return sampler.admissible_region(p) == sites[i].ref;
+    });
+  }
+  const Bbox_3 box = enlarged_bbox(surface);       // guards: no cell of a region is unbounded
+  for(int k = 0; k < 8; ++k)
+    sites.push_back({{{(k & 1) ? box.xmax() : box.xmin(), (k & 2) ? box.ymax() : box.ymin(), (k & 4) ? box.zmax() : box.zmin()}},
+                     Site::CORNER, -1});
+  remove_duplicate_sites(sites);
+  sort_sites_along_hilbert_curve(sites);
+  phase(r.time_sample);
+
+  std::vector<int> tri_patch, tri_zone;
+  std::vector<std::string> patch_names, zone_names;
+  patches_and_zones(surface, bg, tri_patch, tri_zone, patch_names, zone_names);
+  std::vector<std::array<double, 3> > centres;
+  for(const auto& b : sampler.balls()) centres.push_back(b.c);
+  Polyhedral_mesh_3 mesh;
+  for(int round = 0;; ++round) {     // mesh; remove the sites of faces OpenFOAM would reject; again
+    const std::vector<std::vector<int> > site_balls = balls_of_sites(sites, seeds);
+    progress("delaunay", 0);
+    Crust_dual_3<EK> builder(sites, site_balls, centres, surface, tri_patch, tri_zone, sizing.finest());
+    builder.progress = progress;
+    builder.threads = options.threads;
+    builder.triangulate();
+    phase(r.time_delaunay);
+    builder.group_cospherical_cells();
+    phase(r.time_cospherical);
+    builder.build_cells();
+    phase(r.time_cells);
+    progress("assemble", 0);
+    mesh = builder.assemble(patch_names, zone_names);
+    mesh.cell_region.assign(builder.cell_regions().begin(), builder.cell_regions().end());
+    r.tetrahedra = builder.triangulation().number_of_finite_cells();
+    if(round == crust_mending_rounds || mesh.number_of_cells != builder.number_of_cells()) break;
+    std::vector<char> remove;
+    const std::size_t n = mark_sites_of_rejected_faces(mesh, builder.site_of_cell(), sites, site_balls, 3.5, 75, remove);
+    phase(r.time_assemble);
+    if(n == 0) break;
+    r.removed_sites += n;
+    std::size_t k = 0;
+    for(std::size_t i = 0; i < sites.size(); ++i) if(!remove[i]) sites[k++] = sites[i];
+    sites.resize(k);
+  }
+  mesh.region_names = region_names(surface, bg);
+  phase(r.time_assemble);
+
+  r.model_faces = std::size_t(features.number_of_patches);
+  r.model_edges = features.chains.size();
+  std::size_t concave = 0;
+  for(const auto& c : features.concave) concave += (c.a >= 0);
+  r.concave_edges = concave;
+  r.model_vertices = features.corners.size();
+  r.sites = sites.size();
+  r.background_tetrahedra = bg.tets.size();
+  r.regions = std::size_t(bg.number_of_regions);
+  r.domain_volume = regions_volume(surface, bg);
+  return mesh;
+}
+
 } // namespace internal
 
 /*!
@@ -419,6 +540,12 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   timer.start();
   progress("classify", 0);
   Polyhedral_mesh_3 mesh;
+  if(options.pipeline == Pipeline::CRUST) {
+    mesh = crust_pipeline<EK>(surface, options, h, r, timer);
+    r.cells = mesh.number_of_cells;
+    if(report) *report = r;
+    return mesh;
+  }
   bool planar = options.pipeline != Pipeline::GENERAL;
   if(planar) {
     Domain_3<EK> domain(surface);

@@ -513,6 +513,32 @@ Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surfa
   return st;
 }
 
+/// mergedChecks: two L-blocks of volume 3 (one per region) and an interface faceZone of
+/// internal faces between them of the input's area, to `tolerance` (relative).
+void check_two_l_blocks(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surface_3& s, double tolerance)
+{
+  PDM3_CHECK_MSG(m.region_names.size() == 2, std::to_string(m.region_names.size()) + " regions");
+  std::vector<double> region_volume(2, 0);
+  std::vector<Vec> centre(m.faces.size()), area(m.faces.size());
+  for(std::size_t f = 0; f < m.faces.size(); ++f) face_geometry(m, m.faces[f], centre[f], area[f]);
+  for(std::size_t f = 0; f < m.faces.size(); ++f) {
+    const double v = dot(centre[f], area[f]) / 3;
+    region_volume[std::size_t(m.cell_region[m.owner[f]])] += v;
+    if(f < m.neighbour.size()) region_volume[std::size_t(m.cell_region[m.neighbour[f]])] -= v;
+  }
+  for(double v : region_volume) PDM3_CHECK_MSG(std::abs(v - 3) < tolerance * 3, "region volume " + str(v) + ", expected 3");
+  PDM3_CHECK_MSG(m.face_zones.size() == 1 && m.face_zones[0].name == "interface", "no interface faceZone");
+  double zone_area = 0;
+  for(std::size_t f : m.face_zones[0].faces) {
+    PDM3_CHECK(f < m.neighbour.size());
+    PDM3_CHECK(m.cell_region[m.owner[f]] != m.cell_region[m.neighbour[f]]);
+    zone_area += norm(area[f]);
+  }
+  const double input_area = input_patch_areas(s).at("interface");
+  PDM3_CHECK_MSG(std::abs(zone_area - input_area) < tolerance * input_area,
+                 "interface area " + str(zone_area) + " vs " + str(input_area));
+}
+
 // ---------------------------------------------------------------------------
 // OpenFOAM
 // ---------------------------------------------------------------------------
@@ -913,6 +939,46 @@ int main(int argc, char** argv)
       });
       return require(st, describe(st) + ", " + std::to_string(r.flattened_faces) + " faces flattened");
     });
+  }
+
+  // (2c) the crust pipeline: whole Voronoi cells of seeds in pairs across the surface. Every
+  // cell convex to 1e-9 of its size and every face planar (warpage below 1e-6 degrees), on
+  // flat, curved and two-region models; volume and patch areas within the boundary's faceting
+  // (vertices on the surface, faces its chords); checkMesh says Mesh OK.
+  {
+    struct Crust_case { std::string file; double tolerance; std::vector<PDM::Triangle_surface_3::Region_seed> seeds; };
+    const std::vector<Crust_case> crust_cases = {
+      {"box/box.stl", 3e-3, {}},
+      {"cavityClipped/cavityClipped.stl", 3e-3, {}},
+      {"mergedChecks/mergedChecks.stl", 6e-3, {{"check1", {{0.5, 0.5, 0.5}}}, {"check2", {{2.5, 1.5, 0.5}}}}},
+      {"octantCutSphere/octantCutSphere.stl", 3e-2, {}},
+      {"mergedPipes/mergedPipes.stl", 4e-2, {}},
+      {"external/fandisk.off", 3e-2, {}},
+    };
+    for(const Crust_case& cc : crust_cases) {
+      const std::string path = geometry + "/" + cc.file;
+      if(!have_geometry || !fs::exists(path)) { skip_case("crust " + cc.file, "no model file"); continue; }
+      PDM::Triangle_surface_3 s;
+      std::string error;
+      PDM3_CHECK_MSG(PDM::IO::read_triangle_surface(path, s, error), error);
+      s.region_seeds = cc.seeds;
+      run_case("crust pipeline " + cc.file + " default size", [&]() {
+        PDM::Report r;
+        const PDM::Polyhedral_mesh_3 m = mesh(s, 0, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::CRUST);
+        const bool regions = !cc.seeds.empty();     // volume and areas per region below
+        Mesh_stats st = check_mesh(m, s, true, regions ? 1.0 : cc.tolerance);
+        const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+        if(regions) also(st, [&]() { check_two_l_blocks(m, s, cc.tolerance); });
+        also(st, [&]() {
+          PDM3_CHECK_MSG(q.max_warpage < 1e-6, "face warpage " + str(q.max_warpage) + " degrees");
+          PDM3_CHECK_MSG(q.concave_cells == 0, std::to_string(q.concave_cells) + " concave cells (quality)");
+          PDM3_CHECK_MSG(m.region_names.size() == std::max<std::size_t>(1, cc.seeds.size()), "regions");
+          check_with_openfoam(m, "crust_" + fs::path(cc.file).stem().string());
+        });
+        return require(st, describe(st) + ", " + std::to_string(r.balls) + " balls, " + std::to_string(r.removed_sites)
+                               + " sites removed, max skewness " + str(q.max_skewness));
+      });
+    }
   }
 
   // (3) surfaces built here

@@ -1,0 +1,283 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_CRUST_DUAL_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_CRUST_DUAL_3_H
+
+#include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/voronoi_dual_base_3.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+/// The mesh of the crust construction: the whole Voronoi cells of the sites of
+/// the regions (a site's region is its `ref`, -1 outside), read off CGAL's
+/// Delaunay triangulation with no construction but the circumcentres. A face
+/// between two sites of one region is internal; between two regions it is
+/// internal and in the face zone of the nearest internal triangle; towards a
+/// site outside it is a boundary face, in the patch of the nearest boundary
+/// triangle. Every cell is convex and closed, and every face planar, by
+/// construction.
+template <class EK>
+class Crust_dual_3 : public Voronoi_dual_base_3<EK>
+{
+  typedef Voronoi_dual_base_3<EK> Base;
+public:
+  typedef typename Base::DT DT;
+  typedef typename Base::Vertex_handle Vertex_handle;
+  typedef typename Base::Cell_handle Cell_handle;
+  typedef Exact_predicates_inexact_constructions_kernel IK;
+  typedef std::array<double, 3> Vec;
+  using Base::progress;
+  using Base::threads;
+
+  /// `tri_patch` / `tri_zone`: per input triangle, its output patch or face zone (-1 if none);
+  /// `site_balls`: per site, the balls whose spheres it lies on (sorted; none for lattice points);
+  /// `centres`: the balls' centres.
+  Crust_dual_3(const std::vector<Site>& sites, const std::vector<std::vector<int> >& site_balls,
+               const std::vector<Vec>& centres, const Triangle_surface_3& s, const std::vector<int>& tri_patch,
+               const std::vector<int>& tri_zone, double spacing)
+    : Base(sites), site_balls_(site_balls), centres_(centres), s_(s), tri_patch_(tri_patch), tri_zone_(tri_zone),
+      h_(spacing)
+  {
+    for(std::size_t t = 0; t < s.triangles.size(); ++t) {
+      const auto& T = s.triangles[t];
+      const IK::Triangle_3 tri(P(T[0]), P(T[1]), P(T[2]));
+      if(tri_patch[t] >= 0) { boundary_.push_back(tri); boundary_id_.push_back(t); }
+      if(tri_zone[t] >= 0) { internal_.push_back(tri); internal_id_.push_back(t); }
+    }
+    if(!boundary_.empty()) { boundary_tree_.insert(boundary_.begin(), boundary_.end()); boundary_tree_.accelerate_distance_queries(); }
+    if(!internal_.empty()) { internal_tree_.insert(internal_.begin(), internal_.end()); internal_tree_.accelerate_distance_queries(); }
+  }
+
+  void triangulate()
+  {
+    this->triangulate_sites();
+    this->spacing_ = h_;
+    cell_of_site_.assign(sites_.size(), -1);
+    cell_region_.clear();
+    for(std::size_t i = 0; i < sites_.size(); ++i)
+      if(sites_[i].ref >= 0) { cell_of_site_[i] = std::int64_t(cell_region_.size()); cell_region_.push_back(sites_[i].ref); }
+    if(cell_region_.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+      throw std::length_error("too many cells for this build (faces hold cell indices in 32 bits)");
+    this->n_cells_ = cell_region_.size();
+  }
+
+  /// Cells whose four sites lie on one ball's sphere are one Voronoi vertex, the
+  /// ball's centre (exactly so for the seeds before rounding; the rounded seeds
+  /// would give a cluster of vertices and flat cells along the balls' circles);
+  /// a flat cell of four seeds on one circle (two balls) joins the lower ball's.
+  /// Other cells sharing a circumsphere are one vertex, as in the base.
+  void group_cospherical_cells()
+  {
+    Base::group_cospherical_cells();
+    const std::size_t n = cell_class_.size();
+    std::vector<std::size_t> parent(cell_class_.begin(), cell_class_.end());
+    auto find = [&](std::size_t i) {
+      while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
+      return i;
+    };
+    std::vector<std::size_t> first_of_ball(centres_.size(), n);
+    std::vector<int> ball_of_cell(n, -1);
+    for(std::size_t k = 0; k < n; ++k) {
+      const int m = common_ball(this->cell_by_index_[k]);
+      if(m < 0) continue;
+      ball_of_cell[k] = m;
+      std::size_t& f = first_of_ball[std::size_t(m)];
+      if(f == n) { f = k; continue; }
+      const std::size_t a = find(f), b = find(k);
+      if(a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+    ball_of_class_.assign(n, -1);
+    for(std::size_t k = 0; k < n; ++k) {
+      cell_class_[k] = find(k);
+      int& m = ball_of_class_[cell_class_[k]];
+      if(ball_of_cell[k] >= 0 && (m < 0 || ball_of_cell[k] < m)) m = ball_of_cell[k];
+    }
+  }
+
+  /// The faces of every cell, each once (after `group_cospherical_cells()`).
+  void build_cells()
+  {
+    this->number_class_vertices();
+    for(std::size_t k = 0; k < cell_class_.size(); ++k)     // ball classes: the ball's centre
+      if(cell_class_[k] == k && ball_of_class_[k] >= 0)
+        registry_.coordinates[std::size_t(registry_.class_id(k))] = centres_[std::size_t(ball_of_class_[k])];
+    std::vector<std::pair<std::size_t, typename DT::Edge> > up;
+    std::vector<typename DT::Edge> edges;
+    std::vector<Cell_handle> cells;
+    std::vector<int> ids;
+    auto number = [this](Cell_handle c) {
+      const int id = registry_.class_id(cell_class_[c->info()]);
+      if(id < 0) throw_leak(c);
+      return id;
+    };
+    for(std::size_t s = 0; s < sites_.size(); ++s) {
+      if(s % 65536 == 0) progress("cells", double(s) / sites_.size());
+      if(cell_of_site_[s] < 0) continue;
+      const std::size_t c1 = std::size_t(cell_of_site_[s]);
+      const Vertex_handle v = handle_[s];
+      edges.clear();
+      up.clear();
+      dt_.incident_edges(v, std::back_inserter(edges));
+      for(const auto& e : edges) {
+        const Vertex_handle w = other(e, v);
+        if(dt_.is_infinite(w)) throw_unbounded(s);
+        const std::int64_t c2 = cell_of_site_[w->info()];
+        if(c2 >= 0 && std::size_t(c2) < c1) continue;     // emitted by the other cell
+        up.emplace_back(c2 < 0 ? std::numeric_limits<std::size_t>::max() : std::size_t(c2), e);
+      }
+      std::sort(up.begin(), up.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for(const auto& u : up) {
+        const Vertex_handle w = other(u.second, v);
+        if(!this->voronoi_polygon(u.second, v, w, number, cells, ids)) continue;
+        if(u.first == std::numeric_limits<std::size_t>::max()) add_boundary_face(c1, ids);
+        else if(sites_[w->info()].ref == sites_[s].ref) this->flat_.add(ids.data(), ids.size(), c1, u.first);
+        else add_interface_face(c1, u.first, ids);
+      }
+    }
+    progress("cells", 1.0);
+  }
+
+  /// The site of each cell.
+  std::vector<std::size_t> site_of_cell() const
+  {
+    std::vector<std::size_t> out(cell_region_.size());
+    for(std::size_t i = 0; i < cell_of_site_.size(); ++i) if(cell_of_site_[i] >= 0) out[std::size_t(cell_of_site_[i])] = i;
+    return out;
+  }
+
+  /// The region of each cell.
+  const std::vector<int>& cell_regions() const { return cell_region_; }
+
+private:
+  typedef std::vector<IK::Triangle_3>::const_iterator Tri_it;
+  typedef AABB_tree<AABB_traits<IK, AABB_triangle_primitive<IK, Tri_it> > > Tri_tree;
+  using Base::sites_;
+  using Base::dt_;
+  using Base::handle_;
+  using Base::registry_;
+  using Base::faces_;
+  using Base::cell_class_;
+
+  const std::vector<std::vector<int> >& site_balls_;
+  const std::vector<Vec>& centres_;
+  std::vector<int> ball_of_class_;
+  const Triangle_surface_3& s_;
+  const std::vector<int>& tri_patch_;
+  const std::vector<int>& tri_zone_;
+  double h_;
+  std::vector<IK::Triangle_3> boundary_, internal_;
+  std::vector<std::size_t> boundary_id_, internal_id_;
+  Tri_tree boundary_tree_, internal_tree_;
+  std::vector<std::int64_t> cell_of_site_;
+  std::vector<int> cell_region_;
+
+  IK::Point_3 P(std::size_t v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
+
+  // The lowest ball on whose sphere all four sites of cell c lie, -1 if none.
+  int common_ball(Cell_handle c) const
+  {
+    if(dt_.is_infinite(c)) return -1;
+    std::vector<int> common = site_balls_[c->vertex(0)->info()];
+    for(int i = 1; i < 4 && !common.empty(); ++i) {
+      const std::vector<int>& b = site_balls_[c->vertex(i)->info()];
+      std::vector<int> both;
+      std::set_intersection(common.begin(), common.end(), b.begin(), b.end(), std::back_inserter(both));
+      common.swap(both);
+    }
+    return common.empty() ? -1 : common.front();
+  }
+
+  static Vertex_handle other(const typename DT::Edge& e, Vertex_handle v)
+  {
+    const Vertex_handle a = e.first->vertex(e.second), b = e.first->vertex(e.third);
+    return a == v ? b : a;
+  }
+
+  IK::Point_3 centroid(const std::vector<int>& ids) const
+  {
+    double c[3] = {0, 0, 0};
+    for(int id : ids) for(int k = 0; k < 3; ++k) c[k] += registry_.coordinates[std::size_t(id)][k];
+    return IK::Point_3(c[0] / ids.size(), c[1] / ids.size(), c[2] / ids.size());
+  }
+
+  // The input triangle nearest to the face's centroid.
+  std::size_t nearest(const Tri_tree& tree, const std::vector<IK::Triangle_3>& tris, const std::vector<std::size_t>& id,
+                      const std::vector<int>& ids) const
+  {
+    const auto hit = tree.closest_point_and_primitive(centroid(ids));
+    return id[std::size_t(hit.second - tris.begin())];
+  }
+
+  void add_boundary_face(std::size_t c1, const std::vector<int>& ids)
+  {
+    if(boundary_.empty()) throw std::runtime_error("a cell reaches outside the regions, but the model has no boundary");
+    const std::size_t t = nearest(boundary_tree_, boundary_, boundary_id_, ids);
+    Raw_face f{ids, c1, -1, std::size_t(tri_patch_[t])};
+    faces_.push_back(std::move(f));
+  }
+
+  void add_interface_face(std::size_t c1, std::size_t c2, const std::vector<int>& ids)
+  {
+    Raw_face f{ids, c1, std::ptrdiff_t(c2), 0};
+    if(!internal_.empty()) {
+      const std::size_t t = nearest(internal_tree_, internal_, internal_id_, ids);
+      f.zone = tri_zone_[t];
+      f.flip = newell_dot(ids, t) < 0;
+    }
+    faces_.push_back(std::move(f));
+  }
+
+  // The face's area vector (Newell) dotted with triangle t's normal.
+  double newell_dot(const std::vector<int>& ids, std::size_t t) const
+  {
+    double n[3] = {0, 0, 0};
+    for(std::size_t k = 0; k < ids.size(); ++k) {
+      const auto &a = registry_.coordinates[std::size_t(ids[k])], &b = registry_.coordinates[std::size_t(ids[(k + 1) % ids.size()])];
+      n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    const auto& T = s_.triangles[t];
+    const IK::Vector_3 tn = CGAL::cross_product(P(T[1]) - P(T[0]), P(T[2]) - P(T[0]));
+    return n[0] * tn.x() + n[1] * tn.y() + n[2] * tn.z();
+  }
+
+  [[noreturn]] void throw_unbounded(std::size_t s) const
+  {
+    std::ostringstream os;
+    const auto& p = sites_[s].point;
+    os << "the cell of the site at (" << p[0] << ", " << p[1] << ", " << p[2]
+       << ") is unbounded: the surface sample does not enclose the regions there";
+    throw std::runtime_error(os.str());
+  }
+
+  [[noreturn]] void throw_leak(Cell_handle) const
+  { throw std::runtime_error("a cell of the regions reaches the convex hull of the sites: the surface sample leaks"); }
+};
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_CRUST_DUAL_3_H

@@ -1,0 +1,464 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_CRUST_SAMPLER_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_CRUST_SAMPLER_3_H
+
+#include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/graded_lattice_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/sizing_field_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
+
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+/// A ball of the surface sample: its centre on the surface, its radius, and the
+/// smooth patch it lies in (-1 for the balls on corners and feature chains).
+struct Crust_ball
+{
+  std::array<double, 3> c;
+  double r;
+  int patch;
+  std::array<double, 3> n;    // unit normal of the triangle a patch ball lies on; 0 on features
+};
+
+/// Balls in a hash grid whose cells are twice the largest radius: every ball
+/// that contains a point, or overlaps a ball, lies in the 27 cells around it.
+class Ball_grid
+{
+public:
+  typedef std::array<double, 3> Vec;
+  explicit Ball_grid(double largest_radius) : cell_(2 * largest_radius) {}
+
+  void insert(int id, const Vec& c) { cells_[key(c)].push_back(id); }
+
+  template <class Fn>
+  void for_each_near(const Vec& p, const Fn& fn) const
+  {
+    const long cx = index(p[0]), cy = index(p[1]), cz = index(p[2]);
+    for(long x = cx - 1; x <= cx + 1; ++x) for(long y = cy - 1; y <= cy + 1; ++y) for(long z = cz - 1; z <= cz + 1; ++z) {
+      auto it = cells_.find(pack(x, y, z));
+      if(it != cells_.end()) for(int b : it->second) fn(b);
+    }
+  }
+
+private:
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<int> > cells_;
+  long index(double x) const { return long(std::floor(x / cell_)); }
+  static std::uint64_t pack(long x, long y, long z)
+  { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
+  std::uint64_t key(const Vec& p) const { return pack(index(p[0]), index(p[1]), index(p[2])); }
+};
+
+/// The sites of the crust construction (VoroCrust, Abdelkader et al. 2018/2020):
+/// the surface is covered by overlapping balls centred on it (corners, then the
+/// feature chains, then each smooth patch by Poisson-disk sampling; radii from the
+/// sizing field, smaller than the distance to the feature edges, and balls of
+/// different smooth patches do not overlap, so that sharp edges stay sharp). The
+/// corners of the union of the balls -- points on three spheres inside no other
+/// ball -- come in pairs on both sides of the surface: they are the seeds. The
+/// interior is the graded lattice, outside the balls. A seed's region is where it
+/// lies (the background tetrahedralization says), -1 outside: the Voronoi faces
+/// between seeds of different regions then pass through the ball centres, on the
+/// surface.
+class Crust_sampler_3
+{
+public:
+  typedef Exact_predicates_inexact_constructions_kernel IK;
+  typedef std::array<double, 3> Vec;
+
+  double overlap = 0.7;            // a new ball's centre is at least this times the radii from the others
+  double feature_clearance = 0.9;  // a patch ball's radius is at most this times its distance to the features
+  double smallest_ball = 0.15;     // patch balls below this times the local spacing are not made
+  double lattice_margin = 0.35;    // lattice points are this times the local spacing outside every ball
+  int max_feature_overlaps = 2;    // a patch ball overlaps at most this many feature balls
+  double feature_ball = 1.0;       // corner and feature-chain balls: this times the local spacing
+  double seed_merge = 1e-9;        // seeds nearer than this times the finest spacing are one (rounding)
+
+  Crust_sampler_3(const Triangle_surface_3& s, const Surface_features_3& f, const Background_mesh_3& bg,
+                  const Sizing_field_3& size)
+    : s_(s), f_(f), bg_(bg), size_(size), grid_(size.size())
+  {
+    for(const auto& chain : f.chains)
+      for(std::size_t k = 0; k + 1 < chain.size(); ++k)
+        segments_.emplace_back(P(std::size_t(chain[k])), P(std::size_t(chain[k + 1])));
+    if(!segments_.empty()) {
+      features_.insert(segments_.begin(), segments_.end());
+      features_.accelerate_distance_queries();
+    }
+  }
+
+  const std::vector<Crust_ball>& balls() const { return balls_; }
+
+  void sample_balls()
+  {
+    for(int c : f_.corners) sample_corner(c);
+    for(std::size_t c = 0; c < f_.chains.size(); ++c) sample_chain(f_.chains[c]);
+    sample_patches();
+  }
+
+  /// A corner of the union of the balls: its region (-1 outside) and the balls
+  /// whose spheres it lies on (sorted; three, or more where spheres meet in a point).
+  struct Seed
+  {
+    Vec point;
+    int region;
+    std::vector<int> balls;
+  };
+
+  /// The seeds: the corners of the union of the balls, each once.
+  std::vector<Seed> seeds() const
+  {
+    Seed_set set(seed_merge * size_.finest());
+    std::vector<int> near;
+    for(std::size_t i = 0; i < balls_.size(); ++i) {
+      near.clear();
+      grid_.for_each_near(balls_[i].c, [&](int j) { if(std::size_t(j) > i && overlaps(int(i), j)) near.push_back(j); });
+      std::sort(near.begin(), near.end());
+      for(std::size_t a = 0; a < near.size(); ++a)
+        for(std::size_t b = a + 1; b < near.size(); ++b) {
+          if(!overlaps(near[a], near[b])) continue;
+          Vec p[2];
+          if(!sphere_triple(balls_[i], balls_[std::size_t(near[a])], balls_[std::size_t(near[b])], p)) continue;
+          const std::array<int, 3> on{{int(i), near[a], near[b]}};
+          for(const Vec& q : p)
+            if(!covered(q, on)) set.insert(q, on);
+        }
+    }
+    for(Seed& s : set.seeds) s.region = region_at(s.point);
+    return std::move(set.seeds);
+  }
+
+  /// One site under each patch ball, on both sides of the surface where a region
+  /// is there, `lattice_margin` spacings beyond its sphere along the normal: the
+  /// seeds' cells end on them, in a layer, as prisms would; then the lattice
+  /// points of the regions, `lattice_margin` spacings outside every ball and half a
+  /// spacing from the anchors.
+  void sample_interior(std::vector<Site>& out)
+  {
+    Ball_grid anchors(size_.size());
+    std::vector<Vec> anchor_points;
+    for(const Crust_ball& b : balls_) {
+      if(b.patch < 0) continue;
+      for(double side : {-1.0, 1.0}) {
+        const double d = b.r + anchor_depth * size_(b.c);
+        const Vec p{{b.c[0] + side * d * b.n[0], b.c[1] + side * d * b.n[1], b.c[2] + side * d * b.n[2]}};
+        const int region = admissible_region(p);
+        if(region < 0 || too_near(anchors, anchor_points, p, anchor_spacing * size_(p))) continue;
+        anchors.insert(int(anchor_points.size()), p);
+        anchor_points.push_back(p);
+        out.push_back({p, Site::INTERIOR, region});
+      }
+    }
+    Bbox_3 bb;
+    for(const auto& p : s_.points) bb += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+    for_each_graded_lattice_point(bb, size_, [&](const Vec& p) {
+      if(!too_near(anchors, anchor_points, p, anchor_clearance * size_(p))) add_interior(p, out);
+    });
+  }
+
+  double anchor_depth = 0.4;      // anchors lie this times the local spacing beyond their ball's sphere
+  double anchor_spacing = 0.5;    // anchors nearer than this times the local spacing to another are not made
+  double anchor_clearance = 0.6;  // lattice points this near to an anchor are not made
+
+  void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
+  { for(const Vec& p : pts) add_interior(p, out); }
+
+  /// Candidate patch points that no ball covers (they were too near the
+  /// features or another patch for a ball of their own).
+  std::size_t uncovered_points() const { return uncovered_; }
+
+private:
+  typedef std::vector<IK::Segment_3>::const_iterator Seg_it;
+  typedef AABB_tree<AABB_traits<IK, AABB_segment_primitive<IK, Seg_it> > > Segment_tree;
+
+  const Triangle_surface_3& s_;
+  const Surface_features_3& f_;
+  const Background_mesh_3& bg_;
+  const Sizing_field_3& size_;
+  std::vector<IK::Segment_3> segments_;
+  Segment_tree features_;
+  std::vector<Crust_ball> balls_;
+  Ball_grid grid_;
+  std::size_t uncovered_ = 0;
+
+  // Seeds merged below a tolerance (a corner of the union on four spheres is
+  // found once per triple, up to rounding): one seed, on all their balls.
+  struct Seed_set
+  {
+    explicit Seed_set(double tol) : tol(tol), grid(tol) {}
+    double tol;
+    Ball_grid grid;
+    std::vector<Seed> seeds;
+    void insert(const Vec& q, const std::array<int, 3>& on)
+    {
+      int found = -1;
+      grid.for_each_near(q, [&](int k) { if(found < 0 && squared(q, seeds[std::size_t(k)].point) < tol * tol) found = k; });
+      if(found < 0) {
+        found = int(seeds.size());
+        grid.insert(found, q);
+        seeds.push_back({q, -1, {}});
+      }
+      std::vector<int>& b = seeds[std::size_t(found)].balls;
+      b.insert(b.end(), on.begin(), on.end());
+      std::sort(b.begin(), b.end());
+      b.erase(std::unique(b.begin(), b.end()), b.end());
+    }
+  };
+
+  IK::Point_3 P(std::size_t v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
+  static double squared(const Vec& a, const Vec& b)
+  { return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]); }
+
+  int region_at(const Vec& p) const
+  {
+    const int t = bg_.locate(p);
+    return t < 0 ? -1 : bg_.region[std::size_t(t)];
+  }
+
+  double feature_distance(const Vec& p) const
+  {
+    if(segments_.empty()) return 1e300;
+    return std::sqrt(features_.squared_distance(IK::Point_3(p[0], p[1], p[2])));
+  }
+
+  void add_ball(const Vec& c, double r, int patch, const Vec& n = Vec{{0, 0, 0}})
+  {
+    grid_.insert(int(balls_.size()), c);
+    balls_.push_back({c, r, patch, n});
+  }
+
+  Vec unit_normal(std::size_t t) const
+  {
+    const auto& T = s_.triangles[t];
+    const Vec &a = s_.points[T[0]], &b = s_.points[T[1]], &c = s_.points[T[2]];
+    const Vec u{{b[0] - a[0], b[1] - a[1], b[2] - a[2]}}, w{{c[0] - a[0], c[1] - a[1], c[2] - a[2]}};
+    Vec n{{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}};
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for(double& x : n) x /= l;
+    return n;
+  }
+
+  bool overlaps(int i, int j) const
+  {
+    const Crust_ball &a = balls_[std::size_t(i)], &b = balls_[std::size_t(j)];
+    return squared(a.c, b.c) < (a.r + b.r) * (a.r + b.r);
+  }
+
+  static bool too_near(const Ball_grid& grid, const std::vector<Vec>& pts, const Vec& p, double d)
+  {
+    bool near = false;
+    grid.for_each_near(p, [&](int k) { near = near || squared(p, pts[std::size_t(k)]) < d * d; });
+    return near;
+  }
+
+  // Is q strictly inside a ball other than the three it lies on (up to rounding)?
+  bool covered(const Vec& q, const std::array<int, 3>& on) const
+  {
+    bool in = false;
+    grid_.for_each_near(q, [&](int m) {
+      if(in || m == on[0] || m == on[1] || m == on[2]) return;
+      const Crust_ball& b = balls_[std::size_t(m)];
+      in = squared(q, b.c) < b.r * b.r * (1 - 1e-10);
+    });
+    return in;
+  }
+
+  // The two points on the three spheres, false if they do not meet.
+  static bool sphere_triple(const Crust_ball& A, const Crust_ball& B, const Crust_ball& C, Vec p[2])
+  {
+    Vec ex, ey, ez, ac;
+    for(int k = 0; k < 3; ++k) { ex[k] = B.c[k] - A.c[k]; ac[k] = C.c[k] - A.c[k]; }
+    const double d = std::sqrt(ex[0] * ex[0] + ex[1] * ex[1] + ex[2] * ex[2]);
+    if(!(d > 0)) return false;
+    for(double& x : ex) x /= d;
+    const double i = ex[0] * ac[0] + ex[1] * ac[1] + ex[2] * ac[2];
+    for(int k = 0; k < 3; ++k) ey[k] = ac[k] - i * ex[k];
+    const double j = std::sqrt(ey[0] * ey[0] + ey[1] * ey[1] + ey[2] * ey[2]);
+    if(!(j > 1e-12 * d)) return false;     // collinear centres: no corner of the union
+    for(double& x : ey) x /= j;
+    ez = {{ex[1] * ey[2] - ex[2] * ey[1], ex[2] * ey[0] - ex[0] * ey[2], ex[0] * ey[1] - ex[1] * ey[0]}};
+    const double x = (A.r * A.r - B.r * B.r + d * d) / (2 * d);
+    const double y = (A.r * A.r - C.r * C.r + i * i + j * j) / (2 * j) - (i / j) * x;
+    const double z2 = A.r * A.r - x * x - y * y;
+    if(!(z2 > 0)) return false;
+    const double z = std::sqrt(z2);
+    for(int s = 0; s < 2; ++s)
+      for(int k = 0; k < 3; ++k) p[s][k] = A.c[k] + x * ex[k] + y * ey[k] + (s ? -z : z) * ez[k];
+    return true;
+  }
+
+  void sample_corner(int v)
+  {
+    const Vec& c = s_.points[std::size_t(v)];
+    double r = feature_ball * size_(c);
+    for(int w : f_.corners)      // corner balls keep clear of the other corners
+      if(w != v) r = std::min(r, 0.5 * std::sqrt(squared(c, s_.points[std::size_t(w)])));
+    add_ball(c, r, -1);
+  }
+
+  // Balls along the chain, consecutive centres at most `overlap` times the
+  // local spacing apart (arc length measured in local spacings).
+  void sample_chain(const std::vector<int>& chain)
+  {
+    std::vector<double> arc(1, 0.0);
+    for(std::size_t k = 0; k + 1 < chain.size(); ++k) {
+      const Vec &a = s_.points[std::size_t(chain[k])], &b = s_.points[std::size_t(chain[k + 1])];
+      const double l = std::sqrt(squared(a, b));
+      const int m = std::max(1, int(std::ceil(8 * l / std::min(size_(a), size_(b)))));
+      double local = 0;      // the segment in local spacings, by the midpoint rule on m pieces
+      for(int i = 0; i < m; ++i) {
+        const double t = (i + 0.5) / m;
+        local += (l / m) / (feature_ball * size_(lerp(a, b, t)));
+      }
+      arc.push_back(arc.back() + local);
+    }
+    const bool closed = chain.front() == chain.back();
+    const double L = arc.back();
+    const int n = std::max(closed ? 4 : 2, int(std::ceil(L / overlap)));
+    std::size_t seg = 0;
+    for(int k = closed ? 0 : 1; k < n; ++k) {
+      const double t_arc = L * k / n;
+      while(seg + 2 < arc.size() && arc[seg + 1] < t_arc) ++seg;
+      const double t = (t_arc - arc[seg]) / (arc[seg + 1] - arc[seg]);
+      const Vec p = lerp(s_.points[std::size_t(chain[seg])], s_.points[std::size_t(chain[seg + 1])], t);
+      add_ball(p, feature_ball * size_(p), -1);
+    }
+  }
+
+  static Vec lerp(const Vec& a, const Vec& b, double t)
+  { return {{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])}}; }
+
+  // Candidates on a grid of spacing 1/5 of the local spacing on every triangle,
+  // in a fixed pseudo-random order; each becomes a ball where no ball is near.
+  void sample_patches()
+  {
+    struct Candidate { Vec p; int patch; std::size_t triangle; };
+    std::vector<Candidate> cand;
+    for(std::size_t t = 0; t < s_.triangles.size(); ++t) {
+      const auto& T = s_.triangles[t];
+      const Vec &a = s_.points[T[0]], &b = s_.points[T[1]], &c = s_.points[T[2]];
+      const double step = 0.2 * std::min({size_(a), size_(b), size_(c)});
+      const double longest = std::sqrt(std::max({squared(a, b), squared(b, c), squared(c, a)}));
+      const int n = std::max(2, int(std::ceil(longest / step)));
+      for(int i = 0; i <= n; ++i) for(int j = 0; i + j <= n; ++j) {
+        const double u = double(i) / n, v = double(j) / n, w = 1 - u - v;
+        if(i == n || j == n || (i == 0 && j == 0) || w < 0) continue;     // not on the triangle's corners
+        if(i == 0 || j == 0 || i + j == n) {
+          if(t > adjacent_owner(t, i, j)) continue;      // on an edge: the lower triangle samples it
+        }
+        cand.push_back({{{w * a[0] + u * b[0] + v * c[0], w * a[1] + u * b[1] + v * c[1], w * a[2] + u * b[2] + v * c[2]}},
+                        f_.triangle_patch[t], t});
+      }
+    }
+    std::mt19937 rng(12345u);
+    std::shuffle(cand.begin(), cand.end(), rng);
+    for(const auto& q : cand) try_patch_ball(q.p, q.patch, q.triangle);
+    for(const auto& q : cand) {
+      bool in = false;
+      grid_.for_each_near(q.p, [&](int m) { in = in || squared(q.p, balls_[std::size_t(m)].c) < balls_[std::size_t(m)].r * balls_[std::size_t(m)].r; });
+      uncovered_ += !in;
+    }
+  }
+
+  // The triangle on the other side of the edge a candidate lies on (itself if none).
+  std::size_t adjacent_owner(std::size_t t, int i, int j) const
+  {
+    const auto& T = s_.triangles[t];
+    int a, b;     // the edge: (T0,T1) for j == 0, (T0,T2) for i == 0, (T1,T2) for i + j == n otherwise
+    if(j == 0) { a = int(T[0]); b = int(T[1]); }
+    else if(i == 0) { a = int(T[0]); b = int(T[2]); }
+    else { a = int(T[1]); b = int(T[2]); }
+    auto it = f_.edge_triangles().find({std::min(a, b), std::max(a, b)});
+    std::size_t lowest = t;
+    if(it != f_.edge_triangles().end())
+      for(int o : it->second) lowest = std::min(lowest, std::size_t(o));
+    return lowest;
+  }
+
+  void try_patch_ball(const Vec& p, int patch, std::size_t triangle)
+  {
+    bool near = false;
+    grid_.for_each_near(p, [&](int m) {
+      const Crust_ball& b = balls_[std::size_t(m)];
+      near = near || squared(p, b.c) < overlap * overlap * b.r * b.r;
+    });
+    if(near) return;
+    const double local = size_(p);
+    double r = std::min(local, feature_clearance * feature_distance(p));
+    std::vector<double> feature_gaps;
+    grid_.for_each_near(p, [&](int m) {     // no overlap with the balls of other patches
+      const Crust_ball& b = balls_[std::size_t(m)];
+      if(b.patch >= 0 && b.patch != patch) r = std::min(r, std::sqrt(squared(p, b.c)) - b.r);
+      if(b.patch < 0) feature_gaps.push_back(std::sqrt(squared(p, b.c)) - b.r);
+    });
+    if(feature_gaps.size() > std::size_t(max_feature_overlaps)) {     // overlapping two consecutive feature balls at most
+      std::nth_element(feature_gaps.begin(), feature_gaps.begin() + max_feature_overlaps, feature_gaps.end());
+      r = std::min(r, feature_gaps[std::size_t(max_feature_overlaps)]);
+    }
+    if(r < smallest_ball * local) return;
+    bool conflict = false;      // nor centres within `overlap` times its own radius
+    grid_.for_each_near(p, [&](int m) { conflict = conflict || squared(p, balls_[std::size_t(m)].c) < overlap * overlap * r * r; });
+    if(!conflict) add_ball(p, r, patch, unit_normal(triangle));
+  }
+
+  void add_interior(const Vec& p, std::vector<Site>& out) const
+  {
+    const int region = admissible_region(p);
+    if(region >= 0) out.push_back({p, Site::INTERIOR, region});
+  }
+
+public:
+  /// The region of an interior site at p, or -1 where p may not be one: outside
+  /// the regions, or within `lattice_margin` local spacings of a ball (it would
+  /// take part of the surface from the seeds).
+  int admissible_region(const Vec& p) const
+  {
+    const double margin = lattice_margin * size_(p);
+    bool near = false;
+    grid_.for_each_near(p, [&](int m) {
+      const Crust_ball& b = balls_[std::size_t(m)];
+      near = near || squared(p, b.c) < (b.r + margin) * (b.r + margin);
+    });
+    return near ? -1 : region_at(p);
+  }
+
+  /// Is p within `reach` local spacings of a ball's sphere?
+  bool near_balls(const Vec& p, double reach) const
+  {
+    const double d = reach * size_(p);
+    bool near = false;
+    grid_.for_each_near(p, [&](int m) {
+      const Crust_ball& b = balls_[std::size_t(m)];
+      near = near || squared(p, b.c) < (b.r + d) * (b.r + d);
+    });
+    return near;
+  }
+};
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_CRUST_SAMPLER_3_H
