@@ -18,7 +18,6 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/crust_filter_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/crust_sampler_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
-#include <CGAL/Polyhedral_dual_mesh_3/internal/lloyd_relaxation_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/dual_builder_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/protection_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
@@ -57,7 +56,7 @@ enum class Concave_method
 /// Which pipeline meshes the model.
 enum class Pipeline
 {
-  AUTOMATIC,   ///< planar faces and one region: PLANAR, else GENERAL
+  AUTOMATIC,   ///< planar faces and one region: PLANAR, else CRUST
   PLANAR,      ///< model faces are planes: cells cut from the local cone at each site, corners merged
   GENERAL,     ///< any triangle surface, curved or with several regions: cells glued from exact
                ///< pieces (Voronoi cell ∩ tetrahedron of a TetGen tetrahedralization of the surface)
@@ -390,7 +389,7 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
 }
 
 // Rounds of the crust pipeline that remove the sites of rejected faces.
-constexpr int crust_mending_rounds = 8;
+constexpr int crust_mending_rounds = 30;
 
 // The balls each site lies on (seeds; none for the other sites), found by point.
 inline std::vector<std::vector<int> > balls_of_sites(const std::vector<Site>& sites,
@@ -437,13 +436,6 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   r.boundary_sites = sites.size();
   if(options.points.empty()) sampler.sample_interior(sites);
   else sampler.filter_user_points(options.points, sites);
-  if(options.points.empty()) {     // the lattice next to the seeds relaxes (Lloyd), the seeds stay
-    std::vector<char> movable(sites.size(), 0);
-    for(std::size_t i = seeds.size(); i < sites.size(); ++i) movable[i] = sampler.near_balls(sites[i].point, 0.9);
-    relax_sites(sites, movable, 3, [&](std::size_t i, const std::array<double, 3>& p) {
-      return sampler.admissible_region(p) == sites[i].ref;
-    });
-  }
   const Bbox_3 box = enlarged_bbox(surface);       // guards: no cell of a region is unbounded
   for(int k = 0; k < 8; ++k)
     sites.push_back({{{(k & 1) ? box.xmax() : box.xmin(), (k & 2) ? box.ymax() : box.ymin(), (k & 4) ? box.zmax() : box.zmin()}},
@@ -457,35 +449,38 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   patches_and_zones(surface, bg, tri_patch, tri_zone, patch_names, zone_names);
   std::vector<std::array<double, 3> > centres;
   for(const auto& b : sampler.balls()) centres.push_back(b.c);
+  const std::vector<std::vector<int> > site_balls = balls_of_sites(sites, seeds);
+  progress("delaunay", 0);
+  Crust_dual_3<EK> builder(sites, site_balls, centres, surface, tri_patch, tri_zone, sizing.finest());
+  builder.progress = progress;
+  builder.threads = options.threads;
+  builder.triangulate();
+  phase(r.time_delaunay);
   Polyhedral_mesh_3 mesh;
   for(int round = 0;; ++round) {     // mesh; remove the sites of faces OpenFOAM would reject; again
-    const std::vector<std::vector<int> > site_balls = balls_of_sites(sites, seeds);
-    progress("delaunay", 0);
-    Crust_dual_3<EK> builder(sites, site_balls, centres, surface, tri_patch, tri_zone, sizing.finest());
-    builder.progress = progress;
-    builder.threads = options.threads;
-    builder.triangulate();
-    phase(r.time_delaunay);
     builder.group_cospherical_cells();
-    phase(r.time_cospherical);
+    r.time_cospherical += timer.time(); timer.reset();
     builder.build_cells();
-    phase(r.time_cells);
+    r.time_cells += timer.time(); timer.reset();
     progress("assemble", 0);
     mesh = builder.assemble(patch_names, zone_names);
-    mesh.cell_region.assign(builder.cell_regions().begin(), builder.cell_regions().end());
-    r.tetrahedra = builder.triangulation().number_of_finite_cells();
-    if(round == crust_mending_rounds || mesh.number_of_cells != builder.number_of_cells()) break;
+    const std::vector<std::size_t> dense = builder.dense_cells();    // cells rounding left without faces go
+    mesh.cell_region.assign(mesh.number_of_cells, 0);
+    for(std::size_t c = 0; c < dense.size(); ++c) mesh.cell_region[dense[c]] = builder.cell_regions()[c];
+    if(round == crust_mending_rounds) break;
     std::vector<char> remove;
     const std::size_t n = mark_sites_of_rejected_faces(mesh, builder.site_of_cell(), sites, site_balls, 3.5, 75, remove);
-    phase(r.time_assemble);
+    r.time_assemble += timer.time(); timer.reset();
+    if(std::getenv("PDM3_DEBUG")) std::cerr << "[round " << round << ": " << n << "]\n";
     if(n == 0) break;
     r.removed_sites += n;
-    std::size_t k = 0;
-    for(std::size_t i = 0; i < sites.size(); ++i) if(!remove[i]) sites[k++] = sites[i];
-    sites.resize(k);
+    builder.remove_sites(remove);
+    r.time_delaunay += timer.time(); timer.reset();
   }
+  r.tetrahedra = builder.triangulation().number_of_finite_cells();
+  r.sites = builder.triangulation().number_of_vertices();
   mesh.region_names = region_names(surface, bg);
-  phase(r.time_assemble);
+  r.time_assemble += timer.time(); timer.reset();
 
   r.model_faces = std::size_t(features.number_of_patches);
   r.model_edges = features.chains.size();
@@ -493,7 +488,6 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   for(const auto& c : features.concave) concave += (c.a >= 0);
   r.concave_edges = concave;
   r.model_vertices = features.corners.size();
-  r.sites = sites.size();
   r.background_tetrahedra = bg.tets.size();
   r.regions = std::size_t(bg.number_of_regions);
   r.domain_volume = regions_volume(surface, bg);
@@ -540,13 +534,7 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   timer.start();
   progress("classify", 0);
   Polyhedral_mesh_3 mesh;
-  if(options.pipeline == Pipeline::CRUST) {
-    mesh = crust_pipeline<EK>(surface, options, h, r, timer);
-    r.cells = mesh.number_of_cells;
-    if(report) *report = r;
-    return mesh;
-  }
-  bool planar = options.pipeline != Pipeline::GENERAL;
+  bool planar = options.pipeline == Pipeline::AUTOMATIC || options.pipeline == Pipeline::PLANAR;
   if(planar) {
     Domain_3<EK> domain(surface);
     domain.feature_angle = options.feature_angle;
@@ -558,7 +546,8 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
     }
     if(planar) mesh = planar_pipeline<EK>(surface, options, h, domain, r, timer);
   }
-  if(!planar) mesh = general_pipeline<EK>(surface, options, h, r, timer);
+  if(!planar && options.pipeline == Pipeline::GENERAL) mesh = general_pipeline<EK>(surface, options, h, r, timer);
+  else if(!planar) mesh = crust_pipeline<EK>(surface, options, h, r, timer);
   r.cells = mesh.number_of_cells;
   if(report) *report = r;
   return mesh;

@@ -801,7 +801,7 @@ int main(int argc, char** argv)
     const PDM::Triangle_surface_3 sphere = read("octantCutSphere");
     run_case("octantCutSphere default size (curved)", [&]() {
       PDM::Report r;
-      const PDM::Polyhedral_mesh_3 m = mesh(sphere, 0);
+      const PDM::Polyhedral_mesh_3 m = mesh(sphere, 0, PDM::Concave_method::CUT, nullptr, {}, PDM::Pipeline::GENERAL);
       PDM3_CHECK(m.number_of_cells > 500);
       // glued curved boundary faces are not planar: volume and areas to the faceting of the cells' faces
       Mesh_stats st = check_mesh(m, sphere, false, 2e-2);
@@ -818,7 +818,7 @@ int main(int argc, char** argv)
     for(const double size : {0.25, 0.089})
     run_case("mergedChecks size " + str(size) + " (two regions)", [&]() {
       PDM::Report r;
-      const PDM::Polyhedral_mesh_3 m = mesh(checks, size, PDM::Concave_method::CUT, &r);
+      const PDM::Polyhedral_mesh_3 m = mesh(checks, size, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::GENERAL);
       if(size < 0.1) PDM3_CHECK_MSG(r.flattened_faces > 0, "nothing flattened: the case no longer exercises it");
       PDM3_CHECK_MSG(std::find(m.region_names.begin(), m.region_names.end(), "check1") != m.region_names.end()
                      && std::find(m.region_names.begin(), m.region_names.end(), "check2") != m.region_names.end(),
@@ -861,7 +861,7 @@ int main(int argc, char** argv)
   {
     const PDM::Triangle_surface_3 merge = read("octantCutSphereBlockMerge");
     run_case("octantCutSphereBlockMerge size 0.087 (curved, two regions)", [&]() {
-      const PDM::Polyhedral_mesh_3 m = mesh(merge, 0.087);
+      const PDM::Polyhedral_mesh_3 m = mesh(merge, 0.087, PDM::Concave_method::CUT, nullptr, {}, PDM::Pipeline::GENERAL);
       std::string problem;
       PDM3_CHECK_MSG(PDM::check_mesh_topology(m, problem), problem);   // closed cells, conforming faces
       const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
@@ -881,7 +881,7 @@ int main(int argc, char** argv)
   {
     const PDM::Triangle_surface_3 pipes = read("mergedPipes");
     run_case("mergedPipes size 0.1 (fillet saddle, fluid-concave walls)", [&]() {
-      const PDM::Polyhedral_mesh_3 m = mesh(pipes, 0.1);
+      const PDM::Polyhedral_mesh_3 m = mesh(pipes, 0.1, PDM::Concave_method::CUT, nullptr, {}, PDM::Pipeline::GENERAL);
       PDM3_CHECK(m.number_of_cells > 1000);
       Mesh_stats st = check_mesh(m, pipes, false, 2e-2);   // curved: to the faceting of the glued boundary faces
       const std::map<std::string, double> input = input_patch_areas(pipes);
@@ -905,6 +905,7 @@ int main(int argc, char** argv)
         PDM::Options o;
         o.size = PDM::internal::default_size(pipes);
         o.min_size = uniform ? o.size : 0;
+        o.pipeline = PDM::Pipeline::GENERAL;
         PDM::Report r;
         const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(pipes, o, &r);
         Mesh_stats st = check_mesh(m, pipes, false, 3e-2);   // faceting of glued faces as large as H
@@ -929,7 +930,7 @@ int main(int argc, char** argv)
     PDM3_CHECK_MSG(PDM::IO::read_triangle_surface(geometry + "/external/decimated-knight.off", knight, error), error);
     run_case("decimated-knight default size (organic, detail finer than H)", [&]() {
       PDM::Report r;
-      const PDM::Polyhedral_mesh_3 m = mesh(knight, 0, PDM::Concave_method::CUT, &r);
+      const PDM::Polyhedral_mesh_3 m = mesh(knight, 0, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::GENERAL);
       Mesh_stats st = check_mesh(m, knight, false, 3e-2);
       also(st, [&]() {
         const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
@@ -1026,7 +1027,7 @@ int main(int argc, char** argv)
     const PDM::Triangle_surface_3 s = box_with_ball_cavity(5.0, 1.0, 4);
     validate_surface(s, "box_ball_cavity");
     PDM::Report r;
-    const PDM::Polyhedral_mesh_3 m = mesh(s, 0.4, PDM::Concave_method::CUT, &r);
+    const PDM::Polyhedral_mesh_3 m = mesh(s, 0.4, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::GENERAL);
     // planar boundary faces chord the ball (sagitta ~ L^2 / 8R at spacing L): volume
     // 0.2% and the ball's area 1.7% below the input's at H = 0.4 R
     Mesh_stats st = check_mesh(m, s, false, 2.5e-2);

@@ -73,13 +73,24 @@ public:
   {
     this->triangulate_sites();
     this->spacing_ = h_;
-    cell_of_site_.assign(sites_.size(), -1);
-    cell_region_.clear();
-    for(std::size_t i = 0; i < sites_.size(); ++i)
-      if(sites_[i].ref >= 0) { cell_of_site_[i] = std::int64_t(cell_region_.size()); cell_region_.push_back(sites_[i].ref); }
-    if(cell_region_.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
-      throw std::length_error("too many cells for this build (faces hold cell indices in 32 bits)");
-    this->n_cells_ = cell_region_.size();
+    removed_.assign(sites_.size(), 0);
+    number_cells();
+  }
+
+  /// Removes the marked sites from the triangulation (their neighbours' cells take
+  /// their place); the cells are then grouped and built anew.
+  void remove_sites(const std::vector<char>& remove)
+  {
+    for(std::size_t i = 0; i < sites_.size(); ++i) {
+      if(!remove[i] || removed_[i]) continue;
+      dt_.remove(handle_[i]);
+      handle_[i] = Vertex_handle();
+      removed_[i] = 1;
+    }
+    number_cells();
+    faces_.clear();
+    this->flat_.clear();
+    registry_ = Vertex_registry_3<EK>();
   }
 
   /// Cells whose four sites lie on one ball's sphere are one Voronoi vertex, the
@@ -89,7 +100,7 @@ public:
   /// Other cells sharing a circumsphere are one vertex, as in the base.
   void group_cospherical_cells()
   {
-    Base::group_cospherical_cells();
+    Base::group_cospherical_cells([this](Cell_handle c) { return common_ball(c) >= 0; });
     const std::size_t n = cell_class_.size();
     std::vector<std::size_t> parent(cell_class_.begin(), cell_class_.end());
     auto find = [&](std::size_t i) {
@@ -113,6 +124,18 @@ public:
       int& m = ball_of_class_[cell_class_[k]];
       if(ball_of_cell[k] >= 0 && (m < 0 || ball_of_cell[k] < m)) m = ball_of_cell[k];
     }
+  }
+
+  // Cells numbered in site order: the sites of the regions that are still there.
+  void number_cells()
+  {
+    cell_of_site_.assign(sites_.size(), -1);
+    cell_region_.clear();
+    for(std::size_t i = 0; i < sites_.size(); ++i)
+      if(sites_[i].ref >= 0 && !removed_[i]) { cell_of_site_[i] = std::int64_t(cell_region_.size()); cell_region_.push_back(sites_[i].ref); }
+    if(cell_region_.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+      throw std::length_error("too many cells for this build (faces hold cell indices in 32 bits)");
+    this->n_cells_ = cell_region_.size();
   }
 
   /// The faces of every cell, each once (after `group_cospherical_cells()`).
@@ -158,11 +181,14 @@ public:
     progress("cells", 1.0);
   }
 
-  /// The site of each cell.
+  /// The site of each cell of the assembled mesh (which leaves out cells that
+  /// rounding left without faces).
   std::vector<std::size_t> site_of_cell() const
   {
-    std::vector<std::size_t> out(cell_region_.size());
-    for(std::size_t i = 0; i < cell_of_site_.size(); ++i) if(cell_of_site_[i] >= 0) out[std::size_t(cell_of_site_[i])] = i;
+    const std::vector<std::size_t> dense = this->dense_cells();     // in site order: an empty cell's
+    std::vector<std::size_t> out(cell_region_.size());                 // number is the next one's
+    for(std::size_t i = 0; i < cell_of_site_.size(); ++i)
+      if(cell_of_site_[i] >= 0) out[dense[std::size_t(cell_of_site_[i])]] = i;
     return out;
   }
 
@@ -190,6 +216,7 @@ private:
   std::vector<std::size_t> boundary_id_, internal_id_;
   Tri_tree boundary_tree_, internal_tree_;
   std::vector<std::int64_t> cell_of_site_;
+  std::vector<char> removed_;
   std::vector<int> cell_region_;
 
   IK::Point_3 P(std::size_t v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
@@ -198,14 +225,16 @@ private:
   int common_ball(Cell_handle c) const
   {
     if(dt_.is_infinite(c)) return -1;
-    std::vector<int> common = site_balls_[c->vertex(0)->info()];
-    for(int i = 1; i < 4 && !common.empty(); ++i) {
-      const std::vector<int>& b = site_balls_[c->vertex(i)->info()];
-      std::vector<int> both;
-      std::set_intersection(common.begin(), common.end(), b.begin(), b.end(), std::back_inserter(both));
-      common.swap(both);
+    const std::vector<int>& first = site_balls_[c->vertex(0)->info()];
+    for(int m : first) {      // a few balls each: the first site's that the other three share
+      bool all = true;
+      for(int i = 1; i < 4 && all; ++i) {
+        const std::vector<int>& b = site_balls_[c->vertex(i)->info()];
+        all = std::binary_search(b.begin(), b.end(), m);
+      }
+      if(all) return m;
     }
-    return common.empty() ? -1 : common.front();
+    return -1;
   }
 
   static Vertex_handle other(const typename DT::Edge& e, Vertex_handle v)

@@ -131,7 +131,12 @@ public:
   }
 
   /// Cells sharing a circumsphere are one Voronoi vertex (exact in-sphere test).
-  void group_cospherical_cells()
+  void group_cospherical_cells() { group_cospherical_cells([](Cell_handle) { return false; }); }
+
+  /// The same, without testing the cells for which `known(c)` is true (a builder
+  /// that knows their vertex: the exact tests of nearly cospherical sites are slow).
+  template <class Known>
+  void group_cospherical_cells(const Known& known)
   {
     std::size_t n = 0;
     cell_by_index_.clear();
@@ -148,10 +153,10 @@ public:
     Big_vector<unsigned char> cospherical(n, 0);
     for_each_index(n, [&](std::size_t k) {
       const Cell_handle c = cell_by_index_[k];
-      if(dt_.is_infinite(c)) return;
+      if(dt_.is_infinite(c) || known(c)) return;
       for(int i = 0; i < 4; ++i) {
         const Cell_handle nb = c->neighbor(i);
-        if(dt_.is_infinite(nb) || nb->info() < k) continue;
+        if(dt_.is_infinite(nb) || nb->info() < k || known(nb)) continue;
         const IK::Point_3& p = nb->vertex(nb->index(c))->point();
         if(dt_.side_of_sphere(c, p) == ON_BOUNDARY) cospherical[k] |= (1u << i);
       }

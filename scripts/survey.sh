@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# survey.sh -- mesh every shared and external model at its default size H (bounding-box
+# diagonal / 20) and at H/2, H/4 (or the factors given in FACTORS), through one pipeline,
+# and validate each case with checkMesh. One line per run: model, H, cells, wall time, peak
+# memory, the tool's summary and checkMesh's verdict.
+#   scripts/survey.sh [PIPELINE] [OUTDIR]      (PIPELINE: auto, crust, general; default crust)
+set -uo pipefail
+cd "$(dirname "$0")/.."
+PIPE=${1:-crust}
+OUT=${2:-/tmp/pdm3-survey}
+FACTORS=${FACTORS:-"1 2 4"}
+TOOL=${TOOL:-build/bin/polydual_mesh}
+SHARED=${SHARED:-../shared}
+mkdir -p "$OUT"
+models=()
+for d in "$SHARED"/geometry/*/; do n=$(basename "$d"); [ -f "$d/$n.stl" ] && models+=("$d/$n.stl"); done
+for f in "$SHARED"/geometry/external/*.off; do models+=("$f"); done
+diag() {   # bounding-box diagonal of an STL or OFF file
+  python3 - "$1" <<'PY'
+import sys, math, re
+p = sys.argv[1]; pts = []
+if p.endswith('.off'):
+    t = open(p).read().split(); i = 1 if t[0] == 'OFF' else 0
+    n = int(t[i]); pts = [tuple(map(float, t[i + 3 + 3 * k:i + 6 + 3 * k])) for k in range(n)]
+else:
+    pts = [tuple(map(float, m)) for m in re.findall(r'vertex\s+(\S+)\s+(\S+)\s+(\S+)', open(p, errors='ignore').read())]
+lo = [min(q[k] for q in pts) for k in range(3)]; hi = [max(q[k] for q in pts) for k in range(3)]
+print(math.dist(lo, hi))
+PY
+}
+for m in "${models[@]}"; do
+  name=$(basename "${m%.*}")
+  H=$(diag "$m")
+  for f in $FACTORS; do
+    h=$(python3 -c "print($H / 20 / $f)")
+    case_dir="$OUT/${name}_$f"
+    start=$(date +%s.%N)
+    /usr/bin/time -f "%e %M" -o "$OUT/time" "$TOOL" "$m" -o "$case_dir" --size "$h" --pipeline "$PIPE" --quiet > "$OUT/log" 2>&1
+    rc=$?
+    read -r wall kb < <(tail -1 "$OUT/time") || true
+    summary=$(tail -1 "$OUT/log" | sed 's/^polydual_mesh: [^:]*: //')
+    if [ $rc -eq 0 ]; then verdict=$("$SHARED"/tools/foam-check.sh "$case_dir" 2>&1 | tail -1 | grep -o '=> .*'); else verdict="exit $rc"; fi
+    printf '%-26s H/%-2s h=%-9.5g wall=%6.2fs peak=%5.0fMB %s | %s\n' "$name" "$f" "$h" "${wall:-0}" "$(( ${kb:-0} / 1024 ))" "$summary" "$verdict"
+  done
+done
