@@ -471,7 +471,6 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
     std::vector<char> remove;
     const std::size_t n = mark_sites_of_rejected_faces(mesh, builder.site_of_cell(), sites, site_balls, 3.5, 75, remove);
     r.time_assemble += timer.time(); timer.reset();
-    if(std::getenv("PDM3_DEBUG")) std::cerr << "[round " << round << ": " << n << "]\n";
     if(n == 0) break;
     r.removed_sites += n;
     builder.remove_sites(remove);
