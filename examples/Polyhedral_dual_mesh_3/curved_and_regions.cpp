@@ -1,6 +1,6 @@
-// Curved surfaces and several regions (general pipeline): the mesh of a model whose
-// internal surface separates two regions, with the volume of each region (cellZone)
-// and the area of each internal surface (faceZone).
+// Curved surfaces and several regions (the crust pipeline, chosen automatically): the
+// mesh of a model whose internal surface separates two regions, with the volume of each
+// region (cellZone) and the area of each internal surface (faceZone).
 // Usage: curved_and_regions [surface] [size]
 #include <CGAL/polyhedral_dual_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
