@@ -79,7 +79,7 @@ struct Options
   std::function<void(const std::string&, double)> progress;  ///< phase name, fraction done
   Pipeline pipeline = Pipeline::AUTOMATIC;
   /// threads building the cells, their cospherical classes and the assembled mesh in
-  /// the planar pipeline (with TBB; without it, one):
+  /// the planar and crust pipelines (with TBB; without it, one):
   /// 1 (default) sequential, 0 all cores. The mesh is the same for any number.
   int threads = 1;
 };

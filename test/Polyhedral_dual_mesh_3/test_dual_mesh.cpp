@@ -976,6 +976,15 @@ int main(int argc, char** argv)
           PDM3_CHECK_MSG(m.region_names.size() == std::max<std::size_t>(1, cc.seeds.size()), "regions");
           check_with_openfoam(m, "crust_" + fs::path(cc.file).stem().string());
         });
+        if(cc.file == "mergedPipes/mergedPipes.stl")
+          also(st, [&]() {     // the same mesh again, on two threads (vertices removed while mending)
+            PDM::Options o;
+            o.pipeline = PDM::Pipeline::CRUST;
+            o.threads = 2;
+            const PDM::Polyhedral_mesh_3 m2 = PDM::polyhedral_dual_mesh_3(s, o);
+            PDM3_CHECK_MSG(m2.points == m.points && m2.faces == m.faces && m2.owner == m.owner && m2.neighbour == m.neighbour,
+                           "another mesh on two threads");
+          });
         return require(st, describe(st) + ", " + std::to_string(r.balls) + " balls, " + std::to_string(r.removed_sites)
                                + " sites removed, max skewness " + str(q.max_skewness));
       });

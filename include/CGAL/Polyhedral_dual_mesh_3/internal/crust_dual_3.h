@@ -65,14 +65,20 @@ public:
       if(tri_patch[t] >= 0) { boundary_.push_back(tri); boundary_id_.push_back(t); }
       if(tri_zone[t] >= 0) { internal_.push_back(tri); internal_id_.push_back(t); }
     }
-    if(!boundary_.empty()) { boundary_tree_.insert(boundary_.begin(), boundary_.end()); boundary_tree_.accelerate_distance_queries(); }
-    if(!internal_.empty()) { internal_tree_.insert(internal_.begin(), internal_.end()); internal_tree_.accelerate_distance_queries(); }
+    for(Tri_tree* tree : {&boundary_tree_, &internal_tree_}) {    // built now: threads query them
+      const std::vector<IK::Triangle_3>& tris = tree == &boundary_tree_ ? boundary_ : internal_;
+      if(tris.empty()) continue;
+      tree->insert(tris.begin(), tris.end());
+      tree->build();
+      tree->accelerate_distance_queries();
+    }
   }
 
   void triangulate()
   {
     this->triangulate_sites();
     this->spacing_ = h_;
+    this->canonical_cell_order = true;     // vertices are removed between rounds
     removed_.assign(sites_.size(), 0);
     number_cells();
   }
@@ -145,38 +151,17 @@ public:
     for(std::size_t k = 0; k < cell_class_.size(); ++k)     // ball classes: the ball's centre
       if(cell_class_[k] == k && ball_of_class_[k] >= 0)
         registry_.coordinates[std::size_t(registry_.class_id(k))] = centres_[std::size_t(ball_of_class_[k])];
-    std::vector<std::pair<std::size_t, typename DT::Edge> > up;
-    std::vector<typename DT::Edge> edges;
-    std::vector<Cell_handle> cells;
-    std::vector<int> ids;
-    auto number = [this](Cell_handle c) {
-      const int id = registry_.class_id(cell_class_[c->info()]);
-      if(id < 0) throw_leak(c);
-      return id;
-    };
-    for(std::size_t s = 0; s < sites_.size(); ++s) {
-      if(s % 65536 == 0) progress("cells", double(s) / sites_.size());
-      if(cell_of_site_[s] < 0) continue;
-      const std::size_t c1 = std::size_t(cell_of_site_[s]);
-      const Vertex_handle v = handle_[s];
-      edges.clear();
-      up.clear();
-      dt_.incident_edges(v, std::back_inserter(edges));
-      for(const auto& e : edges) {
-        const Vertex_handle w = other(e, v);
-        if(dt_.is_infinite(w)) throw_unbounded(s);
-        const std::int64_t c2 = cell_of_site_[w->info()];
-        if(c2 >= 0 && std::size_t(c2) < c1) continue;     // emitted by the other cell
-        up.emplace_back(c2 < 0 ? std::numeric_limits<std::size_t>::max() : std::size_t(c2), e);
-      }
-      std::sort(up.begin(), up.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      for(const auto& u : up) {
-        const Vertex_handle w = other(u.second, v);
-        if(!this->voronoi_polygon(u.second, v, w, number, cells, ids)) continue;
-        if(u.first == std::numeric_limits<std::size_t>::max()) add_boundary_face(c1, ids);
-        else if(sites_[w->info()].ref == sites_[s].ref) this->flat_.add(ids.data(), ids.size(), c1, u.first);
-        else add_interface_face(c1, u.first, ids);
-      }
+    // blocks of sites on `threads` threads, each into its own lists, joined in site order
+    // (the same mesh for any number of threads)
+    const std::size_t n = sites_.size(), block = 4096, blocks = (n + block - 1) / block;
+    std::vector<Cell_faces> out(blocks);
+    this->for_each_index(blocks, [&](std::size_t b) {
+      for(std::size_t s = b * block; s < std::min(n, (b + 1) * block); ++s) build_cell(s, out[b]);
+    });
+    for(Cell_faces& o : out) {
+      this->flat_.append(o.flat);
+      for(Raw_face& f : o.faces) faces_.push_back(std::move(f));
+      o = Cell_faces();
     }
     progress("cells", 1.0);
   }
@@ -221,6 +206,48 @@ private:
 
   IK::Point_3 P(std::size_t v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
 
+  struct Cell_faces
+  {
+    Flat_faces flat;                 // between two cells of one region
+    std::vector<Raw_face> faces;     // on the boundary and between regions
+  };
+
+  // The faces of the cell of site s towards higher cells and towards outside sites,
+  // in the order of those cells (boundary faces last).
+  void build_cell(std::size_t s, Cell_faces& out) const
+  {
+    if(cell_of_site_[s] < 0) return;
+    const std::size_t none = std::numeric_limits<std::size_t>::max();
+    const std::size_t c1 = std::size_t(cell_of_site_[s]);
+    const Vertex_handle v = handle_[s];
+    thread_local typename Base::Star st;     // reused: their vectors keep their room
+    thread_local std::vector<std::pair<std::size_t, typename DT::Edge> > up;
+    thread_local std::vector<Cell_handle> cells;
+    thread_local std::vector<int> ids;
+    auto number = [this](Cell_handle c) {     // numbered up front: read only
+      const int id = registry_.class_id(cell_class_[c->info()]);
+      if(id < 0) throw_leak(c);
+      return id;
+    };
+    this->star(v, st);
+    up.clear();
+    for(const auto& a : st.adj) {
+      const Vertex_handle w = a.first;
+      if(dt_.is_infinite(w)) throw_unbounded(s);
+      const std::int64_t c2 = cell_of_site_[w->info()];
+      if(c2 >= 0 && std::size_t(c2) < c1) continue;     // emitted by the other cell
+      up.emplace_back(c2 < 0 ? none : std::size_t(c2), typename DT::Edge(a.second, a.second->index(v), a.second->index(w)));
+    }
+    std::stable_sort(up.begin(), up.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for(const auto& u : up) {
+      const Vertex_handle w = other(u.second, v);
+      if(!this->voronoi_polygon(u.second, v, w, number, cells, ids)) continue;
+      if(u.first == none) out.faces.push_back(boundary_face(c1, ids));
+      else if(sites_[w->info()].ref == sites_[s].ref) out.flat.add(ids.data(), ids.size(), c1, u.first);
+      else out.faces.push_back(interface_face(c1, u.first, ids));
+    }
+  }
+
   // The lowest ball on whose sphere all four sites of cell c lie, -1 if none.
   int common_ball(Cell_handle c) const
   {
@@ -258,15 +285,14 @@ private:
     return id[std::size_t(hit.second - tris.begin())];
   }
 
-  void add_boundary_face(std::size_t c1, const std::vector<int>& ids)
+  Raw_face boundary_face(std::size_t c1, const std::vector<int>& ids) const
   {
     if(boundary_.empty()) throw std::runtime_error("a cell reaches outside the regions, but the model has no boundary");
     const std::size_t t = nearest(boundary_tree_, boundary_, boundary_id_, ids);
-    Raw_face f{ids, c1, -1, std::size_t(tri_patch_[t])};
-    faces_.push_back(std::move(f));
+    return Raw_face{ids, c1, -1, std::size_t(tri_patch_[t])};
   }
 
-  void add_interface_face(std::size_t c1, std::size_t c2, const std::vector<int>& ids)
+  Raw_face interface_face(std::size_t c1, std::size_t c2, const std::vector<int>& ids) const
   {
     Raw_face f{ids, c1, std::ptrdiff_t(c2), 0};
     if(!internal_.empty()) {
@@ -274,7 +300,7 @@ private:
       f.zone = tri_zone_[t];
       f.flip = newell_dot(ids, t) < 0;
     }
-    faces_.push_back(std::move(f));
+    return f;
   }
 
   // The face's area vector (Newell) dotted with triangle t's normal.

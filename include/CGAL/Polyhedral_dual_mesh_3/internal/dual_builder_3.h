@@ -146,6 +146,8 @@ private:
   using Base::registry_;
   using Base::faces_;
   using Base::cell_class_;
+  typedef typename Base::Star Star;
+  using Base::star;
   const Domain_3<EK>& d_;
   const std::vector<std::vector<Cone<EK> > >& pieces_;
   std::vector<std::size_t> cell_begin_;
@@ -178,56 +180,6 @@ private:
     std::size_t empty = 0;
     std::exception_ptr error;
   };
-  // The star of a site, in the order of CGAL's incident_cells()/adjacent_vertices()
-  // (the same traversal, without the marks those put into the triangulation, so
-  // that threads may share it).
-  struct Star
-  {
-    std::vector<Cell_handle> cells;                         // all incident cells
-    std::vector<std::pair<Vertex_handle, Cell_handle> > adj;  // each neighbour, with its first cell
-    std::vector<Cell_handle> stack;                         // scratch space
-  };
-
-  void star(Vertex_handle v, Star& st) const
-  {
-    // marks by cell index and site, this thread's own, cleared after use
-    thread_local std::vector<char> cell_seen, site_seen;
-    if(cell_seen.size() < this->cell_by_index_.size()) cell_seen.resize(this->cell_by_index_.size(), 0);
-    if(site_seen.size() < sites_.size()) site_seen.resize(sites_.size(), 0);
-    st.cells.clear();
-    st.adj.clear();
-    std::vector<Cell_handle>& stack = st.stack;
-    const Cell_handle d = v->cell();
-    stack.push_back(d);
-    st.cells.push_back(d);
-    cell_seen[d->info()] = 1;
-    do {
-      const Cell_handle c = stack.back();
-      stack.pop_back();
-      for(int i = 0; i < 4; ++i) {
-        if(c->vertex(i) == v) continue;
-        const Cell_handle next = c->neighbor(i);
-        if(cell_seen[next->info()]) continue;
-        cell_seen[next->info()] = 1;
-        stack.push_back(next);
-        st.cells.push_back(next);
-      }
-    } while(!stack.empty());
-    char infinite_seen = 0;
-    for(Cell_handle c : st.cells) {
-      cell_seen[c->info()] = 0;
-      for(int j = 0; j < 4; ++j) {
-        const Vertex_handle w = c->vertex(j);
-        if(w == v) continue;
-        char& seen = dt_.is_infinite(w) ? infinite_seen : site_seen[w->info()];
-        if(seen) continue;
-        seen = 1;
-        st.adj.emplace_back(w, c);
-      }
-    }
-    for(const auto& a : st.adj) if(!dt_.is_infinite(a.first)) site_seen[a.first->info()] = 0;
-  }
-
   void build_site(std::size_t s, const Bbox_3& box, Site_out& out) const
   {
     try {

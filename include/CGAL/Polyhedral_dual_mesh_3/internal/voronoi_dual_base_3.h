@@ -138,10 +138,12 @@ public:
   template <class Known>
   void group_cospherical_cells(const Known& known)
   {
-    std::size_t n = 0;
     cell_by_index_.clear();
     cell_by_index_.reserve(dt_.number_of_cells());
-    for(auto c : dt_.all_cell_handles()) { c->info() = n++; cell_by_index_.push_back(c); }
+    for(auto c : dt_.all_cell_handles()) cell_by_index_.push_back(c);
+    if(canonical_cell_order) sort_cells_by_sites();
+    const std::size_t n = cell_by_index_.size();
+    for(std::size_t i = 0; i < n; ++i) cell_by_index_[i]->info() = i;
     Big_vector<std::size_t> parent(n);        // union-find over the cells, by index
     for(std::size_t i = 0; i < n; ++i) parent[i] = i;
     auto find = [&](std::size_t i) {
@@ -173,6 +175,29 @@ public:
       while(parent[r] != r) r = parent[r];
       cell_class_[i] = r;
     }, 4096);
+  }
+
+  /// Number the cells by their sites (sorted site indices) rather than by where the
+  /// triangulation stores them. The storage order is fixed for a triangulation built by
+  /// insertion only; after vertices are removed it may depend on memory addresses, and
+  /// the numbering picks each class's vertex (among ulp-close circumcentres): set it to
+  /// get the same mesh run after run.
+  bool canonical_cell_order = false;
+
+  void sort_cells_by_sites()
+  {
+    typedef std::array<std::size_t, 4> Key;
+    std::vector<std::pair<Key, Cell_handle> > keyed;
+    keyed.reserve(cell_by_index_.size());
+    for(Cell_handle c : cell_by_index_) {
+      Key k;
+      for(int i = 0; i < 4; ++i)
+        k[std::size_t(i)] = dt_.is_infinite(c->vertex(i)) ? std::numeric_limits<std::size_t>::max() : c->vertex(i)->info();
+      std::sort(k.begin(), k.end());
+      keyed.emplace_back(k, c);
+    }
+    std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for(std::size_t i = 0; i < keyed.size(); ++i) cell_by_index_[i] = keyed[i].second;
   }
 
   /// Numbers the Voronoi vertex of every finite class up front, in the order of
@@ -557,6 +582,56 @@ protected:
   Flat_faces flat_;                            // face k of it is face faces_.size() + k
   std::size_t n_cells_ = 0;
   double spacing_ = 1;
+
+  // The star of a site, in the order of CGAL's incident_cells()/adjacent_vertices()
+  // (the same traversal, without the marks those put into the triangulation, so
+  // that threads may share it).
+  struct Star
+  {
+    std::vector<Cell_handle> cells;                         // all incident cells
+    std::vector<std::pair<Vertex_handle, Cell_handle> > adj;  // each neighbour, with its first cell
+    std::vector<Cell_handle> stack;                         // scratch space
+  };
+
+  void star(Vertex_handle v, Star& st) const
+  {
+    // marks by cell index and site, this thread's own, cleared after use
+    thread_local std::vector<char> cell_seen, site_seen;
+    if(cell_seen.size() < this->cell_by_index_.size()) cell_seen.resize(this->cell_by_index_.size(), 0);
+    if(site_seen.size() < sites_.size()) site_seen.resize(sites_.size(), 0);
+    st.cells.clear();
+    st.adj.clear();
+    std::vector<Cell_handle>& stack = st.stack;
+    const Cell_handle d = v->cell();
+    stack.push_back(d);
+    st.cells.push_back(d);
+    cell_seen[d->info()] = 1;
+    do {
+      const Cell_handle c = stack.back();
+      stack.pop_back();
+      for(int i = 0; i < 4; ++i) {
+        if(c->vertex(i) == v) continue;
+        const Cell_handle next = c->neighbor(i);
+        if(cell_seen[next->info()]) continue;
+        cell_seen[next->info()] = 1;
+        stack.push_back(next);
+        st.cells.push_back(next);
+      }
+    } while(!stack.empty());
+    char infinite_seen = 0;
+    for(Cell_handle c : st.cells) {
+      cell_seen[c->info()] = 0;
+      for(int j = 0; j < 4; ++j) {
+        const Vertex_handle w = c->vertex(j);
+        if(w == v) continue;
+        char& seen = dt_.is_infinite(w) ? infinite_seen : site_seen[w->info()];
+        if(seen) continue;
+        seen = 1;
+        st.adj.emplace_back(w, c);
+      }
+    }
+    for(const auto& a : st.adj) if(!dt_.is_infinite(a.first)) site_seen[a.first->info()] = 0;
+  }
 
   EPoint epoint(std::size_t s) const
   { const auto& p = sites_[s].point; return EPoint(p[0], p[1], p[2]); }
