@@ -321,6 +321,24 @@ inline std::vector<std::string> region_names(const Triangle_surface_3& s, const 
   return names;
 }
 
+// What the crust and general pipelines know of a model before sampling it: TetGen's
+// tetrahedralization of the surface (regions, point location), the feature edges and
+// smooth patches, and the curvature-aware spacing.
+struct Curved_model
+{
+  Background_mesh_3 bg;
+  Surface_features_3 features;
+  std::unique_ptr<Sizing_field_3> sizing;
+
+  Curved_model(const Triangle_surface_3& s, const Options& options, double h)
+    : bg(s), features(s, bg, options.feature_angle)
+  {
+    bg.build();
+    features.build();
+    sizing.reset(new Sizing_field_3(s, features, h, options.min_size > 0 ? options.min_size : h / 2));
+  }
+};
+
 template <class EK>
 Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Options& options, double h,
                                    Report& r, Real_timer& timer)
@@ -329,15 +347,14 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
   r.general_pipeline = true;
   progress("tetgen", 0);
-  Background_mesh_3 bg(surface);
-  bg.build();
-  Surface_features_3 features(surface, bg, options.feature_angle);
-  features.build();
+  const Curved_model model(surface, options, h);
+  const Background_mesh_3& bg = model.bg;
+  const Surface_features_3& features = model.features;
+  const Sizing_field_3& sizing = *model.sizing;
+  r.finest_size = sizing.finest();
   phase(r.time_classify);
 
   progress("sample", 0);
-  const Sizing_field_3 sizing(surface, features, h, options.min_size > 0 ? options.min_size : h / 2);
-  r.finest_size = sizing.finest();
   Surface_sampler_3 sampler(surface, features, bg, sizing);
   std::vector<Site> sites;
   sampler.sample_boundary(sites);
@@ -417,15 +434,14 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
   r.general_pipeline = true;
   progress("tetgen", 0);
-  Background_mesh_3 bg(surface);
-  bg.build();
-  Surface_features_3 features(surface, bg, options.feature_angle);
-  features.build();
+  const Curved_model model(surface, options, h);
+  const Background_mesh_3& bg = model.bg;
+  const Surface_features_3& features = model.features;
+  const Sizing_field_3& sizing = *model.sizing;
+  r.finest_size = sizing.finest();
   phase(r.time_classify);
 
   progress("sample", 0);
-  const Sizing_field_3 sizing(surface, features, h, options.min_size > 0 ? options.min_size : h / 2);
-  r.finest_size = sizing.finest();
   Crust_sampler_3 sampler(surface, features, bg, sizing);
   sampler.sample_balls();
   r.balls = sampler.balls().size();

@@ -827,31 +827,10 @@ int main(int argc, char** argv)
       PDM3_CHECK_MSG(m.region_names.size() == 2, std::to_string(m.region_names.size()) + " regions");
       PDM3_CHECK_MSG(q.non_closed_cells == 0 && q.negative_volume_cells == 0,
                      std::to_string(q.non_closed_cells) + " open cells, " + std::to_string(q.negative_volume_cells) + " negative");
-      // every cell in one region; each L-block has volume 3
-      std::vector<double> region_volume(2, 0);
-      std::vector<Vec> centre(m.faces.size()), area(m.faces.size());
-      for(std::size_t f = 0; f < m.faces.size(); ++f) face_geometry(m, m.faces[f], centre[f], area[f]);
-      for(std::size_t f = 0; f < m.faces.size(); ++f) {
-        const double v = (centre[f][0] * area[f][0] + centre[f][1] * area[f][1] + centre[f][2] * area[f][2]) / 3;
-        region_volume[std::size_t(m.cell_region[m.owner[f]])] += v;
-        if(f < m.neighbour.size()) region_volume[std::size_t(m.cell_region[m.neighbour[f]])] -= v;
-      }
-      for(double v : region_volume) PDM3_CHECK_MSG(std::abs(v - 3) < 1e-9 * 3, "region volume " + str(v) + ", expected 3");
-      // the interface is a faceZone of internal faces between the two regions, of the input's area
-      PDM3_CHECK_MSG(m.face_zones.size() == 1 && m.face_zones[0].name == "interface", "no interface faceZone");
-      double zone_area = 0;
-      for(std::size_t f : m.face_zones[0].faces) {
-        PDM3_CHECK(f < m.neighbour.size());
-        PDM3_CHECK(m.cell_region[m.owner[f]] != m.cell_region[m.neighbour[f]]);
-        zone_area += norm(area[f]);
-      }
-      const double input_area = input_patch_areas(checks).at("interface");
-      PDM3_CHECK_MSG(std::abs(zone_area - input_area) < 1e-9 * input_area, "interface area " + str(zone_area) + " vs " + str(input_area));
+      check_two_l_blocks(m, checks, 1e-9);     // region volumes and interface area exact
       check_with_openfoam(m, "mergedChecks_" + str(size));
       std::ostringstream os;
-      os << m.number_of_cells << " cells, region volumes " << str(region_volume[0]) << " " << str(region_volume[1])
-         << ", interface " << m.face_zones[0].faces.size() << " faces of area " << str(zone_area) << " (input " << str(input_area)
-         << "), max non-orthogonality " << str(q.max_non_orthogonality) << ", max skewness " << str(q.max_skewness) << ", "
+      os << m.number_of_cells << " cells, interface " << m.face_zones[0].faces.size() << " faces, max non-orthogonality " << str(q.max_non_orthogonality) << ", max skewness " << str(q.max_skewness) << ", "
          << r.flattened_faces << " faces flattened";
       return os.str();
     });

@@ -249,16 +249,6 @@ private:
     balls_.push_back({c, r, patch, n});
   }
 
-  Vec unit_normal(std::size_t t) const
-  {
-    const auto& T = s_.triangles[t];
-    const Vec &a = s_.points[T[0]], &b = s_.points[T[1]], &c = s_.points[T[2]];
-    const Vec u{{b[0] - a[0], b[1] - a[1], b[2] - a[2]}}, w{{c[0] - a[0], c[1] - a[1], c[2] - a[2]}};
-    Vec n{{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}};
-    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for(double& x : n) x /= l;
-    return n;
-  }
 
   bool overlaps(int i, int j) const
   {
@@ -420,7 +410,7 @@ private:
     if(r < smallest_ball * local) return;
     bool conflict = false;      // nor centres within `overlap` times its own radius
     grid_.for_each_near(p, [&](int m) { conflict = conflict || squared(p, balls_[std::size_t(m)].c) < overlap * overlap * r * r; });
-    if(!conflict) add_ball(p, r, patch, unit_normal(triangle));
+    if(!conflict) add_ball(p, r, patch, f_.unit_normal(int(triangle)));
   }
 
   void add_interior(const Vec& p, std::vector<Site>& out) const

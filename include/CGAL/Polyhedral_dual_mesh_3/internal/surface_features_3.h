@@ -58,6 +58,18 @@ public:
   const std::map<std::pair<int, int>, std::vector<int> >& edge_triangles() const { return edge_triangles_; }
   bool is_feature_edge(int a, int b) const { return feature_.count({std::min(a, b), std::max(a, b)}) != 0; }
 
+  /// The unit normal of input triangle t (as oriented in the input).
+  Vec unit_normal(int t) const
+  {
+    const auto& T = s_.triangles[std::size_t(t)];
+    const Vec &a = s_.points[T[0]], &b = s_.points[T[1]], &c = s_.points[T[2]];
+    const Vec u{{b[0] - a[0], b[1] - a[1], b[2] - a[2]}}, w{{c[0] - a[0], c[1] - a[1], c[2] - a[2]}};
+    Vec n{{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}};
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for(double& x : n) x /= l;
+    return n;
+  }
+
   void build()
   {
     build_edge_map();
@@ -76,16 +88,6 @@ private:
 
   IK::Point_3 P(int v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
 
-  Vec unit_normal(int t) const
-  {
-    const auto& T = s_.triangles[std::size_t(t)];
-    const Vec &a = s_.points[T[0]], &b = s_.points[T[1]], &c = s_.points[T[2]];
-    const Vec u{{b[0] - a[0], b[1] - a[1], b[2] - a[2]}}, w{{c[0] - a[0], c[1] - a[1], c[2] - a[2]}};
-    Vec n{{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}};
-    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for(double& x : n) x /= l;
-    return n;
-  }
 
   int apex(int t, int a, int b) const
   {
