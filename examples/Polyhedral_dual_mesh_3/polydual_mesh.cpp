@@ -326,12 +326,11 @@ int main(int argc, char** argv)
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
               << report.concave_edges << " concave), " << report.model_vertices << " model vertices; "
               << report.sites << " sites, " << report.tetrahedra << " Delaunay tetrahedra"
-              << (report.general_pipeline ? "; finest spacing " + std::to_string(report.finest_size) + ", "
-                                                  + std::to_string(report.flattened_faces) + " rejected faces flattened"
-                                                  + (report.balls ? ", " + std::to_string(report.balls) + " surface balls, "
-                                                     + std::to_string(report.uncovered_points) + " surface points uncovered, "
-                                                     + std::to_string(report.removed_sites) + " sites removed" : std::string())
-                                              : "")
+              << (!report.general_pipeline ? std::string()
+                  : "; finest spacing " + std::to_string(report.finest_size) + ", "
+                    + (report.balls ? std::to_string(report.balls) + " surface balls, " + std::to_string(report.uncovered_points)
+                                        + " surface points uncovered, " + std::to_string(report.removed_sites) + " sites removed"
+                                    : std::to_string(report.flattened_faces) + " rejected faces flattened"))
               << "\n"
               << "time: classify " << report.time_classify << " s, sample " << report.time_sample << " s, delaunay "
               << report.time_delaunay << " s, cells " << report.time_cells << " s, assemble " << report.time_assemble << " s\n";
