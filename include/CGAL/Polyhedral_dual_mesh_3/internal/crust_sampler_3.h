@@ -419,10 +419,9 @@ private:
     if(region >= 0) out.push_back({p, Site::INTERIOR, region});
   }
 
-public:
-  /// The region of an interior site at p, or -1 where p may not be one: outside
-  /// the regions, or within `lattice_margin` local spacings of a ball (it would
-  /// take part of the surface from the seeds).
+  // The region of an interior site at p, or -1 where p may not be one: outside
+  // the regions, or within `lattice_margin` local spacings of a ball (it would
+  // take part of the surface from the seeds).
   int admissible_region(const Vec& p) const
   {
     const double margin = lattice_margin * size_(p);
@@ -432,18 +431,6 @@ public:
       near = near || squared(p, b.c) < (b.r + margin) * (b.r + margin);
     });
     return near ? -1 : region_at(p);
-  }
-
-  /// Is p within `reach` local spacings of a ball's sphere?
-  bool near_balls(const Vec& p, double reach) const
-  {
-    const double d = reach * size_(p);
-    bool near = false;
-    grid_.for_each_near(p, [&](int m) {
-      const Crust_ball& b = balls_[std::size_t(m)];
-      near = near || squared(p, b.c) < (b.r + d) * (b.r + d);
-    });
-    return near;
   }
 };
 
