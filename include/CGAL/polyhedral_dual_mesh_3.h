@@ -337,7 +337,31 @@ struct Curved_model
     features.build();
     sizing.reset(new Sizing_field_3(s, features, h, options.min_size > 0 ? options.min_size : h / 2));
   }
+
+  /// The model's part of the report: features, background, regions and their volume.
+  void report(const Triangle_surface_3& s, Report& r) const
+  {
+    std::size_t concave = 0;
+    for(const auto& c : features.concave) concave += (c.a >= 0);
+    r.model_faces = std::size_t(features.number_of_patches);
+    r.model_edges = features.chains.size();
+    r.concave_edges = concave;
+    r.model_vertices = features.corners.size();
+    r.background_tetrahedra = bg.tets.size();
+    r.regions = std::size_t(bg.number_of_regions);
+    r.domain_volume = regions_volume(s, bg);
+  }
 };
+
+// The mesh's cell regions from the builder's, through its dense renumbering (cells
+// left without faces go).
+template <class Builder>
+void assign_cell_regions(const Builder& builder, Polyhedral_mesh_3& mesh)
+{
+  const std::vector<std::size_t> dense = builder.dense_cells();
+  mesh.cell_region.assign(mesh.number_of_cells, 0);
+  for(std::size_t c = 0; c < dense.size(); ++c) mesh.cell_region[dense[c]] = builder.cell_regions()[c];
+}
 
 template <class EK>
 Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Options& options, double h,
@@ -384,23 +408,13 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
 
   Polyhedral_mesh_3 mesh = builder.assemble(patch_names, zone_names);
   mesh.region_names = region_names(surface, bg);
-  const std::vector<std::size_t> dense = builder.dense_cells();
-  mesh.cell_region.assign(mesh.number_of_cells, 0);
-  for(std::size_t c = 0; c < dense.size(); ++c) mesh.cell_region[dense[c]] = builder.cell_regions()[c];
+  assign_cell_regions(builder, mesh);
   r.flattened_faces = Skewed_face_collapser(mesh, 3.75).run();
   phase(r.time_assemble);
 
-  std::size_t concave = 0;
-  for(const auto& c : features.concave) concave += (c.a >= 0);
-  r.model_faces = std::size_t(features.number_of_patches);
-  r.model_edges = features.chains.size();
-  r.concave_edges = concave;
-  r.model_vertices = features.corners.size();
+  model.report(surface, r);
   r.sites = sites.size();
   r.tetrahedra = builder.triangulation().number_of_finite_cells();
-  r.background_tetrahedra = bg.tets.size();
-  r.regions = std::size_t(bg.number_of_regions);
-  r.domain_volume = regions_volume(surface, bg);
   r.cut_sites = builder.number_of_cut_cells();
   return mesh;
 }
@@ -485,9 +499,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
     r.time_cells += timer.time(); timer.reset();
     progress("assemble", 0);
     mesh = builder.assemble(patch_names, zone_names);
-    const std::vector<std::size_t> dense = builder.dense_cells();    // cells rounding left without faces go
-    mesh.cell_region.assign(mesh.number_of_cells, 0);
-    for(std::size_t c = 0; c < dense.size(); ++c) mesh.cell_region[dense[c]] = builder.cell_regions()[c];
+    assign_cell_regions(builder, mesh);
     if(round == crust_mending_rounds) break;
     std::vector<char> remove;
     const std::size_t n = mark_sites_of_rejected_faces(mesh, builder.site_of_cell(), sites, site_balls,
@@ -503,15 +515,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   mesh.region_names = region_names(surface, bg);
   r.time_assemble += timer.time(); timer.reset();
 
-  r.model_faces = std::size_t(features.number_of_patches);
-  r.model_edges = features.chains.size();
-  std::size_t concave = 0;
-  for(const auto& c : features.concave) concave += (c.a >= 0);
-  r.concave_edges = concave;
-  r.model_vertices = features.corners.size();
-  r.background_tetrahedra = bg.tets.size();
-  r.regions = std::size_t(bg.number_of_regions);
-  r.domain_volume = regions_volume(surface, bg);
+  model.report(surface, r);
   return mesh;
 }
 
