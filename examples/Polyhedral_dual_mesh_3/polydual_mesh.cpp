@@ -330,6 +330,7 @@ int main(int argc, char** argv)
                   : "; finest spacing " + std::to_string(report.finest_size) + ", "
                     + (report.balls ? std::to_string(report.balls) + " surface balls, " + std::to_string(report.uncovered_points)
                                         + " surface points uncovered, " + std::to_string(report.removed_sites) + " sites removed"
+                                        + (report.unmerged_assembly ? " (vertices within rounding kept apart: merging them broke a cell)" : "")
                                     : std::to_string(report.flattened_faces) + " rejected faces flattened"))
               << "\n"
               << "time: classify " << report.time_classify << " s, sample " << report.time_sample << " s, delaunay "

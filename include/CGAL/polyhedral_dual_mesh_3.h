@@ -96,6 +96,7 @@ struct Report
   std::size_t balls = 0;            ///< crust pipeline: surface balls
   std::size_t uncovered_points = 0; ///< crust pipeline: surface candidates no ball covers
   std::size_t removed_sites = 0;    ///< crust pipeline: sites removed to mend faces OpenFOAM would reject
+  bool unmerged_assembly = false;   ///< crust pipeline: merging the vertices within rounding of each other broke a cell, so only equal ones were
   double domain_volume = 0;         ///< the volume of the meshed regions, from the input triangles
   bool general_pipeline = false;
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
@@ -330,12 +331,16 @@ struct Curved_model
   Surface_features_3 features;
   std::unique_ptr<Sizing_field_3> sizing;
 
-  Curved_model(const Triangle_surface_3& s, const Options& options, double h)
+  // `thin_walls`: the spacing also follows the thickness of the solid and of its gaps,
+  // down to H/16 (the crust's balls of two sides must not meet); else only the curvature.
+  Curved_model(const Triangle_surface_3& s, const Options& options, double h, bool thin_walls)
     : bg(s), features(s, bg, options.feature_angle)
   {
     bg.build();
     features.build();
-    sizing.reset(new Sizing_field_3(s, features, h, options.min_size > 0 ? options.min_size : h / 2));
+    const double h_min = options.min_size > 0 ? options.min_size : h / 2;
+    sizing.reset(new Sizing_field_3(s, features, h, h_min, thin_walls && !(options.min_size > 0) ? h / 16 : h_min,
+                                    thin_walls));
   }
 
   /// The model's part of the report: features, background, regions and their volume.
@@ -371,7 +376,7 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
   r.general_pipeline = true;
   progress("tetgen", 0);
-  const Curved_model model(surface, options, h);
+  const Curved_model model(surface, options, h, false);
   const Background_mesh_3& bg = model.bg;
   const Surface_features_3& features = model.features;
   const Sizing_field_3& sizing = *model.sizing;
@@ -453,7 +458,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
   r.general_pipeline = true;
   progress("tetgen", 0);
-  const Curved_model model(surface, options, h);
+  const Curved_model model(surface, options, h, true);
   const Background_mesh_3& bg = model.bg;
   const Surface_features_3& features = model.features;
   const Sizing_field_3& sizing = *model.sizing;
@@ -478,7 +483,6 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   remove_duplicate_sites(sites);
   sort_sites_along_hilbert_curve(sites);
   phase(r.time_sample);
-
   std::vector<int> tri_patch, tri_zone;
   std::vector<std::string> patch_names, zone_names;
   patches_and_zones(surface, bg, tri_patch, tri_zone, patch_names, zone_names);
@@ -509,6 +513,13 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
     r.removed_sites += n;
     builder.remove_sites(remove);
     r.time_delaunay += timer.time(); timer.reset();
+  }
+  std::string problem;
+  if(!check_mesh_topology(mesh, problem)) {     // rounding merged vertices into a knot: merge only equal ones
+    builder.merge_mode = Voronoi_dual_base_3<EK>::Merge::EQUAL;
+    mesh = builder.assemble(patch_names, zone_names);
+    assign_cell_regions(builder, mesh);
+    r.unmerged_assembly = true;
   }
   r.tetrahedra = builder.triangulation().number_of_finite_cells();
   r.sites = builder.triangulation().number_of_vertices();

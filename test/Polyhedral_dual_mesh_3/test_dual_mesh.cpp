@@ -329,8 +329,9 @@ void face_geometry(const PDM::Polyhedral_mesh_3& m, const std::vector<std::size_
 /// Checks everything required of every mesh (`require_convex`: also every cell convex); the
 /// failed conditions are collected in the result's `errors`.
 Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surface_3& surface, bool require_convex,
-                      double tolerance = 1e-9)
+                      double tolerance = 1e-9, double area_tolerance = -1)
 {
+  if(area_tolerance < 0) area_tolerance = tolerance;
   Mesh_stats st;
   // Structural conditions abort at once; the others are all evaluated, then reported together.
   std::vector<std::string> errors;
@@ -421,10 +422,12 @@ Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surfa
     st.min_cell_volume = std::min(st.min_cell_volume, volume);
     st.volume += volume;
 
-    // convexity: every point of the cell on the inner side of every face plane
+    // convexity: every point of the cell on the inner side of every face plane (but the
+    // planes of faces below 1e-9 of the cell's area, which their points' rounding decides)
     double worst = 0;
     for(std::size_t f : faces_of[c])
     {
+      if(!(norm(fa[f]) > 1e-9 * sum_mag)) continue;
       const Vec n = mul(((m.owner[f] == c) ? 1.0 : -1.0) / norm(fa[f]), fa[f]);
       for(const Vec& p : cp) worst = std::max(worst, dot(n, sub(p, fc[f])) / size);
     }
@@ -505,7 +508,7 @@ Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surfa
   {
     const double e = std::abs(mesh_areas[a.first] - a.second) / a.second;
     st.max_patch_area_error = std::max(st.max_patch_area_error, e);
-    PDM3_EXPECT_MSG(e <= tolerance, "patch '" + a.first + "' area " + str(mesh_areas[a.first]) + " vs input "
+    PDM3_EXPECT_MSG(e <= area_tolerance, "patch '" + a.first + "' area " + str(mesh_areas[a.first]) + " vs input "
                                 + str(a.second) + ", relative error " + str(e));
   }
 #undef PDM3_EXPECT_MSG
@@ -923,17 +926,18 @@ int main(int argc, char** argv)
 
   // (2c) the crust pipeline: whole Voronoi cells of seeds in pairs across the surface. Every
   // cell convex to 1e-9 of its size and every face planar (warpage below 1e-6 degrees), on
-  // flat, curved and two-region models; volume and patch areas within the boundary's faceting
-  // (vertices on the surface, faces its chords); checkMesh says Mesh OK.
+  // flat, curved and two-region models; the volume within 0.5% (the boundary's chords, moved
+  // out by their mean sag, balance the surface) and patch areas within the faceting of the
+  // feature curves that bound them (2%); checkMesh says Mesh OK.
   {
     struct Crust_case { std::string file; double tolerance; std::vector<PDM::Triangle_surface_3::Region_seed> seeds; };
     const std::vector<Crust_case> crust_cases = {
       {"box/box.stl", 3e-3, {}},
       {"cavityClipped/cavityClipped.stl", 3e-3, {}},
       {"mergedChecks/mergedChecks.stl", 6e-3, {{"check1", {{0.5, 0.5, 0.5}}}, {"check2", {{2.5, 1.5, 0.5}}}}},
-      {"octantCutSphere/octantCutSphere.stl", 3e-2, {}},
-      {"mergedPipes/mergedPipes.stl", 4e-2, {}},
-      {"external/fandisk.off", 3e-2, {}},
+      {"octantCutSphere/octantCutSphere.stl", 5e-3, {}},
+      {"mergedPipes/mergedPipes.stl", 5e-3, {}},
+      {"external/fandisk.off", 5e-3, {}},
     };
     for(const Crust_case& cc : crust_cases) {
       const std::string path = geometry + "/" + cc.file;
@@ -946,7 +950,7 @@ int main(int argc, char** argv)
         PDM::Report r;
         const PDM::Polyhedral_mesh_3 m = mesh(s, 0, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::CRUST);
         const bool regions = !cc.seeds.empty();     // volume and areas per region below
-        Mesh_stats st = check_mesh(m, s, true, regions ? 1.0 : cc.tolerance);
+        Mesh_stats st = check_mesh(m, s, true, regions ? 1.0 : cc.tolerance, regions ? 1.0 : std::max(cc.tolerance, 2e-2));
         const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
         if(regions) also(st, [&]() { check_two_l_blocks(m, s, cc.tolerance); });
         also(st, [&]() {
@@ -1044,6 +1048,24 @@ int main(int argc, char** argv)
     PDM3_CHECK_MSG(axis > 0.95 && axis <= 1.0, "spacing on the axis " + str(axis));     // graded: 0.5 + 0.5 * 1
     PDM3_CHECK(far == 1.0 && !size.uniform() && std::abs(size.finest() - 0.5) < 0.01);
     return "vertices " + str(lo) + " to " + str(hi) + ", beside the wall " + str(side) + ", on the axis " + str(axis);
+  });
+
+  // A plate 2 x 2 x 0.1 at H = 0.5: the spacing follows its thickness (0.4 of it), and the
+  // crust's cells of the two faces do not meet: the volume is the plate's.
+  run_case("thin plate at H = 5 thicknesses (spacing by thickness, crust pipeline)", [&]() {
+    const PDM::Triangle_surface_3 plate = prism({{{-1, -1}}, {{1, -1}}, {{1, 1}}, {{-1, 1}}}, 0, 0.1);
+    PDM::internal::Background_mesh_3 bg(plate);
+    bg.build();
+    PDM::internal::Surface_features_3 features(plate, bg, 30);
+    features.build();
+    const PDM::internal::Sizing_field_3 size(plate, features, 0.5, 0.25, 0.5 / 16, true);
+    double hi = 0;     // on both faces, away from the vertices: 0.04, plus the grading between sources
+    for(double x : {-0.7, 0.1, 0.45}) for(double z : {0.0, 0.1}) hi = std::max(hi, size({{x, 0.3 * x + 0.05, z}}));
+    PDM3_CHECK_MSG(hi <= 0.06, "spacing on the faces up to " + str(hi));
+    PDM::Report r;
+    const PDM::Polyhedral_mesh_3 m = mesh(plate, 0.5, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::CRUST);
+    Mesh_stats st = check_mesh(m, plate, true, 5e-3, 2e-2);
+    return require(st, describe(st) + ", spacing on the faces " + str(hi));
   });
 
   struct Built

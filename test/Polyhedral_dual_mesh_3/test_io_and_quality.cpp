@@ -113,6 +113,25 @@ void test_unit_cube()
   PDM::print_mesh_quality(std::cout, q, cube);
 }
 
+// Warpage: a square with one corner lifted by d is warped by atan(d / 4 / half diagonal); a
+// planar pentagon with an edge of 1e-12 whose end carries rounding noise is not warped.
+void test_warpage()
+{
+  namespace I = CGAL::Polyhedral_dual_meshes_3::internal;
+  PDM::Polyhedral_mesh_3 m;
+  const double d = 1e-3;
+  m.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{1, 1, d}}, {{0, 1, 0}}};
+  std::vector<std::size_t> quad{0, 1, 2, 3};
+  I::Vec3 c, a;
+  I::face_centre_and_area(m, quad, c, a);
+  const double expected = std::atan2(0.25 * d, std::sqrt(0.5)) * 180 / 3.14159265358979323846;
+  PDM3_CHECK(std::abs(I::face_warpage(m, quad, a) - expected) < 1e-3 * expected);   // every corner d / 4 off the plane
+  m.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{1 + 1e-12, 1e-12, 3e-16}}, {{1, 1, 0}}, {{0, 1, 0}}};
+  std::vector<std::size_t> pentagon{0, 1, 2, 3, 4};
+  I::face_centre_and_area(m, pentagon, c, a);
+  PDM3_CHECK(I::face_warpage(m, pentagon, a) < 1e-12);
+}
+
 void test_two_hexes()
 {
   const PDM::Polyhedral_mesh_3 block = make_block(2);
@@ -786,6 +805,7 @@ int main(int argc, char** argv)
   test_huge_page_allocator();
   test_unit_cube();
   test_two_hexes();
+  test_warpage();
   test_wrong_orientation();
   test_readers(dir);
   test_tetgen_readers(dir);

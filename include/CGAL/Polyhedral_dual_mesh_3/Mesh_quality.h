@@ -40,7 +40,7 @@ struct Mesh_quality
   double max_non_orthogonality = 0;      ///< degrees
   double average_non_orthogonality = 0;  ///< degrees, over internal faces
   double max_skewness = 0;
-  double max_warpage = 0;                ///< degrees: max angle between a fan triangle's normal and the face normal
+  double max_warpage = 0;                ///< degrees: the largest angle under which a face's points leave its plane
   std::size_t concave_cells = 0, non_closed_cells = 0, negative_volume_cells = 0, wrongly_oriented_faces = 0;
   std::vector<double> patch_area;        ///< one per patch, same order as `Polyhedral_mesh_3::patches`
 };
@@ -78,20 +78,23 @@ inline void face_centre_and_area(const Polyhedral_mesh_3& mesh, const std::vecto
   area = g.area;
 }
 
-/// Max angle between the normals of the fan triangles (around the average point) and the face normal.
+/// The angle under which the face's points leave its plane (through its average point,
+/// normal to its area vector): the largest distance to the plane over the largest
+/// distance from the average point, as an angle. Unlike the fan triangles' normals, this
+/// does not turn with the rounding of a very short edge.
 inline double face_warpage(const Polyhedral_mesh_3& mesh, const std::vector<std::size_t>& f, const Vec3& area)
 {
-  if(f.size() == 3 || norm(area) == 0) return 0;
-  const Vec3 average = face_average_point(mesh, f);
-  double worst = 0;
-  for(std::size_t i = 0; i < f.size(); ++i)
+  const double a = norm(area);
+  if(f.size() == 3 || a == 0) return 0;
+  const Vec3 average = face_average_point(mesh, f), n = (1.0 / a) * area;
+  double off = 0, radius = 0;
+  for(std::size_t id : f)
   {
-    const Vec3& here = mesh.points[f[i]];
-    const Vec3& next = mesh.points[f[(i + 1) % f.size()]];
-    const Vec3 n = cross(next - here, average - here);
-    if(norm(n) > 0) worst = std::max(worst, angle_degrees(n, area));
+    const Vec3 d = mesh.points[id] - average;
+    off = std::max(off, std::abs(dot(d, n)));
+    radius = std::max(radius, norm(d));
   }
-  return worst;
+  return radius > 0 ? std::atan2(off, radius) * 180.0 / 3.14159265358979323846 : 0.0;
 }
 
 struct Mesh_geometry
@@ -215,12 +218,13 @@ inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, M
     for(std::size_t id : cell_points)
       for(int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], mesh.points[id][i]); hi[i] = std::max(hi[i], mesh.points[id][i]); }
     const double tolerance = 1e-9 * (cell_points.empty() ? 0. : norm(hi - lo));   // of the cell size
+    const double tiny_face = 1e-9;     // of the cell's surface area
     bool concave = false;
     for(std::size_t k = 0; k < faces_of[c].size() && !concave; ++k)
     {
       const std::size_t f = faces_of[c][k];
       const double mag_area = norm(g.face_areas[f]);
-      if(mag_area == 0) continue;
+      if(!(mag_area > tiny_face * sum_mag[c])) continue;     // its points' rounding decides its plane
       const Vec3 normal = ((mesh.owner[f] == c) ? 1.0 : -1.0) / mag_area * g.face_areas[f];
       const std::vector<std::size_t>& own_points = mesh.faces[f];
       for(std::size_t id : cell_points)
@@ -403,7 +407,10 @@ by pyramids around the average of the face centres, non-orthogonality, skewness 
 pyramids as in `primitiveMeshCheck`). A cell is not closed if the norm of the sum of its
 outward face area vectors exceeds 1e-6 times the sum of their norms; it is concave if a
 point of the cell lies outside the plane of one of its faces (not holding that point) by
-more than 1e-9 of its bounding-box diagonal. Expects `check_mesh_topology()` to pass.
+more than 1e-9 of its bounding-box diagonal. Faces of less than 1e-9 of the cell's surface
+area are not tested against: the rounding of their points decides their plane (a Voronoi
+edge of length 1e-10 turns a face's normal by degrees); a reflex edge is still found from
+the larger of its two faces. Expects `check_mesh_topology()` to pass.
 */
 inline Mesh_quality compute_mesh_quality(const Polyhedral_mesh_3& mesh)
 {

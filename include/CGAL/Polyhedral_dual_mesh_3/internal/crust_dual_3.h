@@ -79,6 +79,9 @@ public:
     this->triangulate_sites();
     this->spacing_ = h_;
     this->canonical_cell_order = true;     // vertices are removed between rounds
+    // The cells are whole convex Voronoi cells: their vertices within the rounding
+    // tolerance merge only along the cells' edges (an edge contracts), never across.
+    this->merge_mode = Base::Merge::EDGES;
     removed_.assign(sites_.size(), 0);
     number_cells();
   }

@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_CRUST_SAMPLER_3_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/ball_grid_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/graded_lattice_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sizing_field_3.h>
@@ -19,6 +20,7 @@
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 
 #include <algorithm>
 #include <array>
@@ -40,35 +42,6 @@ struct Crust_ball
   double r;
   int patch;
   std::array<double, 3> n;    // unit normal of the triangle a patch ball lies on; 0 on features
-};
-
-/// Balls in a hash grid whose cells are twice the largest radius: every ball
-/// that contains a point, or overlaps a ball, lies in the 27 cells around it.
-class Ball_grid
-{
-public:
-  typedef std::array<double, 3> Vec;
-  explicit Ball_grid(double largest_radius) : cell_(2 * largest_radius) {}
-
-  void insert(int id, const Vec& c) { cells_[key(c)].push_back(id); }
-
-  template <class Fn>
-  void for_each_near(const Vec& p, const Fn& fn) const
-  {
-    const long cx = index(p[0]), cy = index(p[1]), cz = index(p[2]);
-    for(long x = cx - 1; x <= cx + 1; ++x) for(long y = cy - 1; y <= cy + 1; ++y) for(long z = cz - 1; z <= cz + 1; ++z) {
-      auto it = cells_.find(pack(x, y, z));
-      if(it != cells_.end()) for(int b : it->second) fn(b);
-    }
-  }
-
-private:
-  double cell_;
-  std::unordered_map<std::uint64_t, std::vector<int> > cells_;
-  long index(double x) const { return long(std::floor(x / cell_)); }
-  static std::uint64_t pack(long x, long y, long z)
-  { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
-  std::uint64_t key(const Vec& p) const { return pack(index(p[0]), index(p[1]), index(p[2])); }
 };
 
 /// The sites of the crust construction (VoroCrust, Abdelkader et al. 2018/2020):
@@ -95,6 +68,7 @@ public:
   int max_feature_overlaps = 2;    // a patch ball overlaps at most this many feature balls
   double feature_ball = 1.0;       // corner and feature-chain balls: this times the local spacing
   double seed_merge = 1e-9;        // seeds nearer than this times the finest spacing are one (rounding)
+  double sag_threshold = 1e-6;     // a ball does not move for a chord sag below this times its radius (a plane's rounding)
 
   Crust_sampler_3(const Triangle_surface_3& s, const Surface_features_3& f, const Background_mesh_3& bg,
                   const Sizing_field_3& size)
@@ -116,6 +90,7 @@ public:
     for(int c : f_.corners) sample_corner(c);
     for(std::size_t c = 0; c < f_.chains.size(); ++c) sample_chain(f_.chains[c]);
     sample_patches();
+    balance_chord_sag();
   }
 
   /// A corner of the union of the balls: its region (-1 outside) and the balls
@@ -134,7 +109,7 @@ public:
     std::vector<int> near;
     for(std::size_t i = 0; i < balls_.size(); ++i) {
       near.clear();
-      grid_.for_each_near(balls_[i].c, [&](int j) { if(std::size_t(j) > i && overlaps(int(i), j)) near.push_back(j); });
+      grid_.for_each_near(balls_[i].c, balls_[i].r, [&](int j) { if(std::size_t(j) > i && overlaps(int(i), j)) near.push_back(j); });
       std::sort(near.begin(), near.end());
       for(std::size_t a = 0; a < near.size(); ++a)
         for(std::size_t b = a + 1; b < near.size(); ++b) {
@@ -166,7 +141,7 @@ public:
         const Vec p{{b.c[0] + side * d * b.n[0], b.c[1] + side * d * b.n[1], b.c[2] + side * d * b.n[2]}};
         const int region = admissible_region(p);
         if(region < 0 || too_near(anchors, anchor_points, p, anchor_spacing * size_(p))) continue;
-        anchors.insert(int(anchor_points.size()), p);
+        anchors.insert(int(anchor_points.size()), p, anchor_spacing * size_(p));   // found by the queries below
         anchor_points.push_back(p);
         out.push_back({p, Site::INTERIOR, region});
       }
@@ -192,6 +167,8 @@ public:
 private:
   typedef std::vector<IK::Segment_3>::const_iterator Seg_it;
   typedef AABB_tree<AABB_traits<IK, AABB_segment_primitive<IK, Seg_it> > > Segment_tree;
+  typedef std::vector<IK::Triangle_3>::const_iterator Tri_it;
+  typedef AABB_tree<AABB_traits<IK, AABB_triangle_primitive<IK, Tri_it> > > Triangle_tree;
 
   const Triangle_surface_3& s_;
   const Surface_features_3& f_;
@@ -214,7 +191,7 @@ private:
     void insert(const Vec& q, const std::array<int, 3>& on)
     {
       int found = -1;
-      grid.for_each_near(q, [&](int k) { if(found < 0 && squared(q, seeds[std::size_t(k)].point) < tol * tol) found = k; });
+      grid.for_each_near(q, tol, [&](int k) { if(found < 0 && squared(q, seeds[std::size_t(k)].point) < tol * tol) found = k; });
       if(found < 0) {
         found = int(seeds.size());
         grid.insert(found, q);
@@ -245,7 +222,7 @@ private:
 
   void add_ball(const Vec& c, double r, int patch, const Vec& n = Vec{{0, 0, 0}})
   {
-    grid_.insert(int(balls_.size()), c);
+    grid_.insert(int(balls_.size()), c, r);
     balls_.push_back({c, r, patch, n});
   }
 
@@ -259,7 +236,7 @@ private:
   static bool too_near(const Ball_grid& grid, const std::vector<Vec>& pts, const Vec& p, double d)
   {
     bool near = false;
-    grid.for_each_near(p, [&](int k) { near = near || squared(p, pts[std::size_t(k)]) < d * d; });
+    grid.for_each_near(p, d, [&](int k) { near = near || squared(p, pts[std::size_t(k)]) < d * d; });
     return near;
   }
 
@@ -267,7 +244,7 @@ private:
   bool covered(const Vec& q, const std::array<int, 3>& on) const
   {
     bool in = false;
-    grid_.for_each_near(q, [&](int m) {
+    grid_.for_each_near(q, 0.0, [&](int m) {
       if(in || m == on[0] || m == on[1] || m == on[2]) return;
       const Crust_ball& b = balls_[std::size_t(m)];
       in = squared(q, b.c) < b.r * b.r * (1 - 1e-10);
@@ -297,6 +274,52 @@ private:
     for(int s = 0; s < 2; ++s)
       for(int k = 0; k < 3; ++k) p[s][k] = A.c[k] + x * ex[k] + y * ey[k] + (s ? -z : z) * ez[k];
     return true;
+  }
+
+  // The mesh's boundary is the fan of triangles through the ball centres: on a
+  // curved patch it lies inside the surface where the surface is convex (outside
+  // where concave), by 1/3 of its edges' sags on average over a triangle (for a
+  // quadratic surface, the error of the linear interpolant is 4 l_i l_j s_ij
+  // summed over the edges, l the barycentric coordinates, s_ij the edge's sag at
+  // its midpoint). Moving each patch ball's centre along its normal by the mean
+  // sag of its edges to balls of its patch (the edges of the seeds' triples)
+  // cancels that on average: the enclosed volume is then right to the next order
+  // and the distance to the surface falls by a quarter. Feature balls stay on the
+  // feature edges; planar patches have no sag and do not move.
+  void balance_chord_sag()
+  {
+    std::vector<IK::Triangle_3> tris;
+    for(const auto& T : s_.triangles) tris.emplace_back(P(T[0]), P(T[1]), P(T[2]));
+    Triangle_tree surface(tris.begin(), tris.end());
+    surface.accelerate_distance_queries();
+    std::vector<double> sum(balls_.size(), 0.0);
+    std::vector<int> count(balls_.size(), 0);
+    std::vector<std::pair<int, int> > edges;
+    for(const Seed& seed : seeds())
+      for(std::size_t a = 0; a < seed.balls.size(); ++a)
+        for(std::size_t b = a + 1; b < seed.balls.size(); ++b) edges.emplace_back(seed.balls[a], seed.balls[b]);
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    for(const auto& e : edges) {
+      const Crust_ball &A = balls_[std::size_t(e.first)], &B = balls_[std::size_t(e.second)];
+      if(A.patch < 0 || A.patch != B.patch) continue;
+      const Vec m = lerp(A.c, B.c, 0.5);
+      const IK::Point_3 q = surface.closest_point(IK::Point_3(m[0], m[1], m[2]));
+      const Vec d{{q.x() - m[0], q.y() - m[1], q.z() - m[2]}};
+      for(int i : {e.first, e.second}) {
+        const Vec& n = balls_[std::size_t(i)].n;
+        sum[std::size_t(i)] += d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+        ++count[std::size_t(i)];
+      }
+    }
+    grid_ = Ball_grid(size_.size());
+    for(std::size_t i = 0; i < balls_.size(); ++i) {
+      Crust_ball& b = balls_[i];
+      const double shift = count[i] > 0 ? sum[i] / count[i] : 0.0;
+      if(std::abs(shift) > sag_threshold * b.r)      // rounding on a plane: no shift
+        for(int k = 0; k < 3; ++k) b.c[k] += shift * b.n[k];
+      grid_.insert(int(i), b.c, b.r);
+    }
   }
 
   void sample_corner(int v)
@@ -340,26 +363,31 @@ private:
   static Vec lerp(const Vec& a, const Vec& b, double t)
   { return {{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])}}; }
 
-  // Candidates on a grid of spacing 1/5 of the local spacing on every triangle,
-  // in a fixed pseudo-random order; each becomes a ball where no ball is near.
+  // Candidates at the centroids of a split of every triangle into pieces at most 2/5
+  // of the local spacing long (split in four while longer: fine only where the field
+  // is), in a fixed pseudo-random order; each becomes a ball where no ball is near.
   void sample_patches()
   {
     struct Candidate { Vec p; int patch; std::size_t triangle; };
     std::vector<Candidate> cand;
+    std::vector<std::array<Vec, 3> > stack;
     for(std::size_t t = 0; t < s_.triangles.size(); ++t) {
       const auto& T = s_.triangles[t];
-      const Vec &a = s_.points[T[0]], &b = s_.points[T[1]], &c = s_.points[T[2]];
-      const double step = 0.2 * std::min({size_(a), size_(b), size_(c)});
-      const double longest = std::sqrt(std::max({squared(a, b), squared(b, c), squared(c, a)}));
-      const int n = std::max(2, int(std::ceil(longest / step)));
-      for(int i = 0; i <= n; ++i) for(int j = 0; i + j <= n; ++j) {
-        const double u = double(i) / n, v = double(j) / n, w = 1 - u - v;
-        if(i == n || j == n || (i == 0 && j == 0) || w < 0) continue;     // not on the triangle's corners
-        if(i == 0 || j == 0 || i + j == n) {
-          if(t > adjacent_owner(t, i, j)) continue;      // on an edge: the lower triangle samples it
+      stack.assign(1, {{s_.points[T[0]], s_.points[T[1]], s_.points[T[2]]}});
+      while(!stack.empty()) {
+        const std::array<Vec, 3> tri = stack.back();
+        stack.pop_back();
+        const Vec &a = tri[0], &b = tri[1], &c = tri[2];
+        const double longest = std::sqrt(std::max({squared(a, b), squared(b, c), squared(c, a)}));
+        if(longest > 0.4 * std::min({size_(a), size_(b), size_(c)})) {
+          const Vec ab = lerp(a, b, 0.5), bc = lerp(b, c, 0.5), ca = lerp(c, a, 0.5);
+          stack.push_back({{a, ab, ca}});
+          stack.push_back({{ab, b, bc}});
+          stack.push_back({{ca, bc, c}});
+          stack.push_back({{ab, bc, ca}});
+          continue;
         }
-        cand.push_back({{{w * a[0] + u * b[0] + v * c[0], w * a[1] + u * b[1] + v * c[1], w * a[2] + u * b[2] + v * c[2]}},
-                        f_.triangle_patch[t], t});
+        cand.push_back({{{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}}, f_.triangle_patch[t], t});
       }
     }
     std::mt19937 rng(12345u);
@@ -367,30 +395,15 @@ private:
     for(const auto& q : cand) try_patch_ball(q.p, q.patch, q.triangle);
     for(const auto& q : cand) {
       bool in = false;
-      grid_.for_each_near(q.p, [&](int m) { in = in || squared(q.p, balls_[std::size_t(m)].c) < balls_[std::size_t(m)].r * balls_[std::size_t(m)].r; });
+      grid_.for_each_near(q.p, 0.0, [&](int m) { in = in || squared(q.p, balls_[std::size_t(m)].c) < balls_[std::size_t(m)].r * balls_[std::size_t(m)].r; });
       uncovered_ += !in;
     }
-  }
-
-  // The triangle on the other side of the edge a candidate lies on (itself if none).
-  std::size_t adjacent_owner(std::size_t t, int i, int j) const
-  {
-    const auto& T = s_.triangles[t];
-    int a, b;     // the edge: (T0,T1) for j == 0, (T0,T2) for i == 0, (T1,T2) for i + j == n otherwise
-    if(j == 0) { a = int(T[0]); b = int(T[1]); }
-    else if(i == 0) { a = int(T[0]); b = int(T[2]); }
-    else { a = int(T[1]); b = int(T[2]); }
-    auto it = f_.edge_triangles().find({std::min(a, b), std::max(a, b)});
-    std::size_t lowest = t;
-    if(it != f_.edge_triangles().end())
-      for(int o : it->second) lowest = std::min(lowest, std::size_t(o));
-    return lowest;
   }
 
   void try_patch_ball(const Vec& p, int patch, std::size_t triangle)
   {
     bool near = false;
-    grid_.for_each_near(p, [&](int m) {
+    grid_.for_each_near(p, 0.0, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
       near = near || squared(p, b.c) < overlap * overlap * b.r * b.r;
     });
@@ -398,7 +411,7 @@ private:
     const double local = size_(p);
     double r = std::min(local, feature_clearance * feature_distance(p));
     std::vector<double> feature_gaps;
-    grid_.for_each_near(p, [&](int m) {     // no overlap with the balls of other patches
+    grid_.for_each_near(p, local, [&](int m) {     // no overlap with the balls of other patches
       const Crust_ball& b = balls_[std::size_t(m)];
       if(b.patch >= 0 && b.patch != patch) r = std::min(r, std::sqrt(squared(p, b.c)) - b.r);
       if(b.patch < 0) feature_gaps.push_back(std::sqrt(squared(p, b.c)) - b.r);
@@ -409,7 +422,7 @@ private:
     }
     if(r < smallest_ball * local) return;
     bool conflict = false;      // nor centres within `overlap` times its own radius
-    grid_.for_each_near(p, [&](int m) { conflict = conflict || squared(p, balls_[std::size_t(m)].c) < overlap * overlap * r * r; });
+    grid_.for_each_near(p, overlap * r, [&](int m) { conflict = conflict || squared(p, balls_[std::size_t(m)].c) < overlap * overlap * r * r; });
     if(!conflict) add_ball(p, r, patch, f_.unit_normal(int(triangle)));
   }
 
@@ -426,7 +439,7 @@ private:
   {
     const double margin = lattice_margin * size_(p);
     bool near = false;
-    grid_.for_each_near(p, [&](int m) {
+    grid_.for_each_near(p, margin, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
       near = near || squared(p, b.c) < (b.r + margin) * (b.r + margin);
     });

@@ -14,12 +14,19 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <queue>
+#include <stdexcept>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -35,17 +42,24 @@ namespace internal {
 /// grows by at most `grading` times the distance from where it is smaller.
 /// Curvature is estimated per surface edge inside a smooth patch (the angle
 /// between its triangles over their mean width across it) and per feature-chain
-/// vertex (the turn over the mean length of its two segments).
+/// vertex (the turn over the mean length of its two segments). With `thickness`:
+/// where the solid, or the gap between two of its parts, is thin, the spacing is at most
+/// `thickness_share` times the thickness (the distance along the vertex normal
+/// to the surface along a triangle's normal, both ways), down to `h_thin`
+/// (default: `h_min`): the balls and cells of the two sides must not meet.
 class Sizing_field_3
 {
 public:
   typedef std::array<double, 3> Vec;
 
   Sizing_field_3(const Triangle_surface_3& s, const Surface_features_3& f, double h, double h_min,
-                 double max_turn = 0.5, double grading = 0.5)
-    : s_(s), f_(f), h_(h), h_min_(std::max(h / 16, std::min(h, h_min))), max_turn_(max_turn), grading_(grading)
+                 double h_thin = 0, bool thickness = false, double max_turn = 0.5, double grading = 0.5)
+    : s_(s), f_(f), h_(h), h_min_(std::max(h / 16, std::min(h, h_min))),
+      h_thin_(h_thin > 0 ? std::max(h / 16, std::min(h_min_, h_thin)) : h_min_),
+      max_turn_(max_turn), grading_(grading)
   {
     vertex_sizes();
+    if(thickness) thickness_sizes();
     grade_on_surface();
     build_sources();
   }
@@ -55,19 +69,29 @@ public:
   double size() const { return h_; }
   double finest() const { return finest_; }
 
-  /// The spacing at p: H, or less near a source.
+  /// The spacing at p: H, or less near a source (min over the sources q of
+  /// spacing(q) + grading |pq|, by branch and bound in a kd-tree of the sources).
   double operator()(const Vec& p) const
   {
     if(uniform()) return h_;
     double best = h_;
-    const long cx = cell(p[0]), cy = cell(p[1]), cz = cell(p[2]);
-    for(long x = cx - 1; x <= cx + 1; ++x) for(long y = cy - 1; y <= cy + 1; ++y) for(long z = cz - 1; z <= cz + 1; ++z) {
-      auto it = sources_.find(key(x, y, z));
-      if(it == sources_.end()) continue;
-      for(const auto& q : it->second) {
-        const double dx = p[0] - q.first[0], dy = p[1] - q.first[1], dz = p[2] - q.first[2];
-        best = std::min(best, q.second + grading_ * std::sqrt(dx * dx + dy * dy + dz * dz));
+    int stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while(top > 0) {
+      const Node& n = nodes_[std::size_t(stack[--top])];
+      if(n.finest + grading_ * box_distance(n, p) >= best) continue;
+      if(n.left < 0) {
+        for(std::uint32_t k = n.begin; k < n.end; ++k) {
+          const auto& q = sources_[k];
+          const double dx = p[0] - q.first[0], dy = p[1] - q.first[1], dz = p[2] - q.first[2];
+          best = std::min(best, q.second + grading_ * std::sqrt(dx * dx + dy * dy + dz * dz));
+        }
+        continue;
       }
+      const bool left_first = box_distance(nodes_[std::size_t(n.left)], p) <= box_distance(nodes_[std::size_t(n.right)], p);
+      stack[top++] = left_first ? n.right : n.left;     // the nearer child is looked at first
+      stack[top++] = left_first ? n.left : n.right;
     }
     return best;
   }
@@ -77,9 +101,8 @@ public:
   template <class F>
   void for_each_source_below(double threshold, const F& f) const
   {
-    for(const auto& c : sources_)
-      for(const auto& q : c.second)
-        if(q.second < threshold) f(q.first, (threshold - q.second) / grading_);
+    for(const auto& q : sources_)
+      if(q.second < threshold) f(q.first, (threshold - q.second) / grading_);
   }
 
   /// The spacing at surface vertex v (graded along the surface).
@@ -88,15 +111,59 @@ public:
 private:
   const Triangle_surface_3& s_;
   const Surface_features_3& f_;
-  double h_, h_min_, max_turn_, grading_;
+  double h_, h_min_, h_thin_, max_turn_, grading_;
+  double thickness_share_ = 0.4;
+  std::vector<std::pair<Vec, double> > thickness_sources_;
   std::vector<double> vertex_h_;
   double finest_ = 0;
-  // sources (point, spacing) below H in cells of side reach_ = H / grading: every
-  // source that can lower the field at p lies in p's cell or the next ones.
-  std::unordered_map<std::uint64_t, std::vector<std::pair<Vec, double> > > sources_;
+  // The sources (point, spacing below H) in a kd-tree: each node holds a range of
+  // them, their bounding box and their finest spacing, a lower bound of the field
+  // they make anywhere in the box.
+  struct Node
+  {
+    Vec lo, hi;
+    double finest;
+    std::uint32_t begin, end;
+    int left = -1, right = -1;
+  };
+  std::vector<std::pair<Vec, double> > sources_;
+  std::vector<Node> nodes_;
 
-  double reach() const { return h_ / grading_; }
-  long cell(double x) const { return long(std::floor(x / reach())); }
+  static double box_distance(const Node& n, const Vec& p)
+  {
+    double d2 = 0;
+    for(int k = 0; k < 3; ++k) {
+      const double d = std::max({n.lo[k] - p[k], 0.0, p[k] - n.hi[k]});
+      d2 += d * d;
+    }
+    return std::sqrt(d2);
+  }
+
+  int build_tree(std::uint32_t begin, std::uint32_t end, int depth)
+  {
+    Node n;
+    n.begin = begin;
+    n.end = end;
+    n.lo = n.hi = sources_[begin].first;
+    n.finest = sources_[begin].second;
+    for(std::uint32_t k = begin; k < end; ++k) {
+      for(int i = 0; i < 3; ++i) { n.lo[i] = std::min(n.lo[i], sources_[k].first[i]); n.hi[i] = std::max(n.hi[i], sources_[k].first[i]); }
+      n.finest = std::min(n.finest, sources_[k].second);
+    }
+    const int id = int(nodes_.size());
+    nodes_.push_back(n);
+    if(end - begin <= 8 || depth >= 30) return id;     // the query's stack holds 2 per level
+    int axis = 0;
+    for(int i = 1; i < 3; ++i) if(n.hi[i] - n.lo[i] > n.hi[axis] - n.lo[axis]) axis = i;
+    const std::uint32_t mid = begin + (end - begin) / 2;
+    std::nth_element(sources_.begin() + begin, sources_.begin() + mid, sources_.begin() + end,
+                     [axis](const auto& a, const auto& b) { return a.first[axis] < b.first[axis] || (a.first[axis] == b.first[axis] && a < b); });
+    const int left = build_tree(begin, mid, depth + 1), right = build_tree(mid, end, depth + 1);
+    nodes_[std::size_t(id)].left = left;
+    nodes_[std::size_t(id)].right = right;
+    return id;
+  }
+
   static std::uint64_t key(long x, long y, long z)
   { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
 
@@ -137,6 +204,64 @@ private:
     }
   }
 
+  // Sources where the solid or a gap is thin: points inside each triangle, shot along
+  // its normal both ways to the first other triangle at distance t, give the spacing
+  // thickness_share * t (not below h_thin) where that is below H. The points are H/2
+  // apart, then as far apart as the spacing found on the triangle asks.
+  void thickness_sizes()
+  {
+    typedef Exact_predicates_inexact_constructions_kernel K;
+    typedef std::vector<K::Triangle_3>::const_iterator Tri_it;
+    typedef AABB_tree<AABB_traits<K, AABB_triangle_primitive<K, Tri_it> > > Tree;
+    std::vector<K::Triangle_3> tris;
+    for(const auto& T : s_.triangles) tris.emplace_back(point(T[0]), point(T[1]), point(T[2]));
+    if(tris.empty()) return;
+    const Tree tree(tris.begin(), tris.end());
+    for(std::size_t t = 0; t < tris.size(); ++t) {
+      Vec n = normal(int(t));
+      const double l = norm(n);
+      if(!(l > 0)) continue;
+      for(double& x : n) x /= l;
+      auto shoot = [&](const Vec& p) {     // the spacing the thickness asks at p, H if none
+        double size = h_;
+        for(double side : {1.0, -1.0}) {
+          const K::Ray_3 ray(K::Point_3(p[0], p[1], p[2]), K::Vector_3(side * n[0], side * n[1], side * n[2]));
+          const auto hit = tree.first_intersection(ray, [&](Tri_it it) { return std::size_t(it - tris.begin()) == t; });
+          const K::Point_3* q = hit ? boost::get<K::Point_3>(&hit->first) : nullptr;
+          if(q) size = std::min(size, std::max(h_thin_, thickness_share_ * std::sqrt(CGAL::squared_distance(*q, ray.source()))));
+        }
+        if(size < h_) thickness_sources_.push_back({p, size});
+        return size;
+      };
+      const double finest = sample_triangle(t, 0.5 * h_, shoot);
+      if(finest < h_) sample_triangle(t, finest, shoot);
+    }
+  }
+
+  // Calls f at the centroids of the sub-triangles of a split of triangle t into
+  // pieces at most `step` long; returns the smallest value f gives.
+  template <class F>
+  double sample_triangle(std::size_t t, double step, const F& f) const
+  {
+    const auto& T = s_.triangles[t];
+    const Vec &a = s_.points[T[0]], &b = s_.points[T[1]], &c = s_.points[T[2]];
+    const double longest = std::max({norm(b - a), norm(c - b), norm(a - c)});
+    const int n = std::max(1, int(std::min(2048.0, std::ceil(longest / step))));
+    double finest = h_;
+    auto at = [&](double u, double v) {
+      const double w = 1 - u - v;
+      finest = std::min(finest, f(Vec{{w * a[0] + u * b[0] + v * c[0], w * a[1] + u * b[1] + v * c[1], w * a[2] + u * b[2] + v * c[2]}}));
+    };
+    for(int i = 0; i < n; ++i) for(int j = 0; i + j < n; ++j) {
+      at((i + 1.0 / 3) / n, (j + 1.0 / 3) / n);                             // upright sub-triangle
+      if(i + j + 1 < n) at((i + 2.0 / 3) / n, (j + 2.0 / 3) / n);           // and the inverted one
+    }
+    return finest;
+  }
+
+  Exact_predicates_inexact_constructions_kernel::Point_3 point(std::size_t v) const
+  { return {s_.points[v][0], s_.points[v][1], s_.points[v][2]}; }
+
   Vec normal(int t) const   // twice the area, outwards
   {
     const auto& T = s_.triangles[std::size_t(t)];
@@ -167,13 +292,14 @@ private:
 
   // Points of the triangles that have a vertex below H, at spacing half their
   // finest vertex's, with the spacing interpolated from the vertices (a long
-  // triangle of a cylinder is fine all along); thinned to the finest one per cube
-  // of side h_min / 2 (the field is then at most grading * h_min too large).
+  // triangle of a cylinder is fine all along), and the thickness sources; thinned to
+  // the finest one per cube of side h_thin / 2 (the field is then at most
+  // grading * h_thin too large).
   void build_sources()
   {
     finest_ = h_;
     std::unordered_map<std::uint64_t, std::pair<Vec, double> > thin;
-    const double side = 0.5 * h_min_;
+    const double side = 0.5 * h_thin_;
     auto add = [&](const Vec& p, double size) {
       const std::uint64_t k = key(long(std::floor(p[0] / side)), long(std::floor(p[1] / side)), long(std::floor(p[2] / side)));
       auto it = thin.find(k);
@@ -193,10 +319,13 @@ private:
             w * ha + u * hb + v * hc);
       }
     }
-    std::vector<std::pair<Vec, double> > sorted;   // a fixed order, whatever the hashing
-    for(const auto& t : thin) sorted.push_back(t.second);
-    std::sort(sorted.begin(), sorted.end());
-    for(const auto& q : sorted) sources_[key(cell(q.first[0]), cell(q.first[1]), cell(q.first[2]))].push_back(q);
+    for(const auto& q : thickness_sources_) { add(q.first, q.second); finest_ = std::min(finest_, q.second); }
+    thickness_sources_.clear();
+    thickness_sources_.shrink_to_fit();
+    for(const auto& t : thin) sources_.push_back(t.second);
+    std::sort(sources_.begin(), sources_.end());   // a fixed order, whatever the hashing
+    if(sources_.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max())) throw std::length_error("too many spacing sources");
+    if(!sources_.empty()) build_tree(0, std::uint32_t(sources_.size()), 0);
   }
 };
 

@@ -115,7 +115,11 @@ public:
   /// Exact vertices closer than this (relative to the site spacing) cannot be told
   /// apart once rounded to double: they become one output point, and a face that
   /// shrinks below three points goes (near-cospherical sites give such faces).
-  double rounding_tolerance = 1e-9;
+  double rounding_tolerance = 1e-9;     // of the spacing
+  /// Which rounded vertices become one: those within the tolerance (NEAR), the ends of
+  /// the faces' edges within it (EDGES: whole Voronoi cells), or equal ones (EQUAL).
+  enum class Merge { NEAR, EDGES, EQUAL };
+  Merge merge_mode = Merge::NEAR;
 
   void triangulate_sites()
   {
@@ -934,6 +938,8 @@ protected:
     const std::size_t n = registry_.size();
     Big_vector<int> rep(n);
     for(std::size_t i = 0; i < n; ++i) rep[i] = int(i);
+    if(merge_mode == Merge::EDGES) return collapse_short_edges(rep, tol);
+    if(merge_mode == Merge::EQUAL) return merge_equal_points(rep);
     std::unordered_map<std::uint64_t, std::vector<int> > grid;
     auto key = [&](const std::array<double, 3>& p, int dx, int dy, int dz) {
       const std::int64_t x = std::int64_t(std::floor(p[0] / tol)) + dx, y = std::int64_t(std::floor(p[1] / tol)) + dy,
@@ -977,6 +983,44 @@ protected:
       if(found >= 0) rep[i] = found; else grid[key(p, 0, 0, 0)].push_back(int(i));
     }
     return rep;
+  }
+
+  // Points of equal coordinates as one (the lowest), in a hash of the coordinates.
+  Big_vector<int> merge_equal_points(Big_vector<int>& rep) const
+  {
+    struct Hash
+    {
+      std::size_t operator()(const std::array<double, 3>& p) const
+      { return std::hash<double>()(p[0]) * 0x9E3779B97F4A7C15ull ^ std::hash<double>()(p[1]) * 0xC2B2AE3D27D4EB4Full ^ std::hash<double>()(p[2]); }
+    };
+    std::unordered_map<std::array<double, 3>, int, Hash> first;
+    first.reserve(rep.size());
+    for(std::size_t i = 0; i < rep.size(); ++i) rep[i] = first.emplace(registry_.coordinates[i], int(i)).first->second;
+    return std::move(rep);
+  }
+
+  // The ends of the faces' edges within tol of each other as one (the lowest of each
+  // group joined by such edges): contracting edges of convex cells keeps them cells;
+  // merging two near points that share no edge could pinch faces into loops that
+  // close no cell.
+  Big_vector<int> collapse_short_edges(Big_vector<int>& rep, double tol) const
+  {
+    const auto& c = registry_.coordinates;
+    auto find = [&](int i) {
+      while(rep[std::size_t(i)] != i) { rep[std::size_t(i)] = rep[std::size_t(rep[std::size_t(i)])]; i = rep[std::size_t(i)]; }
+      return i;
+    };
+    auto edge = [&](int a, int b) {
+      const auto &p = c[std::size_t(a)], &q = c[std::size_t(b)];
+      if(!(std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol)) return;
+      const int ra = find(a), rb = find(b);
+      if(ra != rb) rep[std::size_t(std::max(ra, rb))] = std::min(ra, rb);
+    };
+    auto loop = [&](const int* v, std::size_t n) { for(std::size_t k = 0; k < n; ++k) edge(v[k], v[(k + 1) % n]); };
+    for(const Raw_face& f : faces_) loop(f.vertices.data(), f.vertices.size());
+    for(std::size_t f = 0; f < flat_.size(); ++f) loop(&flat_.vertices[flat_.begin_of(f)], flat_.end[f] - flat_.begin_of(f));
+    for(std::size_t i = 0; i < rep.size(); ++i) rep[i] = find(int(i));
+    return std::move(rep);
   }
 };
 

@@ -1,0 +1,95 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_BALL_GRID_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_BALL_GRID_3_H
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+/// Balls (or points: radius 0) of a graded sample, for the query "every ball within
+/// `reach` of p" (|p - c| < r + reach). Balls are kept by radius class: class L
+/// holds the radii in (R / 2^(L+1), R / 2^L] (R the largest, the last class also the
+/// smaller ones), each class in a hash grid of cells twice its largest radius and in
+/// one of cells 2R. A query looks, per class, at the cells of whichever grid needs
+/// fewer: a fine ball is found among its peers, not among every ball of a coarse cell.
+class Ball_grid
+{
+public:
+  typedef std::array<double, 3> Vec;
+
+  explicit Ball_grid(double largest_radius) : R_(largest_radius) {}
+
+  void insert(int id, const Vec& c, double r = 0)
+  {
+    const int L = radius_class(r);
+    Class& k = classes_[std::size_t(L)];
+    k.fine[key(c, fine_cell(L))].push_back(id);
+    k.coarse[key(c, 2 * R_)].push_back(id);
+    k.used = true;
+  }
+
+  /// Calls fn(id) for every ball within `reach` of p (and maybe a few more).
+  template <class Fn>
+  void for_each_near(const Vec& p, double reach, const Fn& fn) const
+  {
+    for(int L = 0; L < levels; ++L) {
+      const Class& k = classes_[std::size_t(L)];
+      if(!k.used) continue;
+      const double range = R_ / double(1 << L) + reach;
+      const long fine = long(std::ceil(range / fine_cell(L)));
+      if(fine <= 2) visit(k.fine, p, fine_cell(L), fine, fn);
+      else visit(k.coarse, p, 2 * R_, long(std::ceil(range / (2 * R_))), fn);
+    }
+  }
+
+private:
+  static constexpr int levels = 8;
+  typedef std::unordered_map<std::uint64_t, std::vector<int> > Cells;
+  struct Class { Cells fine, coarse; bool used = false; };
+  double R_;
+  std::array<Class, levels> classes_;
+
+  int radius_class(double r) const
+  {
+    if(!(r > 0) || !(R_ > 0)) return levels - 1;
+    return std::max(0, std::min(levels - 1, int(std::floor(std::log2(R_ / r)))));
+  }
+  double fine_cell(int L) const { return 2 * R_ / double(1 << L); }
+
+  static long index(double x, double cell) { return long(std::floor(x / cell)); }
+  static std::uint64_t pack(long x, long y, long z)
+  { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
+  static std::uint64_t key(const Vec& p, double cell) { return pack(index(p[0], cell), index(p[1], cell), index(p[2], cell)); }
+
+  template <class Fn>
+  static void visit(const Cells& cells, const Vec& p, double cell, long k, const Fn& fn)
+  {
+    if(cells.empty()) return;
+    const long cx = index(p[0], cell), cy = index(p[1], cell), cz = index(p[2], cell);
+    for(long x = cx - k; x <= cx + k; ++x) for(long y = cy - k; y <= cy + k; ++y) for(long z = cz - k; z <= cz + k; ++z) {
+      auto it = cells.find(pack(x, y, z));
+      if(it != cells.end()) for(int b : it->second) fn(b);
+    }
+  }
+};
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_BALL_GRID_3_H
