@@ -334,7 +334,8 @@ int main(int argc, char** argv)
                                     : std::to_string(report.flattened_faces) + " rejected faces flattened"))
               << "\n"
               << "time: classify " << report.time_classify << " s, sample " << report.time_sample << " s, delaunay "
-              << report.time_delaunay << " s, cells " << report.time_cells << " s, assemble " << report.time_assemble << " s\n";
+              << report.time_delaunay << " s, cells " << report.time_cells << " s, assemble " << report.time_assemble << " s"
+              << (report.balls ? ", mending " + std::to_string(report.time_mending) + " s" : std::string()) << "\n";
     PDM::print_mesh_quality(std::cout, q, mesh);
     if(a.split_regions) print_regions(std::cout, regions);
   }

@@ -100,6 +100,7 @@ struct Report
   double domain_volume = 0;         ///< the volume of the meshed regions, from the input triangles
   bool general_pipeline = false;
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
+  double time_mending = 0;          ///< crust pipeline: removing the sites of rejected faces (the rounds' cells and assembly are in theirs)
 };
 
 namespace internal {
@@ -512,7 +513,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
     if(n == 0) break;
     r.removed_sites += n;
     builder.remove_sites(remove);
-    r.time_delaunay += timer.time(); timer.reset();
+    r.time_mending += timer.time(); timer.reset();
   }
   std::string problem;
   if(!check_mesh_topology(mesh, problem)) {     // rounding merged vertices into a knot: merge only equal ones

@@ -285,7 +285,8 @@ private:
   // sag of its edges to balls of its patch (the edges of the seeds' triples)
   // cancels that on average: the enclosed volume is then right to the next order
   // and the distance to the surface falls by a quarter. Feature balls stay on the
-  // feature edges; planar patches have no sag and do not move.
+  // feature edges; planar patches have no sag and do not move; a chord whose midpoint
+  // is nearest to another patch (across a feature edge) tells nothing of this one.
   void balance_chord_sag()
   {
     std::vector<IK::Triangle_3> tris;
@@ -304,7 +305,9 @@ private:
       const Crust_ball &A = balls_[std::size_t(e.first)], &B = balls_[std::size_t(e.second)];
       if(A.patch < 0 || A.patch != B.patch) continue;
       const Vec m = lerp(A.c, B.c, 0.5);
-      const IK::Point_3 q = surface.closest_point(IK::Point_3(m[0], m[1], m[2]));
+      const auto hit = surface.closest_point_and_primitive(IK::Point_3(m[0], m[1], m[2]));
+      if(f_.triangle_patch[std::size_t(hit.second - tris.cbegin())] != A.patch) continue;     // near a feature: not its sag
+      const IK::Point_3& q = hit.first;
       const Vec d{{q.x() - m[0], q.y() - m[1], q.z() - m[2]}};
       for(int i : {e.first, e.second}) {
         const Vec& n = balls_[std::size_t(i)].n;
