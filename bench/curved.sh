@@ -20,19 +20,7 @@ cmake --build "$build" --target polydual_mesh -j2 >/dev/null
 work=$(mktemp -d /tmp/pdm3-bench-curved.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 
-diag() {   # bounding-box diagonal of an STL or OFF file
-  python3 - "$1" <<'PY'
-import sys, math, re
-p = sys.argv[1]
-if p.endswith('.off'):
-    t = open(p).read().split(); i = 1 if t[0] == 'OFF' else 0
-    n = int(t[i]); pts = [tuple(map(float, t[i + 3 + 3 * k:i + 6 + 3 * k])) for k in range(n)]
-else:
-    pts = [tuple(map(float, m)) for m in re.findall(r'vertex\s+(\S+)\s+(\S+)\s+(\S+)', open(p, errors='ignore').read())]
-lo = [min(q[k] for q in pts) for k in range(3)]; hi = [max(q[k] for q in pts) for k in range(3)]
-print(math.dist(lo, hi))
-PY
-}
+diag() { python3 "$here/../scripts/bbox_diagonal.py" "$1"; }   # bounding-box diagonal of an STL or OFF file
 
 # run MODEL H THREADS NAME: prints "cells wall_s peak_kB delaunay_s"
 run() {
