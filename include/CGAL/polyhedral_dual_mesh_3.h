@@ -69,9 +69,11 @@ enum class Pipeline
 struct Options
 {
   double size = 0;                       ///< target cell size H; 0: bounding-box diagonal / 20
-  /// general pipeline: the smallest spacing where the surface or a feature edge bends
-  /// faster than H allows (a boundary cell spans at most about 30 degrees of it);
-  /// 0: H / 2; H or more: uniform spacing H; below H / 16: H / 16
+  /// crust and general pipelines: the smallest spacing where the surface or a feature
+  /// edge bends faster than H allows (a boundary cell spans at most about 30 degrees of
+  /// it); 0: H / 2; H or more: uniform spacing H; below H / 16: H / 16. The crust
+  /// pipeline also keeps the spacing below 0.4 times the thickness of the solid and of
+  /// its gaps, down to this (0: down to H / 16)
   double min_size = 0;
   double feature_angle = 30;             ///< degrees: where the surface bends more, there is a model (feature) edge
   Concave_method concave = Concave_method::CUT;
