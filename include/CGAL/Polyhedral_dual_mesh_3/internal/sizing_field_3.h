@@ -44,8 +44,8 @@ namespace internal {
 /// between its triangles over their mean width across it) and per feature-chain
 /// vertex (the turn over the mean length of its two segments). With `thickness`:
 /// where the solid, or the gap between two of its parts, is thin, the spacing is at most
-/// `thickness_share` times the thickness (the distance along the vertex normal
-/// to the surface along a triangle's normal, both ways), down to `h_thin`
+/// `thickness_share` times the thickness (the distance from points of each triangle,
+/// along its normal both ways, to the first other triangle), down to `h_thin`
 /// (default: `h_min`): the balls and cells of the two sides must not meet.
 class Sizing_field_3
 {
