@@ -342,8 +342,8 @@ struct Curved_model
     bg.build();
     features.build();
     const double h_min = options.min_size > 0 ? options.min_size : h / 2;
-    sizing.reset(new Sizing_field_3(s, features, h, h_min, thin_walls && !(options.min_size > 0) ? h / 16 : h_min,
-                                    thin_walls));
+    const double h_thin = !thin_walls ? 0 : options.min_size > 0 ? h_min : h / 16;
+    sizing.reset(new Sizing_field_3(s, features, h, h_min, h_thin));
   }
 
   /// The model's part of the report: features, background, regions and their volume.

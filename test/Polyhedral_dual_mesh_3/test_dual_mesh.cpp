@@ -1058,7 +1058,7 @@ int main(int argc, char** argv)
     bg.build();
     PDM::internal::Surface_features_3 features(plate, bg, 30);
     features.build();
-    const PDM::internal::Sizing_field_3 size(plate, features, 0.5, 0.25, 0.5 / 16, true);
+    const PDM::internal::Sizing_field_3 size(plate, features, 0.5, 0.25, 0.5 / 16);
     double hi = 0;     // on both faces, away from the vertices: 0.04, plus the grading between sources
     for(double x : {-0.7, 0.1, 0.45}) for(double z : {0.0, 0.1}) hi = std::max(hi, size({{x, 0.3 * x + 0.05, z}}));
     PDM3_CHECK_MSG(hi <= 0.06, "spacing on the faces up to " + str(hi));

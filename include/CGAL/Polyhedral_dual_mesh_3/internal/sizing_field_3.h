@@ -42,24 +42,24 @@ namespace internal {
 /// grows by at most `grading` times the distance from where it is smaller.
 /// Curvature is estimated per surface edge inside a smooth patch (the angle
 /// between its triangles over their mean width across it) and per feature-chain
-/// vertex (the turn over the mean length of its two segments). With `thickness`:
+/// vertex (the turn over the mean length of its two segments). With `h_thin` > 0:
 /// where the solid, or the gap between two of its parts, is thin, the spacing is at most
 /// `thickness_share` times the thickness (the distance from points of each triangle,
 /// along its normal both ways, to the first other triangle), down to `h_thin`
-/// (default: `h_min`): the balls and cells of the two sides must not meet.
+/// (kept between H/16 and `h_min`): the balls and cells of the two sides must not meet.
 class Sizing_field_3
 {
 public:
   typedef std::array<double, 3> Vec;
 
   Sizing_field_3(const Triangle_surface_3& s, const Surface_features_3& f, double h, double h_min,
-                 double h_thin = 0, bool thickness = false, double max_turn = 0.5, double grading = 0.5)
+                 double h_thin = 0, double max_turn = 0.5, double grading = 0.5)
     : s_(s), f_(f), h_(h), h_min_(std::max(h / 16, std::min(h, h_min))),
       h_thin_(h_thin > 0 ? std::max(h / 16, std::min(h_min_, h_thin)) : h_min_),
       max_turn_(max_turn), grading_(grading)
   {
     vertex_sizes();
-    if(thickness) thickness_sizes();
+    if(h_thin > 0) thickness_sizes();
     grade_on_surface();
     build_sources();
   }
