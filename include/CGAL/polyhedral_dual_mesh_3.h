@@ -427,12 +427,13 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   return mesh;
 }
 
-// Rounds of the crust pipeline that remove the sites of rejected faces, and what
+// Rounds of the crust pipeline that remove the sites of rejected faces (between two
+// builds of the mesh, and at most that many builds after the first), and what
 // rejects a face: skewness above 3.5 (checkMesh: 4), non-orthogonality above 45
 // degrees (checkMesh warns above 70). A lower non-orthogonality costs few sites: at
 // 45 rather than 75 the bunny loses 25% of its cells, keeps its volume error within
 // 0.2% and its average non-orthogonality falls from 19 to 15 degrees.
-constexpr int crust_mending_rounds = 30;
+constexpr int crust_mending_rounds = 30, crust_mesh_builds = 4;
 constexpr double crust_max_skewness = 3.5, crust_max_non_orthogonality = 45;
 
 // The balls each site lies on (seeds; none for the other sites), found by point.
@@ -498,8 +499,15 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   builder.threads = options.threads;
   builder.triangulate();
   phase(r.time_delaunay);
+  // Mesh; remove the sites of the faces OpenFOAM would reject, judging again only the
+  // cells that changed (read off the triangulation), until none is rejected; mesh again
+  // and judge the whole mesh, which rounding may have changed.
   Polyhedral_mesh_3 mesh;
-  for(int round = 0;; ++round) {     // mesh; remove the sites of faces OpenFOAM would reject; again
+  Site_remover remover(site_balls);
+  const Face_limits limits(crust_max_skewness, crust_max_non_orthogonality);
+  std::vector<Vec3> centre(sites.size());
+  std::vector<double> volume(sites.size(), 0.0);
+  for(int build = 0;; ++build) {
     builder.group_cospherical_cells();
     r.time_cospherical += timer.time(); timer.reset();
     builder.build_cells();
@@ -507,16 +515,17 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
     progress("assemble", 0);
     mesh = builder.assemble(patch_names, zone_names);
     assign_cell_regions(builder, mesh);
-    if(round == crust_mending_rounds) break;
-    std::vector<char> remove;
-    const std::size_t n = mark_sites_of_rejected_faces(mesh, builder.site_of_cell(), sites, site_balls,
-                                                        crust_max_skewness, crust_max_non_orthogonality, remove);
     r.time_assemble += timer.time(); timer.reset();
+    if(build == crust_mesh_builds) break;
+    std::size_t n = mark_sites_of_rejected_faces(mesh, builder.site_of_cell(), limits, remover, centre, volume);
     if(n == 0) break;
-    r.removed_sites += n;
-    builder.remove_sites(remove);
+    for(int round = 0; n > 0 && round < crust_mending_rounds; ++round) {
+      const std::vector<std::size_t> changed = builder.remove_sites(remover.marks);
+      n = mark_sites_of_rejected_faces(builder, sites, changed, limits, remover, centre, volume);
+    }
     r.time_mending += timer.time(); timer.reset();
   }
+  r.removed_sites = builder.number_of_removed_sites();
   std::string problem;
   if(!check_mesh_topology(mesh, problem)) {     // rounding merged vertices into a knot: merge only equal ones
     builder.merge_mode = Voronoi_dual_base_3<EK>::Merge::EQUAL;

@@ -17,11 +17,11 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <ostream>
 #include <string>
-#include <tuple>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -153,16 +153,18 @@ inline Mesh_geometry compute_geometry(const Polyhedral_mesh_3& mesh)
   return g;
 }
 
-/// Normalised skewness, primitiveMeshTools::faceSkewness (internal) / boundaryFaceSkewness.
-inline double face_skewness(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, std::size_t f)
+/// Normalised skewness (primitiveMeshTools::faceSkewness, internal, and
+/// boundaryFaceSkewness) of a face of centre `fc`, area vector `area` and `n` points
+/// `point(0)`, ..., `point(n - 1)`, between the cells of centres `own_cc` and
+/// `*nei_cc` (null on the boundary).
+template <class PointOf>
+double skewness(const Vec3& fc, const Vec3& area, const Vec3& own_cc, const Vec3* nei_cc, std::size_t n,
+                const PointOf& point)
 {
-  const Vec3& fc = g.face_centres[f];
-  const Vec3& area = g.face_areas[f];
-  const Vec3& own_cc = g.cell_centres[mesh.owner[f]];
   const Vec3 cpf = fc - own_cc;
   Vec3 d;
   double scale;
-  if(f < mesh.neighbour.size()) { d = g.cell_centres[mesh.neighbour[f]] - own_cc; scale = 0.2; }
+  if(nei_cc != nullptr) { d = *nei_cc - own_cc; scale = 0.2; }
   else
   {
     const double mag_area = norm(area);
@@ -173,17 +175,54 @@ inline double face_skewness(const Polyhedral_mesh_3& mesh, const Mesh_geometry& 
   const Vec3 sv = cpf - (dot(area, cpf) / (dot(area, d) + foam_root_v_small)) * d;
   const Vec3 sv_hat = (1.0 / (norm(sv) + foam_root_v_small)) * sv;
   double fd = scale * norm(d) + foam_root_v_small;
-  for(std::size_t id : mesh.faces[f]) fd = std::max(fd, std::abs(dot(sv_hat, mesh.points[id] - fc)));
+  for(std::size_t i = 0; i < n; ++i) fd = std::max(fd, std::abs(dot(sv_hat, point(i) - fc)));
   return norm(sv) / fd;
 }
 
+/// The skewness of face f of `mesh`.
+inline double face_skewness(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, std::size_t f)
+{
+  const std::vector<std::size_t>& face = mesh.faces[f];
+  const Vec3* nei = f < mesh.neighbour.size() ? &g.cell_centres[mesh.neighbour[f]] : nullptr;
+  return skewness(g.face_centres[f], g.face_areas[f], g.cell_centres[mesh.owner[f]], nei, face.size(),
+                  [&](std::size_t i) -> const Vec3& { return mesh.points[face[i]]; });
+}
+
 /// Cosine between the owner->neighbour vector and the face area (primitiveMeshTools::faceOrthogonality).
+inline double orthogonality(const Vec3& own_cc, const Vec3& nei_cc, const Vec3& area)
+{
+  const Vec3 d = nei_cc - own_cc;
+  return dot(d, area) / (norm(d) * norm(area) + foam_root_v_small);
+}
+
 inline double face_orthogonality(const Mesh_geometry& g, std::size_t f, std::size_t own, std::size_t nei)
 {
-  const Vec3 d = g.cell_centres[nei] - g.cell_centres[own];
-  const Vec3& s = g.face_areas[f];
-  return dot(d, s) / (norm(d) * norm(s) + foam_root_v_small);
+  return orthogonality(g.cell_centres[own], g.cell_centres[nei], g.face_areas[f]);
 }
+
+/// The faces of each cell in face order (a counting sort of the owners and
+/// neighbours): those of cell c are `face[start[c]]`, ..., `face[start[c + 1] - 1]`.
+struct Faces_of_cells
+{
+  std::vector<std::size_t> start, face;
+
+  explicit Faces_of_cells(const Polyhedral_mesh_3& mesh) : start(mesh.number_of_cells + 1, 0)
+  {
+    const std::size_t ni = mesh.neighbour.size();
+    for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
+      ++start[mesh.owner[f] + 1];
+      if(f < ni) ++start[mesh.neighbour[f] + 1];
+    }
+    for(std::size_t c = 0; c < mesh.number_of_cells; ++c) start[c + 1] += start[c];
+    face.resize(start.back());
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
+      face[next[mesh.owner[f]]++] = f;
+      if(f < ni) face[next[mesh.neighbour[f]]++] = f;
+    }
+  }
+  std::size_t size(std::size_t c) const { return start[c + 1] - start[c]; }
+};
 
 /// Per-cell closedness and concavity data: outward area sums and point-vs-face-plane tests.
 inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, Mesh_quality& q)
@@ -191,17 +230,15 @@ inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, M
   const std::size_t nc = mesh.number_of_cells, ni = mesh.neighbour.size();
   std::vector<Vec3> sum_area(nc, Vec3{{0, 0, 0}});
   std::vector<double> sum_mag(nc, 0.);
-  std::vector<std::vector<std::size_t> > faces_of(nc);
+  const Faces_of_cells of(mesh);
   for(std::size_t f = 0; f < mesh.faces.size(); ++f)
   {
     sum_area[mesh.owner[f]] = sum_area[mesh.owner[f]] + g.face_areas[f];
     sum_mag[mesh.owner[f]] += norm(g.face_areas[f]);
-    faces_of[mesh.owner[f]].push_back(f);
     if(f < ni)
     {
       sum_area[mesh.neighbour[f]] = sum_area[mesh.neighbour[f]] - g.face_areas[f];
       sum_mag[mesh.neighbour[f]] += norm(g.face_areas[f]);
-      faces_of[mesh.neighbour[f]].push_back(f);
     }
   }
   std::vector<std::size_t> cell_points;
@@ -210,7 +247,8 @@ inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, M
     // closedness tolerance: |sum of outward area vectors| > 1e-6 * total face area
     if(norm(sum_area[c]) > 1e-6 * sum_mag[c]) ++q.non_closed_cells;
     cell_points.clear();
-    for(std::size_t f : faces_of[c]) cell_points.insert(cell_points.end(), mesh.faces[f].begin(), mesh.faces[f].end());
+    for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
+      cell_points.insert(cell_points.end(), mesh.faces[of.face[k]].begin(), mesh.faces[of.face[k]].end());
     std::sort(cell_points.begin(), cell_points.end());
     cell_points.erase(std::unique(cell_points.begin(), cell_points.end()), cell_points.end());
     Vec3 lo = {{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
@@ -220,9 +258,9 @@ inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, M
     const double tolerance = 1e-9 * (cell_points.empty() ? 0. : norm(hi - lo));   // of the cell size
     const double tiny_face = 1e-9;     // of the cell's surface area
     bool concave = false;
-    for(std::size_t k = 0; k < faces_of[c].size() && !concave; ++k)
+    for(std::size_t k = of.start[c]; k < of.start[c + 1] && !concave; ++k)
     {
-      const std::size_t f = faces_of[c][k];
+      const std::size_t f = of.face[k];
       const double mag_area = norm(g.face_areas[f]);
       if(!(mag_area > tiny_face * sum_mag[c])) continue;     // its points' rounding decides its plane
       const Vec3 normal = ((mesh.owner[f] == c) ? 1.0 : -1.0) / mag_area * g.face_areas[f];
@@ -318,46 +356,37 @@ inline bool check_face_order_and_patches(const Polyhedral_mesh_3& mesh, std::str
 /// Each cell's edges, oriented outward, must pair up: a->b once and b->a once.
 inline bool check_cells_closed(const Polyhedral_mesh_3& mesh, std::string& problem)
 {
-  std::vector<std::tuple<std::size_t, std::size_t, std::size_t> > edges;   // (cell, from, to)
-  std::vector<bool> has_face(mesh.number_of_cells, false);
-  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
-  {
-    const std::vector<std::size_t>& face = mesh.faces[f];
-    for(std::size_t i = 0; i < face.size(); ++i)
-    {
-      const std::size_t a = face[i], b = face[(i + 1) % face.size()];
-      edges.push_back(std::make_tuple(mesh.owner[f], a, b));
-      if(f < mesh.neighbour.size()) edges.push_back(std::make_tuple(mesh.neighbour[f], b, a));
-    }
-    has_face[mesh.owner[f]] = true;
-    if(f < mesh.neighbour.size()) has_face[mesh.neighbour[f]] = true;
-  }
+  const Faces_of_cells of(mesh);
   for(std::size_t c = 0; c < mesh.number_of_cells; ++c)
-    if(!has_face[c]) return fail(problem, "cell " + std::to_string(c) + " has no face");
-  std::sort(edges.begin(), edges.end());
-  for(std::size_t i = 0; i < edges.size(); ++i)
+    if(of.size(c) == 0) return fail(problem, "cell " + std::to_string(c) + " has no face");
+  std::vector<std::pair<std::size_t, std::size_t> > edges;     // (from, to) of one cell
+  for(std::size_t c = 0; c < mesh.number_of_cells; ++c)
   {
-    if(i + 1 < edges.size() && edges[i] == edges[i + 1])
-      return fail(problem, "cell " + std::to_string(std::get<0>(edges[i])) + ": an edge is used twice in the same "
-                           "direction (wrongly oriented face or non-manifold cell)");
-    const std::tuple<std::size_t, std::size_t, std::size_t> reverse(std::get<0>(edges[i]), std::get<2>(edges[i]), std::get<1>(edges[i]));
-    if(!std::binary_search(edges.begin(), edges.end(), reverse))
-      return fail(problem, "cell " + std::to_string(std::get<0>(edges[i])) + " is not closed: edge "
-                           + std::to_string(std::get<1>(edges[i])) + "-" + std::to_string(std::get<2>(edges[i]))
-                           + " has no opposite edge in the cell");
+    edges.clear();
+    for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
+    {
+      const std::size_t f = of.face[k];
+      const std::vector<std::size_t>& face = mesh.faces[f];
+      const bool out = mesh.owner[f] == c;
+      for(std::size_t i = 0; i < face.size(); ++i)
+      {
+        const std::size_t a = face[i], b = face[(i + 1) % face.size()];
+        edges.emplace_back(out ? a : b, out ? b : a);
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    for(std::size_t i = 0; i < edges.size(); ++i)
+    {
+      if(i + 1 < edges.size() && edges[i] == edges[i + 1])
+        return fail(problem, "cell " + std::to_string(c) + ": an edge is used twice in the same "
+                             "direction (wrongly oriented face or non-manifold cell)");
+      if(!std::binary_search(edges.begin(), edges.end(), std::make_pair(edges[i].second, edges[i].first)))
+        return fail(problem, "cell " + std::to_string(c) + " is not closed: edge " + std::to_string(edges[i].first)
+                             + "-" + std::to_string(edges[i].second) + " has no opposite edge in the cell");
+    }
   }
   return true;
 }
-
-struct Sorted_face_hash
-{
-  std::size_t operator()(const std::vector<std::size_t>& v) const
-  {
-    std::size_t h = v.size();
-    for(std::size_t x : v) h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    return h;
-  }
-};
 
 /// Whether boundary faces `a` and `b` are a baffle: the same points in opposite cyclic
 /// orders, owned by two different cells.
@@ -375,23 +404,55 @@ inline bool is_baffle_pair(const Polyhedral_mesh_3& mesh, std::size_t a, std::si
   return true;
 }
 
+// A hash of the sorted points of a face (`key` is scratch).
+inline std::uint64_t sorted_face_hash(const std::vector<std::size_t>& face, std::vector<std::size_t>& key)
+{
+  key.assign(face.begin(), face.end());
+  std::sort(key.begin(), key.end());
+  std::uint64_t h = key.size();
+  for(std::size_t x : key) h ^= std::uint64_t(x) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  return h;
+}
+
+inline bool same_point_set(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b)
+{
+  if(a.size() != b.size()) return false;
+  std::vector<std::size_t> x(a), y(b);
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  return x == y;
+}
+
+/// No two faces on the same points (but the two sides of a baffle), no unused point:
+/// the faces sorted by a hash of their point sets, those of equal hashes compared.
 inline bool check_duplicates_and_unused(const Polyhedral_mesh_3& mesh, std::string& problem)
 {
-  std::unordered_map<std::vector<std::size_t>, std::size_t, Sorted_face_hash> seen;
-  std::vector<bool> used(mesh.points.size(), false), paired(mesh.faces.size(), false);
-  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  const std::size_t nf = mesh.faces.size();
+  std::vector<std::pair<std::uint64_t, std::size_t> > hashed(nf);
+  std::vector<std::size_t> key;
+  for(std::size_t f = 0; f < nf; ++f) hashed[f] = std::make_pair(sorted_face_hash(mesh.faces[f], key), f);
+  std::sort(hashed.begin(), hashed.end());
+  std::vector<bool> paired(nf, false);
+  std::size_t first_g = nf, first_f = nf;       // the first clash in face order, as (g, f)
+  for(std::size_t i = 0; i < nf;)
   {
-    std::vector<std::size_t> key = mesh.faces[f];
-    for(std::size_t id : key) used[id] = true;
-    std::sort(key.begin(), key.end());
-    const auto inserted = seen.emplace(key, f);
-    if(!inserted.second)
-    {
-      const std::size_t g = inserted.first->second;
-      if(!paired[g] && is_baffle_pair(mesh, g, f)) { paired[g] = paired[f] = true; continue; }
-      return fail(problem, "faces " + std::to_string(g) + " and " + std::to_string(f) + " have the same points");
-    }
+    std::size_t j = i + 1;
+    while(j < nf && hashed[j].first == hashed[i].first) ++j;
+    for(std::size_t k = i + 1; k < j; ++k)       // each face against the first earlier one on its points
+      for(std::size_t l = i; l < k; ++l)
+      {
+        const std::size_t g = hashed[l].second, f = hashed[k].second;
+        if(!same_point_set(mesh.faces[g], mesh.faces[f])) continue;
+        if(!paired[g] && is_baffle_pair(mesh, g, f)) paired[g] = paired[f] = true;
+        else if(f < first_f) { first_g = g; first_f = f; }
+        break;
+      }
+    i = j;
   }
+  if(first_f < nf)
+    return fail(problem, "faces " + std::to_string(first_g) + " and " + std::to_string(first_f) + " have the same points");
+  std::vector<bool> used(mesh.points.size(), false);
+  for(const std::vector<std::size_t>& face : mesh.faces) for(std::size_t id : face) used[id] = true;
   for(std::size_t p = 0; p < used.size(); ++p)
     if(!used[p]) return fail(problem, "point " + std::to_string(p) + " is not used by any face");
   return true;

@@ -87,19 +87,78 @@ public:
   }
 
   /// Removes the marked sites from the triangulation (their neighbours' cells take
-  /// their place); the cells are then grouped and built anew.
-  void remove_sites(const std::vector<char>& remove)
+  /// their place); the cells are then grouped and built anew. Returns the sites of
+  /// the regions whose cells changed: the remaining neighbours of the removed ones.
+  std::vector<std::size_t> remove_sites(const std::vector<char>& remove)
   {
+    std::vector<char> changed(sites_.size(), 0);
+    std::vector<Vertex_handle> nbs;
     for(std::size_t i = 0; i < sites_.size(); ++i) {
       if(!remove[i] || removed_[i]) continue;
+      nbs.clear();
+      dt_.finite_adjacent_vertices(handle_[i], std::back_inserter(nbs));
+      for(Vertex_handle w : nbs) changed[w->info()] = 1;
       dt_.remove(handle_[i]);
       handle_[i] = Vertex_handle();
       removed_[i] = 1;
+      ++removed_count_;
     }
     number_cells();
     faces_.clear();
     this->flat_.clear();
     registry_ = Vertex_registry_3<EK>();
+    std::vector<std::size_t> out;
+    for(std::size_t i = 0; i < sites_.size(); ++i)
+      if(changed[i] && !removed_[i] && sites_[i].ref >= 0) out.push_back(i);
+    return out;
+  }
+
+  /// How many sites `remove_sites()` removed.
+  std::size_t number_of_removed_sites() const { return removed_count_; }
+
+  /// A face of a cell read straight off the triangulation: towards `site`, on the
+  /// circumcentres around their Delaunay edge (a ball's centre where the four sites
+  /// lie on its sphere), oriented out of the cell.
+  struct Shape_face
+  {
+    std::size_t site;
+    std::vector<Vec> points;
+  };
+
+  /// The faces of the cell of site s as the mesh will have them, up to the rounding
+  /// merge, with no vertex numbered: to judge the cells a removal changed before the
+  /// cells are built again. Sequential (it walks the triangulation with its marks).
+  void cell_shape(std::size_t s, std::vector<Shape_face>& faces) const
+  {
+    faces.clear();
+    const Vertex_handle v = handle_[s];
+    std::vector<typename DT::Edge> edges;
+    dt_.finite_incident_edges(v, std::back_inserter(edges));
+    std::vector<Cell_handle> cells;
+    const double tol = this->rounding_tolerance * this->spacing_;
+    for(const auto& e : edges) {
+      const Vertex_handle w = other(e, v);
+      cells.clear();
+      auto cc = dt_.incident_cells(e), done = cc;
+      bool bounded = true;
+      do { cells.push_back(cc); bounded = bounded && !dt_.is_infinite(cc); } while(++cc != done);
+      if(!bounded) continue;
+      // consecutive cospherical cells are one vertex, as in the mesh
+      const std::size_t n = cells.size();
+      std::size_t last = n;     // the cells from `last` on are the first cell's vertex
+      while(last > 1 && same_vertex(cells[last - 1], cells[last % n])) --last;
+      // and vertices within the rounding tolerance along an edge are one (Merge::EDGES)
+      Shape_face f{w->info(), {}};
+      for(std::size_t i = 0; i < last; ++i) {
+        if(i > 0 && same_vertex(cells[i - 1], cells[i])) continue;
+        const Vec p = vertex_point(cells[i]);
+        if(f.points.empty() || squared_distance(f.points.back(), p) > tol * tol) f.points.push_back(p);
+      }
+      while(f.points.size() > 1 && squared_distance(f.points.back(), f.points.front()) <= tol * tol) f.points.pop_back();
+      if(f.points.size() < 3) continue;
+      if(!this->turns_positively(cells[0], cells[1], v, w)) std::reverse(f.points.begin(), f.points.end());
+      faces.push_back(std::move(f));
+    }
   }
 
   /// Cells whose four sites lie on one ball's sphere are one Voronoi vertex, the
@@ -205,6 +264,7 @@ private:
   Tri_tree boundary_tree_, internal_tree_;
   std::vector<std::int64_t> cell_of_site_;
   std::vector<char> removed_;
+  std::size_t removed_count_ = 0;
   std::vector<int> cell_region_;
 
   IK::Point_3 P(std::size_t v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
@@ -249,6 +309,27 @@ private:
       else if(sites_[w->info()].ref == sites_[s].ref) out.flat.add(ids.data(), ids.size(), c1, u.first);
       else out.faces.push_back(interface_face(c1, u.first, ids));
     }
+  }
+
+  // The Voronoi vertex of finite cell c: its ball's centre, or its circumcentre.
+  Vec vertex_point(Cell_handle c) const
+  {
+    const int m = common_ball(c);
+    if(m >= 0) return centres_[std::size_t(m)];
+    const IK::Point_3 p = this->circumcenter(c);
+    return Vec{{p.x(), p.y(), p.z()}};
+  }
+
+  static double squared_distance(const Vec& a, const Vec& b)
+  { return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]); }
+
+  // Whether neighbouring finite cells c and d have one Voronoi vertex: on one ball's
+  // sphere, or cospherical (exact test).
+  bool same_vertex(Cell_handle c, Cell_handle d) const
+  {
+    const int m = common_ball(c);
+    if(m >= 0 && m == common_ball(d)) return true;
+    return dt_.side_of_sphere(c, d->vertex(d->index(c))->point()) == ON_BOUNDARY;
   }
 
   // The lowest ball on whose sphere all four sites of cell c lie, -1 if none.

@@ -12,9 +12,12 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/foam_face_checks_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <map>
 #include <vector>
 
@@ -22,41 +25,137 @@ namespace CGAL {
 namespace Polyhedral_dual_meshes_3 {
 namespace internal {
 
-/// The sites whose removal mends the faces OpenFOAM would reject in a mesh of
-/// whole Voronoi cells (skewness above `max_skewness`, non-orthogonality above
-/// `max_non_orthogonality` degrees): of the two sites of such a face, a lattice
-/// point if there is one, else the seed with the smaller cell, with its mate
-/// across the surface (the seed on the same balls), so that the surface stays
-/// between seeds of both sides. Any set of sites gives closed convex cells, so
-/// removing sites never breaks the mesh; it only moves the boundary locally.
-/// `site_of_cell[c]`: the site of mesh cell c. Returns how many sites it marks.
+/// Which sites go to mend a face OpenFOAM would reject in a mesh of whole Voronoi
+/// cells: of the two sites of such a face, a lattice point if there is one, else the
+/// seed with the smaller cell, with its mates across the surface (the seeds on the
+/// same balls), so that the surface stays between seeds of both sides. Any set of
+/// sites gives closed convex cells, so removing sites never breaks the mesh; it only
+/// moves the boundary locally.
+class Site_remover
+{
+public:
+  /// `site_balls`: per site, the balls it lies on (none for lattice points).
+  explicit Site_remover(const std::vector<std::vector<int> >& site_balls)
+    : site_balls_(site_balls), marks(site_balls.size(), 0)
+  {
+    std::map<std::vector<int>, std::vector<std::size_t> > seeds_on;
+    for(std::size_t i = 0; i < site_balls.size(); ++i)
+      if(!site_balls[i].empty()) seeds_on[site_balls[i]].push_back(i);
+    group_.assign(site_balls.size(), -1);
+    for(const auto& g : seeds_on) {
+      for(std::size_t s : g.second) group_[s] = std::ptrdiff_t(groups_.size());
+      groups_.push_back(g.second);
+    }
+  }
+
+  /// Per site: whether it is marked for removal.
+  std::vector<char> marks;
+  /// How many sites were marked since the last `clear()`.
+  std::size_t marked = 0;
+
+  void clear() { std::fill(marks.begin(), marks.end(), 0); marked = 0; }
+
+  /// A rejected boundary face of the cell of site a.
+  void boundary_face(std::size_t a) { mark(a); }
+
+  /// A rejected face between the cells of sites a and b, of volumes va and vb.
+  void internal_face(std::size_t a, std::size_t b, double va, double vb)
+  {
+    if(site_balls_[a].empty() != site_balls_[b].empty()) mark(site_balls_[a].empty() ? a : b);
+    else mark(va < vb ? a : b);
+  }
+
+private:
+  const std::vector<std::vector<int> >& site_balls_;
+  std::vector<std::ptrdiff_t> group_;                 // per seed: its group of mates
+  std::vector<std::vector<std::size_t> > groups_;
+
+  void mark(std::size_t s)
+  {
+    if(group_[s] < 0) { marked += !marks[s]; marks[s] = 1; return; }
+    for(std::size_t t : groups_[std::size_t(group_[s])]) { marked += !marks[t]; marks[t] = 1; }
+  }
+};
+
+/// OpenFOAM's rejections: skewness above `max_skewness`, non-orthogonality above
+/// `max_non_orthogonality` degrees. Cell centres and volumes are OpenFOAM's.
+struct Face_limits
+{
+  double max_skewness, cos_max_non_orthogonality;
+  Face_limits(double max_skewness, double max_non_orthogonality)
+    : max_skewness(max_skewness), cos_max_non_orthogonality(std::cos(max_non_orthogonality * 3.14159265358979323846 / 180))
+  {}
+};
+
+/// Marks the sites of the rejected faces of `mesh` (`site_of_cell[c]`: the site of
+/// mesh cell c), and records the centre and volume of each site's cell. Returns how
+/// many sites it marked.
 inline std::size_t mark_sites_of_rejected_faces(const Polyhedral_mesh_3& mesh, const std::vector<std::size_t>& site_of_cell,
-                                                const std::vector<Site>& sites,
-                                                const std::vector<std::vector<int> >& site_balls, double max_skewness,
-                                                double max_non_orthogonality, std::vector<char>& remove)
+                                                const Face_limits& limits, Site_remover& remover,
+                                                std::vector<Vec3>& centre, std::vector<double>& volume)
 {
   const Mesh_geometry g = compute_geometry(mesh);
-  std::map<std::vector<int>, std::vector<std::size_t> > seeds_on;
-  for(std::size_t i = 0; i < sites.size(); ++i) if(!site_balls[i].empty()) seeds_on[site_balls[i]].push_back(i);
-  remove.assign(sites.size(), 0);
-  std::size_t marked = 0;
-  auto mark = [&](std::size_t s) {
-    if(site_balls[s].empty()) { marked += !remove[s]; remove[s] = 1; return; }
-    for(std::size_t t : seeds_on[site_balls[s]]) { marked += !remove[t]; remove[t] = 1; }
-  };
-  const double cos_max = std::cos(max_non_orthogonality * 3.14159265358979323846 / 180);
+  for(std::size_t c = 0; c < mesh.number_of_cells; ++c) {
+    centre[site_of_cell[c]] = g.cell_centres[c];
+    volume[site_of_cell[c]] = g.cell_volumes[c];
+  }
+  remover.clear();
   const std::size_t ni = mesh.neighbour.size();
   for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    const bool skewed = face_skewness(mesh, g, f) > max_skewness;
-    const bool non_orthogonal = f < ni && face_orthogonality(g, f, mesh.owner[f], mesh.neighbour[f]) < cos_max;
+    const bool skewed = face_skewness(mesh, g, f) > limits.max_skewness;
+    const bool non_orthogonal
+      = f < ni && face_orthogonality(g, f, mesh.owner[f], mesh.neighbour[f]) < limits.cos_max_non_orthogonality;
     if(!skewed && !non_orthogonal) continue;
     const std::size_t a = site_of_cell[mesh.owner[f]];
-    if(f >= ni) { mark(a); continue; }
-    const std::size_t b = site_of_cell[mesh.neighbour[f]];
-    if(site_balls[a].empty() != site_balls[b].empty()) mark(site_balls[a].empty() ? a : b);
-    else mark(g.cell_volumes[mesh.owner[f]] < g.cell_volumes[mesh.neighbour[f]] ? a : b);
+    if(f >= ni) remover.boundary_face(a);
+    else remover.internal_face(a, site_of_cell[mesh.neighbour[f]], g.cell_volumes[mesh.owner[f]],
+                               g.cell_volumes[mesh.neighbour[f]]);
   }
-  return marked;
+  return remover.marked;
+}
+
+/// The same for the cells of the sites `changed` only, read off the triangulation of
+/// `builder` (a `Crust_dual_3` whose sites were removed since its cells were built):
+/// their centres and volumes are updated first, the others' are those recorded.
+template <class Builder>
+std::size_t mark_sites_of_rejected_faces(const Builder& builder, const std::vector<Site>& sites,
+                                         const std::vector<std::size_t>& changed, const Face_limits& limits,
+                                         Site_remover& remover, std::vector<Vec3>& centre, std::vector<double>& volume)
+{
+  typedef typename Builder::Shape_face Shape_face;
+  std::vector<std::vector<Shape_face> > shape(changed.size());
+  std::vector<std::vector<Foam_face_geometry> > geometry(changed.size());
+  std::vector<char> owned;
+  for(std::size_t k = 0; k < changed.size(); ++k) {
+    builder.cell_shape(changed[k], shape[k]);
+    std::vector<std::size_t> ids;
+    for(const Shape_face& f : shape[k]) {
+      ids.resize(f.points.size());
+      for(std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+      geometry[k].push_back(foam_face_geometry(f.points, ids));
+    }
+    owned.assign(shape[k].size(), 1);
+    const auto cv = foam_cell_centre_and_volume(geometry[k], owned);
+    centre[changed[k]] = cv.first;
+    volume[changed[k]] = cv.second;
+  }
+  remover.clear();
+  for(std::size_t k = 0; k < changed.size(); ++k) {
+    const std::size_t a = changed[k];
+    for(std::size_t i = 0; i < shape[k].size(); ++i) {
+      const Shape_face& f = shape[k][i];
+      const Foam_face_geometry& fg = geometry[k][i];
+      const bool internal = sites[f.site].ref >= 0;
+      const Vec3* nei = internal ? &centre[f.site] : nullptr;
+      const bool skewed = skewness(fg.centre, fg.area, centre[a], nei, f.points.size(),
+                                   [&](std::size_t j) -> const Vec3& { return f.points[j]; }) > limits.max_skewness;
+      const bool non_orthogonal = internal && orthogonality(centre[a], centre[f.site], fg.area) < limits.cos_max_non_orthogonality;
+      if(!skewed && !non_orthogonal) continue;
+      if(!internal) remover.boundary_face(a);
+      else remover.internal_face(a, f.site, volume[a], volume[f.site]);
+    }
+  }
+  return remover.marked;
 }
 
 } // namespace internal

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -68,15 +69,17 @@ Foam_face_geometry foam_face_geometry(const Points& points, const Indices& face)
   return g;
 }
 
-/// The centre of one cell as OpenFOAM computes it (primitiveMeshCellCentresAndVols.C):
-/// the mean of its face centres estimates it, and the pyramids from there to the faces,
-/// with their signed volumes, weigh their centres. `g[i]` is the geometry of its face i,
-/// `owned[i]` whether the cell owns that face (its area vector points out).
-inline Foam_vec foam_cell_centre(const std::vector<Foam_face_geometry>& g, const std::vector<char>& owned)
+/// The centre and volume of one cell as OpenFOAM computes them
+/// (primitiveMeshCellCentresAndVols.C): the mean of its face centres estimates the
+/// centre, and the pyramids from there to the faces, with their signed volumes, weigh
+/// their centres. `g[i]` is the geometry of its face i, `owned[i]` whether the cell owns
+/// that face (its area vector points out).
+inline std::pair<Foam_vec, double> foam_cell_centre_and_volume(const std::vector<Foam_face_geometry>& g,
+                                                               const std::vector<char>& owned)
 {
   Foam_vec mean{{0, 0, 0}}, centre{{0, 0, 0}};
   for(const Foam_face_geometry& x : g) for(int k = 0; k < 3; ++k) mean[k] += x.centre[k];
-  if(g.empty()) return mean;
+  if(g.empty()) return {mean, 0.0};
   for(double& x : mean) x /= double(g.size());
   double volume = 0;
   for(std::size_t i = 0; i < g.size(); ++i) {
@@ -85,9 +88,15 @@ inline Foam_vec foam_cell_centre(const std::vector<Foam_face_geometry>& g, const
     volume += v;
     for(int k = 0; k < 3; ++k) centre[k] += v * (0.75 * g[i].centre[k] + 0.25 * mean[k]);
   }
-  if(!(std::abs(volume) > foam_v_small)) return mean;
+  if(!(std::abs(volume) > foam_v_small)) return {mean, volume / 3};
   for(double& x : centre) x /= volume;
-  return centre;
+  return {centre, volume / 3};
+}
+
+/// The centre alone (see foam_cell_centre_and_volume()).
+inline Foam_vec foam_cell_centre(const std::vector<Foam_face_geometry>& g, const std::vector<char>& owned)
+{
+  return foam_cell_centre_and_volume(g, owned).first;
 }
 
 /// The centres of all cells (see foam_cell_centre()). `Face` has `vertices`, `owner` and
