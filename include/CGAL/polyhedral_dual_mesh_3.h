@@ -471,6 +471,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
 
   progress("sample", 0);
   Crust_sampler_3 sampler(surface, features, bg, sizing);
+  sampler.threads = options.threads;
   sampler.sample_balls();
   r.balls = sampler.balls().size();
   r.uncovered_points = sampler.uncovered_points();

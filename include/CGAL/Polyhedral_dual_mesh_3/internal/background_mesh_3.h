@@ -98,15 +98,16 @@ public:
     for(int t : seen) fn(t);
   }
 
-  /// The tet containing p (closed), -1 if p is outside every region (exact orientation tests).
+  /// The tet containing p (closed), -1 if p is outside every region (exact orientation
+  /// tests): the first, in tet order, of those of p's grid cell. Read only: threads
+  /// may call it at once.
   int locate(const Vec& p) const
   {
-    int found = -1;
     const IK::Point_3 q(p[0], p[1], p[2]);
-    for_each_tet_in(Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]), [&](int t) {
-      if(found < 0 && contains(t, q)) found = t;
-    });
-    return found;
+    const Bbox_3 b(p[0], p[1], p[2], p[0], p[1], p[2]);
+    for(int t : grid_[std::size_t((cell(p[0], 0) * n_[1] + cell(p[1], 1)) * n_[2] + cell(p[2], 2))])
+      if(CGAL::do_overlap(tet_bbox(t), b) && contains(t, q)) return t;
+    return -1;
   }
 
   /// Whether tet t contains q (closed; exact orientation tests).

@@ -25,8 +25,9 @@ namespace internal {
 /// `reach` of p" (|p - c| < r + reach). Balls are kept by radius class: class L
 /// holds the radii in (R / 2^(L+1), R / 2^L] (R the largest, the last class also the
 /// smaller ones), each class in a hash grid of cells twice its largest radius and in
-/// one of cells 2R. A query looks, per class, at the cells of whichever grid needs
-/// fewer: a fine ball is found among its peers, not among every ball of a coarse cell.
+/// one of cells 2R. A query looks, per class, at the cells that its box (p within
+/// r + reach) meets in whichever grid needs fewer: a fine ball is found among its
+/// peers, not among every ball of a coarse cell.
 class Ball_grid
 {
 public:
@@ -52,8 +53,8 @@ public:
       if(!k.used) continue;
       const double range = R_ / double(1 << L) + reach;
       const long fine = long(std::ceil(range / fine_cell(L)));
-      if(fine <= 2) visit(k.fine, p, fine_cell(L), fine, fn);
-      else visit(k.coarse, p, 2 * R_, long(std::ceil(range / (2 * R_))), fn);
+      if(fine <= 2) visit(k.fine, p, fine_cell(L), range, fn);
+      else visit(k.coarse, p, 2 * R_, range, fn);
     }
   }
 
@@ -76,12 +77,14 @@ private:
   { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
   static std::uint64_t key(const Vec& p, double cell) { return pack(index(p[0], cell), index(p[1], cell), index(p[2], cell)); }
 
+  // The balls of the cells that the box of half side `range` around p meets.
   template <class Fn>
-  static void visit(const Cells& cells, const Vec& p, double cell, long k, const Fn& fn)
+  static void visit(const Cells& cells, const Vec& p, double cell, double range, const Fn& fn)
   {
     if(cells.empty()) return;
-    const long cx = index(p[0], cell), cy = index(p[1], cell), cz = index(p[2], cell);
-    for(long x = cx - k; x <= cx + k; ++x) for(long y = cy - k; y <= cy + k; ++y) for(long z = cz - k; z <= cz + k; ++z) {
+    long lo[3], hi[3];
+    for(int a = 0; a < 3; ++a) { lo[a] = index(p[a] - range, cell); hi[a] = index(p[a] + range, cell); }
+    for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z) {
       auto it = cells.find(pack(x, y, z));
       if(it != cells.end()) for(int b : it->second) fn(b);
     }

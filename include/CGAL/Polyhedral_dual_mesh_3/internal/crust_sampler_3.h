@@ -13,6 +13,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/ball_grid_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/graded_lattice_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sizing_field_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
@@ -69,6 +70,7 @@ public:
   double feature_ball = 1.0;       // corner and feature-chain balls: this times the local spacing
   double seed_merge = 1e-9;        // seeds nearer than this times the finest spacing are one (rounding)
   double sag_threshold = 1e-6;     // a ball does not move for a chord sag below this times its radius (a plane's rounding)
+  int threads = 1;                 // with TBB: 1 sequential, 0 all cores; the sample is the same for any number
 
   Crust_sampler_3(const Triangle_surface_3& s, const Surface_features_3& f, const Background_mesh_3& bg,
                   const Sizing_field_3& size)
@@ -79,6 +81,7 @@ public:
         segments_.emplace_back(P(std::size_t(chain[k])), P(std::size_t(chain[k + 1])));
     if(!segments_.empty()) {
       features_.insert(segments_.begin(), segments_.end());
+      features_.build();
       features_.accelerate_distance_queries();
     }
   }
@@ -102,13 +105,22 @@ public:
     std::vector<int> balls;
   };
 
-  /// The seeds: the corners of the union of the balls, each once.
+  /// The seeds: the corners of the union of the balls, each once. The corners of the
+  /// triples of each ball are found in parallel, and merged in the order of the balls.
   std::vector<Seed> seeds() const
   {
-    Seed_set set(seed_merge * size_.finest());
-    std::vector<int> near;
-    for(std::size_t i = 0; i < balls_.size(); ++i) {
-      near.clear();
+    std::vector<Seed> out = corners_of_union();
+    for_each_index(threads, out.size(), [&](std::size_t k) { out[k].region = region_at(out[k].point); }, 256);
+    return out;
+  }
+
+  /// The same without their regions.
+  std::vector<Seed> corners_of_union() const
+  {
+    struct Corner { Vec q; std::array<int, 3> on; };
+    std::vector<Corner> corners;
+    collect_in_order(threads, balls_.size(), 256, [&](std::size_t i, std::vector<Corner>& out) {
+      std::vector<int> near;
       grid_.for_each_near(balls_[i].c, balls_[i].r, [&](int j) { if(std::size_t(j) > i && overlaps(int(i), j)) near.push_back(j); });
       std::sort(near.begin(), near.end());
       for(std::size_t a = 0; a < near.size(); ++a)
@@ -118,10 +130,11 @@ public:
           if(!sphere_triple(balls_[i], balls_[std::size_t(near[a])], balls_[std::size_t(near[b])], p)) continue;
           const std::array<int, 3> on{{int(i), near[a], near[b]}};
           for(const Vec& q : p)
-            if(!covered(q, on)) set.insert(q, on);
+            if(!covered(q, on)) out.push_back({q, on});
         }
-    }
-    for(Seed& s : set.seeds) s.region = region_at(s.point);
+    }, corners);
+    Seed_set set(seed_merge * size_.finest());
+    for(const Corner& c : corners) set.insert(c.q, c.on);
     return std::move(set.seeds);
   }
 
@@ -132,25 +145,34 @@ public:
   /// spacing from the anchors.
   void sample_interior(std::vector<Site>& out)
   {
-    Ball_grid anchors(size_.size());
-    std::vector<Vec> anchor_points;
-    for(const Crust_ball& b : balls_) {
-      if(b.patch < 0) continue;
+    // the anchors' places and regions in parallel, their spacing in sequence
+    struct Anchor { Vec p; int region; };
+    std::vector<Anchor> candidates;
+    collect_in_order(threads, balls_.size(), 256, [&](std::size_t i, std::vector<Anchor>& cand) {
+      const Crust_ball& b = balls_[i];
+      if(b.patch < 0) return;
       for(double side : {-1.0, 1.0}) {
         const double d = b.r + anchor_depth * size_(b.c);
         const Vec p{{b.c[0] + side * d * b.n[0], b.c[1] + side * d * b.n[1], b.c[2] + side * d * b.n[2]}};
-        const int region = admissible_region(p);
-        if(region < 0 || too_near(anchors, anchor_points, p, anchor_spacing * size_(p))) continue;
-        anchors.insert(int(anchor_points.size()), p, anchor_spacing * size_(p));   // found by the queries below
-        anchor_points.push_back(p);
-        out.push_back({p, Site::INTERIOR, region});
+        cand.push_back({p, admissible_region(p)});
       }
+    }, candidates);
+    Ball_grid anchors(size_.size());
+    std::vector<Vec> anchor_points;
+    for(const Anchor& a : candidates) {
+      if(a.region < 0 || too_near(anchors, anchor_points, a.p, anchor_spacing * size_(a.p))) continue;
+      anchors.insert(int(anchor_points.size()), a.p, anchor_spacing * size_(a.p));   // found by the queries below
+      anchor_points.push_back(a.p);
+      out.push_back({a.p, Site::INTERIOR, a.region});
     }
     Bbox_3 bb;
     for(const auto& p : s_.points) bb += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
-    for_each_graded_lattice_point(bb, size_, [&](const Vec& p) {
-      if(!too_near(anchors, anchor_points, p, anchor_clearance * size_(p))) add_interior(p, out);
-    });
+    std::vector<Vec> lattice;
+    for_each_graded_lattice_point(bb, size_, [&](const Vec& p) { lattice.push_back(p); });
+    collect_in_order(threads, lattice.size(), 4096, [&](std::size_t i, std::vector<Site>& sites) {
+      const Vec& p = lattice[i];
+      if(!too_near(anchors, anchor_points, p, anchor_clearance * size_(p))) add_interior(p, sites);
+    }, out);
   }
 
   double anchor_depth = 0.4;      // anchors lie this times the local spacing beyond their ball's sphere
@@ -158,7 +180,7 @@ public:
   double anchor_clearance = 0.6;  // lattice points this near to an anchor are not made
 
   void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
-  { for(const Vec& p : pts) add_interior(p, out); }
+  { collect_in_order(threads, pts.size(), 4096, [&](std::size_t i, std::vector<Site>& sites) { add_interior(pts[i], sites); }, out); }
 
   /// Candidate patch points that no ball covers (they were too near the
   /// features or another patch for a ball of their own).
@@ -292,24 +314,32 @@ private:
     std::vector<IK::Triangle_3> tris;
     for(const auto& T : s_.triangles) tris.emplace_back(P(T[0]), P(T[1]), P(T[2]));
     Triangle_tree surface(tris.begin(), tris.end());
+    surface.build();      // now: threads query it
     surface.accelerate_distance_queries();
     std::vector<double> sum(balls_.size(), 0.0);
     std::vector<int> count(balls_.size(), 0);
     std::vector<std::pair<int, int> > edges;
-    for(const Seed& seed : seeds())
+    for(const Seed& seed : corners_of_union())
       for(std::size_t a = 0; a < seed.balls.size(); ++a)
         for(std::size_t b = a + 1; b < seed.balls.size(); ++b) edges.emplace_back(seed.balls[a], seed.balls[b]);
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    for(const auto& e : edges) {
-      const Crust_ball &A = balls_[std::size_t(e.first)], &B = balls_[std::size_t(e.second)];
-      if(A.patch < 0 || A.patch != B.patch) continue;
+    std::vector<Vec> sag_vector(edges.size());      // midpoint to surface, found in parallel, summed in order
+    std::vector<char> found(edges.size(), 0);
+    for_each_index(threads, edges.size(), [&](std::size_t k) {
+      const Crust_ball &A = balls_[std::size_t(edges[k].first)], &B = balls_[std::size_t(edges[k].second)];
+      if(A.patch < 0 || A.patch != B.patch) return;
       const Vec m = lerp(A.c, B.c, 0.5);
       const auto hit = surface.closest_point_and_primitive(IK::Point_3(m[0], m[1], m[2]));
-      if(f_.triangle_patch[std::size_t(hit.second - tris.cbegin())] != A.patch) continue;     // near a feature: not its sag
+      if(f_.triangle_patch[std::size_t(hit.second - tris.cbegin())] != A.patch) return;     // near a feature: not its sag
       const IK::Point_3& q = hit.first;
-      const Vec d{{q.x() - m[0], q.y() - m[1], q.z() - m[2]}};
-      for(int i : {e.first, e.second}) {
+      found[k] = 1;
+      sag_vector[k] = Vec{{q.x() - m[0], q.y() - m[1], q.z() - m[2]}};
+    }, 256);
+    for(std::size_t k = 0; k < edges.size(); ++k) {
+      if(!found[k]) continue;
+      const Vec& d = sag_vector[k];
+      for(int i : {edges[k].first, edges[k].second}) {
         const Vec& n = balls_[std::size_t(i)].n;
         sum[std::size_t(i)] += d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
         ++count[std::size_t(i)];
@@ -373,10 +403,9 @@ private:
   {
     struct Candidate { Vec p; int patch; std::size_t triangle; };
     std::vector<Candidate> cand;
-    std::vector<std::array<Vec, 3> > stack;
-    for(std::size_t t = 0; t < s_.triangles.size(); ++t) {
+    collect_in_order(threads, s_.triangles.size(), 64, [&](std::size_t t, std::vector<Candidate>& out) {
       const auto& T = s_.triangles[t];
-      stack.assign(1, {{s_.points[T[0]], s_.points[T[1]], s_.points[T[2]]}});
+      std::vector<std::array<Vec, 3> > stack(1, {{s_.points[T[0]], s_.points[T[1]], s_.points[T[2]]}});
       while(!stack.empty()) {
         const std::array<Vec, 3> tri = stack.back();
         stack.pop_back();
@@ -390,17 +419,20 @@ private:
           stack.push_back({{ab, bc, ca}});
           continue;
         }
-        cand.push_back({{{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}}, f_.triangle_patch[t], t});
+        out.push_back({{{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}}, f_.triangle_patch[t], t});
       }
-    }
+    }, cand);
     std::mt19937 rng(12345u);
     std::shuffle(cand.begin(), cand.end(), rng);
     for(const auto& q : cand) try_patch_ball(q.p, q.patch, q.triangle);
-    for(const auto& q : cand) {
+    std::vector<char> uncovered(cand.size(), 0);
+    for_each_index(threads, cand.size(), [&](std::size_t k) {
+      const Vec& p = cand[k].p;
       bool in = false;
-      grid_.for_each_near(q.p, 0.0, [&](int m) { in = in || squared(q.p, balls_[std::size_t(m)].c) < balls_[std::size_t(m)].r * balls_[std::size_t(m)].r; });
-      uncovered_ += !in;
-    }
+      grid_.for_each_near(p, 0.0, [&](int m) { in = in || squared(p, balls_[std::size_t(m)].c) < balls_[std::size_t(m)].r * balls_[std::size_t(m)].r; });
+      uncovered[k] = !in;
+    }, 4096);
+    uncovered_ = std::size_t(std::count(uncovered.begin(), uncovered.end(), 1));
   }
 
   void try_patch_ball(const Vec& p, int patch, std::size_t triangle)

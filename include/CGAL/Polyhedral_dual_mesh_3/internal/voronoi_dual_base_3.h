@@ -13,6 +13,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/convex_polytope_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/huge_page_allocator.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/vertex_registry_3.h>
 
@@ -22,13 +23,6 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
-#include <tbb/parallel_sort.h>
-#include <tbb/task_arena.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -874,64 +868,19 @@ protected:
     return CGAL::collinear(A, V, B) && CGAL::collinear_are_strictly_ordered_along_line(A, V, B);
   }
 
-  // Runs `parallel()` in an arena of `threads` threads and returns true, or returns
-  // false (one thread, or no TBB): the caller then does the work in sequence.
   template <class F>
-  bool in_arena(const F& parallel) const
-  {
-#ifdef CGAL_LINKED_WITH_TBB
-    if(threads != 1) {
-      tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-      arena.execute(parallel);
-      return true;
-    }
-#endif
-    (void)parallel;
-    return false;
-  }
+  bool in_arena(const F& parallel) const { return internal::in_arena(threads, parallel); }
 
   // fn(0), ..., fn(n - 1), on `threads` threads: each writes its own output.
   template <class Fn>
   void for_each_index(std::size_t n, const Fn& fn, std::size_t grain = 1) const
-  {
-    if(in_arena([&] {
-#ifdef CGAL_LINKED_WITH_TBB
-         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
-           for(std::size_t i = r.begin(); i < r.end(); ++i) fn(i);
-         });
-#endif
-       }))
-      return;
-    for(std::size_t i = 0; i < n; ++i) fn(i);
-  }
+  { internal::for_each_index(threads, n, fn, grain); }
 
-  // f() and g() at once, on two threads if `threads` allows.
   template <class F, class G>
-  void run_both(const F& f, const G& g) const
-  {
-    if(in_arena([&] {
-#ifdef CGAL_LINKED_WITH_TBB
-         tbb::parallel_invoke(f, g);
-#endif
-       }))
-      return;
-    f();
-    g();
-  }
+  void run_both(const F& f, const G& g) const { internal::run_both(threads, f, g); }
 
-  // Sorts with `threads` threads; the elements are distinct, so the result
-  // does not depend on them.
   template <class Vector>
-  void parallel_sort(Vector& v) const
-  {
-    if(in_arena([&] {
-#ifdef CGAL_LINKED_WITH_TBB
-         tbb::parallel_sort(v.begin(), v.end());
-#endif
-       }))
-      return;
-    std::sort(v.begin(), v.end());
-  }
+  void parallel_sort(Vector& v) const { internal::parallel_sort(threads, v); }
 
   Big_vector<int> merge_rounded_duplicates(double tol) const
   {
