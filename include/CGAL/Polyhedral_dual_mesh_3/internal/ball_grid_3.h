@@ -48,14 +48,22 @@ public:
   template <class Fn>
   void for_each_near(const Vec& p, double reach, const Fn& fn) const
   {
+    any_near(p, reach, [&](int id) { fn(id); return false; });
+  }
+
+  /// Whether `pred(id)` holds for a ball within `reach` of p (or one of the few more):
+  /// the same visit, stopped at the first ball for which it does.
+  template <class Pred>
+  bool any_near(const Vec& p, double reach, const Pred& pred) const
+  {
     for(int L = 0; L < levels; ++L) {
       const Class& k = classes_[std::size_t(L)];
       if(!k.used) continue;
       const double range = R_ / double(1 << L) + reach;
       const long fine = long(std::ceil(range / fine_cell(L)));
-      if(fine <= 2) visit(k.fine, p, fine_cell(L), range, fn);
-      else visit(k.coarse, p, 2 * R_, range, fn);
+      if(fine <= 2 ? visit(k.fine, p, fine_cell(L), range, pred) : visit(k.coarse, p, 2 * R_, range, pred)) return true;
     }
+    return false;
   }
 
 private:
@@ -77,17 +85,19 @@ private:
   { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
   static std::uint64_t key(const Vec& p, double cell) { return pack(index(p[0], cell), index(p[1], cell), index(p[2], cell)); }
 
-  // The balls of the cells that the box of half side `range` around p meets.
-  template <class Fn>
-  static void visit(const Cells& cells, const Vec& p, double cell, double range, const Fn& fn)
+  // The balls of the cells that the box of half side `range` around p meets, until
+  // pred(id) holds (true then).
+  template <class Pred>
+  static bool visit(const Cells& cells, const Vec& p, double cell, double range, const Pred& pred)
   {
-    if(cells.empty()) return;
+    if(cells.empty()) return false;
     long lo[3], hi[3];
     for(int a = 0; a < 3; ++a) { lo[a] = index(p[a] - range, cell); hi[a] = index(p[a] + range, cell); }
     for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z) {
       auto it = cells.find(pack(x, y, z));
-      if(it != cells.end()) for(int b : it->second) fn(b);
+      if(it != cells.end()) for(int b : it->second) if(pred(b)) return true;
     }
+    return false;
   }
 };
 

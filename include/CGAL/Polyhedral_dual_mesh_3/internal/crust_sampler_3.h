@@ -213,7 +213,7 @@ private:
     void insert(const Vec& q, const std::array<int, 3>& on)
     {
       int found = -1;
-      grid.for_each_near(q, tol, [&](int k) { if(found < 0 && squared(q, seeds[std::size_t(k)].point) < tol * tol) found = k; });
+      grid.any_near(q, tol, [&](int k) { found = squared(q, seeds[std::size_t(k)].point) < tol * tol ? k : -1; return found >= 0; });
       if(found < 0) {
         found = int(seeds.size());
         grid.insert(found, q);
@@ -257,21 +257,17 @@ private:
 
   static bool too_near(const Ball_grid& grid, const std::vector<Vec>& pts, const Vec& p, double d)
   {
-    bool near = false;
-    grid.for_each_near(p, d, [&](int k) { near = near || squared(p, pts[std::size_t(k)]) < d * d; });
-    return near;
+    return grid.any_near(p, d, [&](int k) { return squared(p, pts[std::size_t(k)]) < d * d; });
   }
 
   // Is q strictly inside a ball other than the three it lies on (up to rounding)?
   bool covered(const Vec& q, const std::array<int, 3>& on) const
   {
-    bool in = false;
-    grid_.for_each_near(q, 0.0, [&](int m) {
-      if(in || m == on[0] || m == on[1] || m == on[2]) return;
+    return grid_.any_near(q, 0.0, [&](int m) {
+      if(m == on[0] || m == on[1] || m == on[2]) return false;
       const Crust_ball& b = balls_[std::size_t(m)];
-      in = squared(q, b.c) < b.r * b.r * (1 - 1e-10);
+      return squared(q, b.c) < b.r * b.r * (1 - 1e-10);
     });
-    return in;
   }
 
   // The two points on the three spheres, false if they do not meet.
@@ -428,21 +424,18 @@ private:
     std::vector<char> uncovered(cand.size(), 0);
     for_each_index(threads, cand.size(), [&](std::size_t k) {
       const Vec& p = cand[k].p;
-      bool in = false;
-      grid_.for_each_near(p, 0.0, [&](int m) { in = in || squared(p, balls_[std::size_t(m)].c) < balls_[std::size_t(m)].r * balls_[std::size_t(m)].r; });
-      uncovered[k] = !in;
+      uncovered[k] = !grid_.any_near(p, 0.0, [&](int m) { return squared(p, balls_[std::size_t(m)].c) < balls_[std::size_t(m)].r * balls_[std::size_t(m)].r; });
     }, 4096);
     uncovered_ = std::size_t(std::count(uncovered.begin(), uncovered.end(), 1));
   }
 
   void try_patch_ball(const Vec& p, int patch, std::size_t triangle)
   {
-    bool near = false;
-    grid_.for_each_near(p, 0.0, [&](int m) {
-      const Crust_ball& b = balls_[std::size_t(m)];
-      near = near || squared(p, b.c) < overlap * overlap * b.r * b.r;
-    });
-    if(near) return;
+    if(grid_.any_near(p, 0.0, [&](int m) {
+         const Crust_ball& b = balls_[std::size_t(m)];
+         return squared(p, b.c) < overlap * overlap * b.r * b.r;
+       }))
+      return;
     const double local = size_(p);
     double r = std::min(local, feature_clearance * feature_distance(p));
     std::vector<double> feature_gaps;
@@ -456,8 +449,9 @@ private:
       r = std::min(r, feature_gaps[std::size_t(max_feature_overlaps)]);
     }
     if(r < smallest_ball * local) return;
-    bool conflict = false;      // nor centres within `overlap` times its own radius
-    grid_.for_each_near(p, overlap * r, [&](int m) { conflict = conflict || squared(p, balls_[std::size_t(m)].c) < overlap * overlap * r * r; });
+    const bool conflict = grid_.any_near(p, overlap * r, [&](int m) {     // nor centres within `overlap` times its own radius
+      return squared(p, balls_[std::size_t(m)].c) < overlap * overlap * r * r;
+    });
     if(!conflict) add_ball(p, r, patch, f_.unit_normal(int(triangle)));
   }
 
@@ -473,10 +467,9 @@ private:
   int admissible_region(const Vec& p) const
   {
     const double margin = lattice_margin * size_(p);
-    bool near = false;
-    grid_.for_each_near(p, margin, [&](int m) {
+    const bool near = grid_.any_near(p, margin, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
-      near = near || squared(p, b.c) < (b.r + margin) * (b.r + margin);
+      return squared(p, b.c) < (b.r + margin) * (b.r + margin);
     });
     return near ? -1 : region_at(p);
   }
