@@ -80,8 +80,8 @@ struct Options
   std::vector<std::array<double, 3> > points;  ///< user interior points (replace the lattice if not empty)
   std::function<void(const std::string&, double)> progress;  ///< phase name, fraction done
   Pipeline pipeline = Pipeline::AUTOMATIC;
-  /// threads building the cells, their cospherical classes and the assembled mesh in
-  /// the planar and crust pipelines (with TBB; without it, one):
+  /// threads sampling (crust pipeline), building the cells, their cospherical classes and
+  /// the assembled mesh in the planar and crust pipelines (with TBB; without it, one):
   /// 1 (default) sequential, 0 all cores. The mesh is the same for any number.
   int threads = 1;
 };
