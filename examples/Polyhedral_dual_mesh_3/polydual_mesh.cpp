@@ -6,6 +6,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Polyhedral_dual_mesh_3/make_baffles.h>
 #include <CGAL/Polyhedral_dual_mesh_3/split_regions.h>
+#include <CGAL/Real_timer.h>
 
 #include <cmath>
 #include <algorithm>
@@ -251,6 +252,9 @@ void print_regions(std::ostream& os, const std::vector<PDM::Polyhedral_mesh_3>& 
 int main(int argc, char** argv)
 {
   Arguments a = parse(argc, argv);
+  CGAL::Real_timer clock;     // the tool's own steps, beside the meshing phases
+  clock.start();
+  double time_read = 0, time_check = 0, time_write = 0, time_quality = 0;
   std::string error;
   PDM::Triangle_surface_3 surface;
   bool flipped = false;
@@ -270,6 +274,7 @@ int main(int argc, char** argv)
       std::cerr << "\r" << phase << " " << std::setw(3) << int(100 * f) << "%" << (f >= 1 ? "\n" : "") << std::flush;
     };
   }
+  time_read = clock.time();
   PDM::Polyhedral_mesh_3 mesh;
   PDM::Report report;
   try {
@@ -282,8 +287,9 @@ int main(int argc, char** argv)
     std::cerr << "\npolydual_mesh: meshing failed: " << e.what() << "\n";
     return 3;
   }
+  clock.reset();
   std::string problem;
-  if(!PDM::check_mesh_topology(mesh, problem)) {
+  if(!PDM::check_mesh_topology(mesh, problem, a.options.threads)) {
     std::cerr << "polydual_mesh: internal error, the mesh is not valid: " << problem << "\n";
     return 3;
   }
@@ -310,19 +316,25 @@ int main(int argc, char** argv)
     mesh = PDM::make_baffles(mesh);
   }
   if(a.baffles || a.split_regions) {
-    bool valid = PDM::check_mesh_topology(mesh, problem);
-    for(std::size_t r = 0; valid && r < regions.size(); ++r) valid = PDM::check_mesh_topology(regions[r], problem);
+    bool valid = PDM::check_mesh_topology(mesh, problem, a.options.threads);
+    for(std::size_t r = 0; valid && r < regions.size(); ++r)
+      valid = PDM::check_mesh_topology(regions[r], problem, a.options.threads);
     if(!valid) {
       std::cerr << "polydual_mesh: internal error, a baffled or region mesh is not valid: " << problem << "\n";
       return 3;
     }
   }
+  time_check = clock.time();
+  clock.reset();
   if(!write_outputs(a, mesh, regions, error)) {
     std::cerr << "polydual_mesh: " << error << "\n";
     return 1;
   }
   for(const std::string& n : notes) std::cerr << "note: " << n << "\n";
-  const PDM::Mesh_quality q = PDM::compute_mesh_quality(mesh);
+  time_write = clock.time();
+  clock.reset();
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(mesh, a.options.threads);
+  time_quality = clock.time();
   const double v = report.domain_volume;
   if(!a.quiet) {
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
@@ -335,9 +347,11 @@ int main(int argc, char** argv)
                                         + (report.unmerged_assembly ? " (vertices within rounding kept apart: merging them broke a cell)" : "")
                                     : std::to_string(report.flattened_faces) + " rejected faces flattened"))
               << "\n"
-              << "time: classify " << report.time_classify << " s, sample " << report.time_sample << " s, delaunay "
-              << report.time_delaunay << " s, cells " << report.time_cells << " s, assemble " << report.time_assemble << " s"
-              << (report.balls ? ", mending " + std::to_string(report.time_mending) + " s" : std::string()) << "\n";
+              << "time: read " << time_read << " s, classify " << report.time_classify << " s, sample " << report.time_sample
+              << " s, delaunay " << report.time_delaunay << " s, cells " << report.time_cells << " s, assemble "
+              << report.time_assemble << " s"
+              << (report.balls ? ", mending " + std::to_string(report.time_mending) + " s" : std::string())
+              << ", check " << time_check << " s, write " << time_write << " s, quality " << time_quality << " s\n";
     PDM::print_mesh_quality(std::cout, q, mesh);
     if(a.split_regions) print_regions(std::cout, regions);
   }

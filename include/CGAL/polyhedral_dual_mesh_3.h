@@ -528,7 +528,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   }
   r.removed_sites = builder.number_of_removed_sites();
   std::string problem;
-  if(!check_mesh_topology(mesh, problem)) {     // rounding merged vertices into a knot: merge only equal ones
+  if(!check_mesh_topology(mesh, problem, options.threads)) {     // rounding merged vertices into a knot: merge only equal ones
     builder.merge_mode = Voronoi_dual_base_3<EK>::Merge::EQUAL;
     mesh = builder.assemble(patch_names, zone_names);
     assign_cell_regions(builder, mesh);

@@ -480,6 +480,17 @@ Mesh_stats check_mesh(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surfa
   st.concave_negative_pyramids = concave_negative_pyramids;
   PDM3_EXPECT_MSG(bad_orientation == 0, std::to_string(bad_orientation) + " faces of convex cells not pointing from owner to neighbour");
   const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  {     // on two threads: the same figures, the same verdict
+    const PDM::Mesh_quality q2 = PDM::compute_mesh_quality(m, 2);
+    PDM3_EXPECT_MSG(q2.max_skewness == q.max_skewness && q2.max_non_orthogonality == q.max_non_orthogonality
+                && q2.average_non_orthogonality == q.average_non_orthogonality && q2.total_volume == q.total_volume
+                && q2.max_volume_ratio == q.max_volume_ratio && q2.max_warpage == q.max_warpage
+                && q2.concave_cells == q.concave_cells && q2.non_closed_cells == q.non_closed_cells
+                && q2.wrongly_oriented_faces == q.wrongly_oriented_faces && q2.patch_area == q.patch_area,
+                "compute_mesh_quality differs on two threads");
+    std::string problem2;
+    PDM3_EXPECT_MSG(PDM::check_mesh_topology(m, problem2, 2), problem2);
+  }
   st.wrongly_oriented_faces = q.wrongly_oriented_faces;
   if(require_convex)
     PDM3_EXPECT_MSG(q.wrongly_oriented_faces == 0, std::to_string(q.wrongly_oriented_faces) + " wrongly oriented faces (compute_mesh_quality)");

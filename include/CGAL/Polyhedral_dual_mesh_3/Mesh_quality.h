@@ -12,6 +12,7 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/foam_face_checks_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 
 #include <algorithm>
 #include <array>
@@ -103,54 +104,71 @@ struct Mesh_geometry
   std::vector<double> cell_volumes;
 };
 
-/// Cell centres and volumes as in primitiveMeshCellCentresAndVols.C.
-inline void compute_cells(const Polyhedral_mesh_3& mesh, Mesh_geometry& g)
+/// The faces of each cell in face order (a counting sort of the owners and
+/// neighbours): those of cell c are `face[start[c]]`, ..., `face[start[c + 1] - 1]`.
+struct Faces_of_cells
 {
-  const std::size_t nc = mesh.number_of_cells, ni = mesh.neighbour.size();
-  std::vector<Vec3> estimate(nc, Vec3{{0, 0, 0}});
-  std::vector<int> n_faces(nc, 0);
-  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
-  {
-    estimate[mesh.owner[f]] = estimate[mesh.owner[f]] + g.face_centres[f];
-    ++n_faces[mesh.owner[f]];
-    if(f < ni) { estimate[mesh.neighbour[f]] = estimate[mesh.neighbour[f]] + g.face_centres[f]; ++n_faces[mesh.neighbour[f]]; }
-  }
-  for(std::size_t c = 0; c < nc; ++c)
-    if(n_faces[c] > 0) estimate[c] = (1.0 / n_faces[c]) * estimate[c];
+  std::vector<std::size_t> start, face;
 
-  g.cell_centres.assign(nc, Vec3{{0, 0, 0}});
-  g.cell_volumes.assign(nc, 0.);
-  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  explicit Faces_of_cells(const Polyhedral_mesh_3& mesh) : start(mesh.number_of_cells + 1, 0)
   {
-    const std::size_t own = mesh.owner[f];
-    const double v_own = dot(g.face_areas[f], g.face_centres[f] - estimate[own]);
-    g.cell_centres[own] = g.cell_centres[own] + v_own * (0.75 * g.face_centres[f] + 0.25 * estimate[own]);
-    g.cell_volumes[own] += v_own;
-    if(f < ni)
-    {
-      const std::size_t nei = mesh.neighbour[f];
-      const double v_nei = dot(g.face_areas[f], estimate[nei] - g.face_centres[f]);
-      g.cell_centres[nei] = g.cell_centres[nei] + v_nei * (0.75 * g.face_centres[f] + 0.25 * estimate[nei]);
-      g.cell_volumes[nei] += v_nei;
+    const std::size_t ni = mesh.neighbour.size();
+    for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
+      ++start[mesh.owner[f] + 1];
+      if(f < ni) ++start[mesh.neighbour[f] + 1];
+    }
+    for(std::size_t c = 0; c < mesh.number_of_cells; ++c) start[c + 1] += start[c];
+    face.resize(start.back());
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
+      face[next[mesh.owner[f]]++] = f;
+      if(f < ni) face[next[mesh.neighbour[f]]++] = f;
     }
   }
-  for(std::size_t c = 0; c < nc; ++c)
-  {
-    if(std::abs(g.cell_volumes[c]) > foam_v_small) g.cell_centres[c] = (1.0 / g.cell_volumes[c]) * g.cell_centres[c];
-    else g.cell_centres[c] = estimate[c];
-    g.cell_volumes[c] /= 3.0;
-  }
+  std::size_t size(std::size_t c) const { return start[c + 1] - start[c]; }
+};
+
+/// Cell centres and volumes as in primitiveMeshCellCentresAndVols.C, cell by cell on
+/// `threads` threads (each cell's faces in face order: the sums are those of OpenFOAM's
+/// loop over the faces).
+inline void compute_cells(const Polyhedral_mesh_3& mesh, const Faces_of_cells& of, Mesh_geometry& g, int threads = 1)
+{
+  const std::size_t nc = mesh.number_of_cells;
+  g.cell_centres.assign(nc, Vec3{{0, 0, 0}});
+  g.cell_volumes.assign(nc, 0.);
+  for_each_index(threads, nc, [&](std::size_t c) {
+    Vec3 estimate = {{0, 0, 0}};
+    for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k) estimate = estimate + g.face_centres[of.face[k]];
+    if(of.size(c) > 0) estimate = (1.0 / double(of.size(c))) * estimate;
+    Vec3 centre = {{0, 0, 0}};
+    double volume = 0;
+    for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k) {
+      const std::size_t f = of.face[k];
+      const double v = mesh.owner[f] == c ? dot(g.face_areas[f], g.face_centres[f] - estimate)
+                                          : dot(g.face_areas[f], estimate - g.face_centres[f]);
+      centre = centre + v * (0.75 * g.face_centres[f] + 0.25 * estimate);
+      volume += v;
+    }
+    g.cell_centres[c] = std::abs(volume) > foam_v_small ? (1.0 / volume) * centre : estimate;
+    g.cell_volumes[c] = volume / 3.0;
+  }, 1024);
 }
 
-inline Mesh_geometry compute_geometry(const Polyhedral_mesh_3& mesh)
+inline Mesh_geometry compute_geometry(const Polyhedral_mesh_3& mesh, const Faces_of_cells& of, int threads = 1)
 {
   Mesh_geometry g;
   g.face_centres.resize(mesh.faces.size());
   g.face_areas.resize(mesh.faces.size());
-  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
+  for_each_index(threads, mesh.faces.size(), [&](std::size_t f) {
     face_centre_and_area(mesh, mesh.faces[f], g.face_centres[f], g.face_areas[f]);
-  compute_cells(mesh, g);
+  }, 4096);
+  compute_cells(mesh, of, g, threads);
   return g;
+}
+
+inline Mesh_geometry compute_geometry(const Polyhedral_mesh_3& mesh, int threads = 1)
+{
+  return compute_geometry(mesh, Faces_of_cells(mesh), threads);
 }
 
 /// Normalised skewness (primitiveMeshTools::faceSkewness, internal, and
@@ -200,78 +218,59 @@ inline double face_orthogonality(const Mesh_geometry& g, std::size_t f, std::siz
   return orthogonality(g.cell_centres[own], g.cell_centres[nei], g.face_areas[f]);
 }
 
-/// The faces of each cell in face order (a counting sort of the owners and
-/// neighbours): those of cell c are `face[start[c]]`, ..., `face[start[c + 1] - 1]`.
-struct Faces_of_cells
+/// Whether the cell holds a point outside the plane of one of its faces (not holding
+/// that point) by more than 1e-9 of its bounding-box diagonal; faces below 1e-9 of its
+/// surface area `sum_mag` are not tested against. `cell_points` is scratch.
+inline bool is_concave(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, const Faces_of_cells& of, std::size_t c,
+                       double sum_mag, std::vector<std::size_t>& cell_points)
 {
-  std::vector<std::size_t> start, face;
-
-  explicit Faces_of_cells(const Polyhedral_mesh_3& mesh) : start(mesh.number_of_cells + 1, 0)
+  cell_points.clear();
+  for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
+    cell_points.insert(cell_points.end(), mesh.faces[of.face[k]].begin(), mesh.faces[of.face[k]].end());
+  std::sort(cell_points.begin(), cell_points.end());
+  cell_points.erase(std::unique(cell_points.begin(), cell_points.end()), cell_points.end());
+  Vec3 lo = {{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
+  Vec3 hi = (-1.0) * lo;
+  for(std::size_t id : cell_points)
+    for(int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], mesh.points[id][i]); hi[i] = std::max(hi[i], mesh.points[id][i]); }
+  const double tolerance = 1e-9 * (cell_points.empty() ? 0. : norm(hi - lo));   // of the cell size
+  const double tiny_face = 1e-9;     // of the cell's surface area
+  for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
   {
-    const std::size_t ni = mesh.neighbour.size();
-    for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
-      ++start[mesh.owner[f] + 1];
-      if(f < ni) ++start[mesh.neighbour[f] + 1];
-    }
-    for(std::size_t c = 0; c < mesh.number_of_cells; ++c) start[c + 1] += start[c];
-    face.resize(start.back());
-    std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
-      face[next[mesh.owner[f]]++] = f;
-      if(f < ni) face[next[mesh.neighbour[f]]++] = f;
-    }
-  }
-  std::size_t size(std::size_t c) const { return start[c + 1] - start[c]; }
-};
-
-/// Per-cell closedness and concavity data: outward area sums and point-vs-face-plane tests.
-inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, Mesh_quality& q)
-{
-  const std::size_t nc = mesh.number_of_cells, ni = mesh.neighbour.size();
-  std::vector<Vec3> sum_area(nc, Vec3{{0, 0, 0}});
-  std::vector<double> sum_mag(nc, 0.);
-  const Faces_of_cells of(mesh);
-  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
-  {
-    sum_area[mesh.owner[f]] = sum_area[mesh.owner[f]] + g.face_areas[f];
-    sum_mag[mesh.owner[f]] += norm(g.face_areas[f]);
-    if(f < ni)
-    {
-      sum_area[mesh.neighbour[f]] = sum_area[mesh.neighbour[f]] - g.face_areas[f];
-      sum_mag[mesh.neighbour[f]] += norm(g.face_areas[f]);
-    }
-  }
-  std::vector<std::size_t> cell_points;
-  for(std::size_t c = 0; c < nc; ++c)
-  {
-    // closedness tolerance: |sum of outward area vectors| > 1e-6 * total face area
-    if(norm(sum_area[c]) > 1e-6 * sum_mag[c]) ++q.non_closed_cells;
-    cell_points.clear();
-    for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
-      cell_points.insert(cell_points.end(), mesh.faces[of.face[k]].begin(), mesh.faces[of.face[k]].end());
-    std::sort(cell_points.begin(), cell_points.end());
-    cell_points.erase(std::unique(cell_points.begin(), cell_points.end()), cell_points.end());
-    Vec3 lo = {{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
-    Vec3 hi = (-1.0) * lo;
+    const std::size_t f = of.face[k];
+    const double mag_area = norm(g.face_areas[f]);
+    if(!(mag_area > tiny_face * sum_mag)) continue;     // its points' rounding decides its plane
+    const Vec3 normal = ((mesh.owner[f] == c) ? 1.0 : -1.0) / mag_area * g.face_areas[f];
+    const std::vector<std::size_t>& own_points = mesh.faces[f];
     for(std::size_t id : cell_points)
-      for(int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], mesh.points[id][i]); hi[i] = std::max(hi[i], mesh.points[id][i]); }
-    const double tolerance = 1e-9 * (cell_points.empty() ? 0. : norm(hi - lo));   // of the cell size
-    const double tiny_face = 1e-9;     // of the cell's surface area
-    bool concave = false;
-    for(std::size_t k = of.start[c]; k < of.start[c + 1] && !concave; ++k)
+      if(std::find(own_points.begin(), own_points.end(), id) == own_points.end()
+         && dot(normal, mesh.points[id] - g.face_centres[f]) > tolerance)
+        return true;
+  }
+  return false;
+}
+
+/// Per-cell closedness and concavity, cell by cell on `threads` threads: outward area
+/// sums and point-vs-face-plane tests.
+inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, const Faces_of_cells& of, Mesh_quality& q,
+                        int threads = 1)
+{
+  const std::size_t nc = mesh.number_of_cells;
+  std::vector<unsigned char> flags(nc, 0);     // 1: not closed, 2: concave
+  for_each_index(threads, nc, [&](std::size_t c) {
+    thread_local std::vector<std::size_t> cell_points;
+    Vec3 sum_area = {{0, 0, 0}};
+    double sum_mag = 0;
+    for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
     {
       const std::size_t f = of.face[k];
-      const double mag_area = norm(g.face_areas[f]);
-      if(!(mag_area > tiny_face * sum_mag[c])) continue;     // its points' rounding decides its plane
-      const Vec3 normal = ((mesh.owner[f] == c) ? 1.0 : -1.0) / mag_area * g.face_areas[f];
-      const std::vector<std::size_t>& own_points = mesh.faces[f];
-      for(std::size_t id : cell_points)
-        if(std::find(own_points.begin(), own_points.end(), id) == own_points.end()
-           && dot(normal, mesh.points[id] - g.face_centres[f]) > tolerance)
-        { concave = true; break; }
+      sum_area = mesh.owner[f] == c ? sum_area + g.face_areas[f] : sum_area - g.face_areas[f];
+      sum_mag += norm(g.face_areas[f]);
     }
-    if(concave) ++q.concave_cells;
-  }
+    // closedness tolerance: |sum of outward area vectors| > 1e-6 * total face area
+    flags[c] = (norm(sum_area) > 1e-6 * sum_mag ? 1 : 0) | (is_concave(mesh, g, of, c, sum_mag, cell_points) ? 2 : 0);
+  }, 1024);
+  for(unsigned char x : flags) { q.non_closed_cells += (x & 1); q.concave_cells += (x >> 1); }
 }
 
 /// Face pyramid check (primitiveMeshCheck checkFacePyramids, minPyrVol = -small).
@@ -287,24 +286,35 @@ inline bool is_wrongly_oriented(const Polyhedral_mesh_3& mesh, const Mesh_geomet
   return false;
 }
 
-inline void check_faces(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, Mesh_quality& q)
+inline void check_faces(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, Mesh_quality& q, int threads = 1)
 {
   const std::size_t ni = mesh.neighbour.size();
-  double sum_angle = 0;
-  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
-  {
-    q.max_skewness = std::max(q.max_skewness, face_skewness(mesh, g, f));
-    q.max_warpage = std::max(q.max_warpage, face_warpage(mesh, mesh.faces[f], g.face_areas[f]));
-    if(is_wrongly_oriented(mesh, g, f)) ++q.wrongly_oriented_faces;
-    if(f >= ni) continue;
+  struct Face_measures { double skewness, warpage, angle, ratio; bool wrong; };
+  std::vector<Face_measures> m(mesh.faces.size());     // on the threads; reduced in face order
+  for_each_index(threads, mesh.faces.size(), [&](std::size_t f) {
+    Face_measures& x = m[f];
+    x.skewness = face_skewness(mesh, g, f);
+    x.warpage = face_warpage(mesh, mesh.faces[f], g.face_areas[f]);
+    x.wrong = is_wrongly_oriented(mesh, g, f);
+    x.angle = 0;
+    x.ratio = 1;
+    if(f >= ni) return;
     const double cosine = face_orthogonality(g, f, mesh.owner[f], mesh.neighbour[f]);
-    const double angle = std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180.0 / 3.14159265358979323846;
-    q.max_non_orthogonality = std::max(q.max_non_orthogonality, angle);
-    sum_angle += angle;
+    x.angle = std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180.0 / 3.14159265358979323846;
     const double v1 = std::abs(g.cell_volumes[mesh.owner[f]]), v2 = std::abs(g.cell_volumes[mesh.neighbour[f]]);
     const double smaller = std::min(v1, v2), larger = std::max(v1, v2);
-    q.max_volume_ratio = std::max(q.max_volume_ratio,
-                                  smaller > 0 ? larger / smaller : std::numeric_limits<double>::infinity());
+    x.ratio = smaller > 0 ? larger / smaller : std::numeric_limits<double>::infinity();
+  }, 4096);
+  double sum_angle = 0;
+  for(std::size_t f = 0; f < m.size(); ++f)
+  {
+    q.max_skewness = std::max(q.max_skewness, m[f].skewness);
+    q.max_warpage = std::max(q.max_warpage, m[f].warpage);
+    q.wrongly_oriented_faces += m[f].wrong;
+    if(f >= ni) continue;
+    q.max_non_orthogonality = std::max(q.max_non_orthogonality, m[f].angle);
+    sum_angle += m[f].angle;
+    q.max_volume_ratio = std::max(q.max_volume_ratio, m[f].ratio);
   }
   q.average_non_orthogonality = ni > 0 ? sum_angle / double(ni) : 0.;
 }
@@ -353,39 +363,52 @@ inline bool check_face_order_and_patches(const Polyhedral_mesh_3& mesh, std::str
   return true;
 }
 
-/// Each cell's edges, oriented outward, must pair up: a->b once and b->a once.
-inline bool check_cells_closed(const Polyhedral_mesh_3& mesh, std::string& problem)
+// Whether cell c's edges, oriented outward, pair up; else the problem. `edges` is scratch.
+inline bool cell_is_closed(const Polyhedral_mesh_3& mesh, const Faces_of_cells& of, std::size_t c,
+                           std::vector<std::pair<std::size_t, std::size_t> >& edges, std::string& problem)
+{
+  edges.clear();
+  for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
+  {
+    const std::size_t f = of.face[k];
+    const std::vector<std::size_t>& face = mesh.faces[f];
+    const bool out = mesh.owner[f] == c;
+    for(std::size_t i = 0; i < face.size(); ++i)
+    {
+      const std::size_t a = face[i], b = face[(i + 1) % face.size()];
+      edges.emplace_back(out ? a : b, out ? b : a);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for(std::size_t i = 0; i < edges.size(); ++i)
+  {
+    if(i + 1 < edges.size() && edges[i] == edges[i + 1])
+      return fail(problem, "cell " + std::to_string(c) + ": an edge is used twice in the same "
+                           "direction (wrongly oriented face or non-manifold cell)");
+    if(!std::binary_search(edges.begin(), edges.end(), std::make_pair(edges[i].second, edges[i].first)))
+      return fail(problem, "cell " + std::to_string(c) + " is not closed: edge " + std::to_string(edges[i].first)
+                           + "-" + std::to_string(edges[i].second) + " has no opposite edge in the cell");
+  }
+  return true;
+}
+
+/// Each cell's edges, oriented outward, must pair up: a->b once and b->a once (cell by
+/// cell on `threads` threads; the first cell that fails is reported).
+inline bool check_cells_closed(const Polyhedral_mesh_3& mesh, std::string& problem, int threads = 1)
 {
   const Faces_of_cells of(mesh);
   for(std::size_t c = 0; c < mesh.number_of_cells; ++c)
     if(of.size(c) == 0) return fail(problem, "cell " + std::to_string(c) + " has no face");
-  std::vector<std::pair<std::size_t, std::size_t> > edges;     // (from, to) of one cell
-  for(std::size_t c = 0; c < mesh.number_of_cells; ++c)
-  {
-    edges.clear();
-    for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
-    {
-      const std::size_t f = of.face[k];
-      const std::vector<std::size_t>& face = mesh.faces[f];
-      const bool out = mesh.owner[f] == c;
-      for(std::size_t i = 0; i < face.size(); ++i)
-      {
-        const std::size_t a = face[i], b = face[(i + 1) % face.size()];
-        edges.emplace_back(out ? a : b, out ? b : a);
-      }
-    }
-    std::sort(edges.begin(), edges.end());
-    for(std::size_t i = 0; i < edges.size(); ++i)
-    {
-      if(i + 1 < edges.size() && edges[i] == edges[i + 1])
-        return fail(problem, "cell " + std::to_string(c) + ": an edge is used twice in the same "
-                             "direction (wrongly oriented face or non-manifold cell)");
-      if(!std::binary_search(edges.begin(), edges.end(), std::make_pair(edges[i].second, edges[i].first)))
-        return fail(problem, "cell " + std::to_string(c) + " is not closed: edge " + std::to_string(edges[i].first)
-                             + "-" + std::to_string(edges[i].second) + " has no opposite edge in the cell");
-    }
-  }
-  return true;
+  std::vector<char> closed(mesh.number_of_cells, 1);
+  for_each_index(threads, mesh.number_of_cells, [&](std::size_t c) {
+    thread_local std::vector<std::pair<std::size_t, std::size_t> > edges;
+    std::string ignored;
+    closed[c] = cell_is_closed(mesh, of, c, edges, ignored);
+  }, 1024);
+  const std::size_t c = std::size_t(std::find(closed.begin(), closed.end(), 0) - closed.begin());
+  if(c == closed.size()) return true;
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  return cell_is_closed(mesh, of, c, edges, problem);
 }
 
 /// Whether boundary faces `a` and `b` are a baffle: the same points in opposite cyclic
@@ -425,13 +448,15 @@ inline bool same_point_set(const std::vector<std::size_t>& a, const std::vector<
 
 /// No two faces on the same points (but the two sides of a baffle), no unused point:
 /// the faces sorted by a hash of their point sets, those of equal hashes compared.
-inline bool check_duplicates_and_unused(const Polyhedral_mesh_3& mesh, std::string& problem)
+inline bool check_duplicates_and_unused(const Polyhedral_mesh_3& mesh, std::string& problem, int threads = 1)
 {
   const std::size_t nf = mesh.faces.size();
   std::vector<std::pair<std::uint64_t, std::size_t> > hashed(nf);
-  std::vector<std::size_t> key;
-  for(std::size_t f = 0; f < nf; ++f) hashed[f] = std::make_pair(sorted_face_hash(mesh.faces[f], key), f);
-  std::sort(hashed.begin(), hashed.end());
+  for_each_index(threads, nf, [&](std::size_t f) {
+    thread_local std::vector<std::size_t> key;
+    hashed[f] = std::make_pair(sorted_face_hash(mesh.faces[f], key), f);
+  }, 4096);
+  parallel_sort(threads, hashed);     // distinct pairs: the same order for any threads
   std::vector<bool> paired(nf, false);
   std::size_t first_g = nf, first_f = nf;       // the first clash in face order, as (g, f)
   for(std::size_t i = 0; i < nf;)
@@ -471,16 +496,18 @@ point of the cell lies outside the plane of one of its faces (not holding that p
 more than 1e-9 of its bounding-box diagonal. Faces of less than 1e-9 of the cell's surface
 area are not tested against: the rounding of their points decides their plane (a Voronoi
 edge of length 1e-10 turns a face's normal by degrees); a reflex edge is still found from
-the larger of its two faces. Expects `check_mesh_topology()` to pass.
+the larger of its two faces. Expects `check_mesh_topology()` to pass. Runs on `threads`
+threads (with TBB; 0 all cores), with the same result for any number.
 */
-inline Mesh_quality compute_mesh_quality(const Polyhedral_mesh_3& mesh)
+inline Mesh_quality compute_mesh_quality(const Polyhedral_mesh_3& mesh, int threads = 1)
 {
   Mesh_quality q;
   q.cells = mesh.number_of_cells;
   q.faces = mesh.faces.size();
   q.internal_faces = mesh.neighbour.size();
   q.points = mesh.points.size();
-  const internal::Mesh_geometry g = internal::compute_geometry(mesh);
+  const internal::Faces_of_cells of(mesh);
+  const internal::Mesh_geometry g = internal::compute_geometry(mesh, of, threads);
   if(!g.cell_volumes.empty())
   {
     q.min_volume = *std::min_element(g.cell_volumes.begin(), g.cell_volumes.end());
@@ -491,8 +518,8 @@ inline Mesh_quality compute_mesh_quality(const Polyhedral_mesh_3& mesh)
     q.total_volume += v;
     if(v < internal::foam_v_small) ++q.negative_volume_cells;
   }
-  internal::check_faces(mesh, g, q);
-  internal::check_cells(mesh, g, q);
+  internal::check_faces(mesh, g, q, threads);
+  internal::check_cells(mesh, g, of, q, threads);
   q.patch_area.assign(mesh.patches.size(), 0.);
   for(std::size_t p = 0; p < mesh.patches.size(); ++p)
     for(std::size_t f = mesh.patches[p].start; f < mesh.patches[p].start + mesh.patches[p].size && f < mesh.faces.size(); ++f)
@@ -532,15 +559,16 @@ per face, owner < neighbour, upper-triangular internal face order, contiguous pa
 every cell closed (each of its edges used once in each direction by its outward
 oriented faces), no two faces with the same point set (except the two boundary faces of a
 baffle, see `make_baffles()`: reversed, owned by different cells), no unused point.
-Returns false with `problem` describing the first failure.
+Returns false with `problem` describing the first failure. Runs on `threads` threads (with
+TBB; 0 all cores), with the same answer for any number.
 */
-inline bool check_mesh_topology(const Polyhedral_mesh_3& mesh, std::string& problem)
+inline bool check_mesh_topology(const Polyhedral_mesh_3& mesh, std::string& problem, int threads = 1)
 {
   problem.clear();
   return internal::check_face_indices(mesh, problem)
       && internal::check_face_order_and_patches(mesh, problem)
-      && internal::check_cells_closed(mesh, problem)
-      && internal::check_duplicates_and_unused(mesh, problem);
+      && internal::check_cells_closed(mesh, problem, threads)
+      && internal::check_duplicates_and_unused(mesh, problem, threads);
 }
 
 } // namespace Polyhedral_dual_meshes_3
