@@ -107,6 +107,7 @@ public:
     faces_.clear();
     this->flat_.clear();
     registry_ = Vertex_registry_3<EK>();
+    this->index_cells();     // for cell_shape()
     std::vector<std::size_t> out;
     for(std::size_t i = 0; i < sites_.size(); ++i)
       if(changed[i] && !removed_[i] && sites_[i].ref >= 0) out.push_back(i);
@@ -127,16 +128,18 @@ public:
 
   /// The faces of the cell of site s as the mesh will have them, up to the rounding
   /// merge, with no vertex numbered: to judge the cells a removal changed before the
-  /// cells are built again. Sequential (it walks the triangulation with its marks).
+  /// cells are built again. Read only (after `index_cells()`): threads may call it.
   void cell_shape(std::size_t s, std::vector<Shape_face>& faces) const
   {
     faces.clear();
     const Vertex_handle v = handle_[s];
-    std::vector<typename DT::Edge> edges;
-    dt_.finite_incident_edges(v, std::back_inserter(edges));
+    thread_local typename Base::Star st;
+    this->star(v, st);
     std::vector<Cell_handle> cells;
     const double tol = this->rounding_tolerance * this->spacing_;
-    for(const auto& e : edges) {
+    for(const auto& a : st.adj) {
+      if(dt_.is_infinite(a.first)) continue;
+      const typename DT::Edge e(a.second, a.second->index(v), a.second->index(a.first));
       const Vertex_handle w = other(e, v);
       cells.clear();
       auto cc = dt_.incident_cells(e), done = cc;

@@ -13,6 +13,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/foam_face_checks_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 
 #include <algorithm>
@@ -115,46 +116,53 @@ inline std::size_t mark_sites_of_rejected_faces(const Polyhedral_mesh_3& mesh, c
 }
 
 /// The same for the cells of the sites `changed` only, read off the triangulation of
-/// `builder` (a `Crust_dual_3` whose sites were removed since its cells were built):
-/// their centres and volumes are updated first, the others' are those recorded.
+/// `builder` (a `Crust_dual_3`, its cells indexed: its sites may have been removed since
+/// its cells were built): their centres and volumes are updated first, the others' are
+/// those recorded. The cells are read and judged on the builder's threads; the marks
+/// are a set, the same for any number.
 template <class Builder>
 std::size_t mark_sites_of_rejected_faces(const Builder& builder, const std::vector<Site>& sites,
                                          const std::vector<std::size_t>& changed, const Face_limits& limits,
                                          Site_remover& remover, std::vector<Vec3>& centre, std::vector<double>& volume)
 {
   typedef typename Builder::Shape_face Shape_face;
-  std::vector<std::vector<Shape_face> > shape(changed.size());
-  std::vector<std::vector<Foam_face_geometry> > geometry(changed.size());
-  std::vector<char> owned;
-  for(std::size_t k = 0; k < changed.size(); ++k) {
-    builder.cell_shape(changed[k], shape[k]);
+  struct Judged { std::vector<Shape_face> faces; std::vector<Foam_face_geometry> geometry; };
+  std::vector<Judged> cell(changed.size());
+  for_each_index(builder.threads, changed.size(), [&](std::size_t k) {
+    Judged& j = cell[k];
+    builder.cell_shape(changed[k], j.faces);
     std::vector<std::size_t> ids;
-    for(const Shape_face& f : shape[k]) {
+    for(const Shape_face& f : j.faces) {
       ids.resize(f.points.size());
       for(std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
-      geometry[k].push_back(foam_face_geometry(f.points, ids));
+      j.geometry.push_back(foam_face_geometry(f.points, ids));
     }
-    owned.assign(shape[k].size(), 1);
-    const auto cv = foam_cell_centre_and_volume(geometry[k], owned);
+    const auto cv = foam_cell_centre_and_volume(j.geometry, std::vector<char>(j.faces.size(), 1));
     centre[changed[k]] = cv.first;
     volume[changed[k]] = cv.second;
-  }
-  remover.clear();
-  for(std::size_t k = 0; k < changed.size(); ++k) {
+  }, 256);
+  // the rejected faces, by the other side's site (-1: a boundary face)
+  std::vector<std::vector<std::ptrdiff_t> > rejected(changed.size());
+  for_each_index(builder.threads, changed.size(), [&](std::size_t k) {
     const std::size_t a = changed[k];
-    for(std::size_t i = 0; i < shape[k].size(); ++i) {
-      const Shape_face& f = shape[k][i];
-      const Foam_face_geometry& fg = geometry[k][i];
+    for(std::size_t i = 0; i < cell[k].faces.size(); ++i) {
+      const Shape_face& f = cell[k].faces[i];
+      const Foam_face_geometry& fg = cell[k].geometry[i];
       const bool internal = sites[f.site].ref >= 0;
       const Vec3* nei = internal ? &centre[f.site] : nullptr;
       const bool skewed = skewness(fg.centre, fg.area, centre[a], nei, f.points.size(),
                                    [&](std::size_t j) -> const Vec3& { return f.points[j]; }) > limits.max_skewness;
       const bool non_orthogonal = internal && orthogonality(centre[a], centre[f.site], fg.area) < limits.cos_max_non_orthogonality;
-      if(!skewed && !non_orthogonal) continue;
-      if(!internal) remover.boundary_face(a);
-      else remover.internal_face(a, f.site, volume[a], volume[f.site]);
+      if(skewed || non_orthogonal) rejected[k].push_back(internal ? std::ptrdiff_t(f.site) : -1);
     }
-  }
+    std::vector<Shape_face>().swap(cell[k].faces);
+  }, 256);
+  remover.clear();
+  for(std::size_t k = 0; k < changed.size(); ++k)
+    for(std::ptrdiff_t w : rejected[k]) {
+      if(w < 0) remover.boundary_face(changed[k]);
+      else remover.internal_face(changed[k], std::size_t(w), volume[changed[k]], volume[std::size_t(w)]);
+    }
   return remover.marked;
 }
 

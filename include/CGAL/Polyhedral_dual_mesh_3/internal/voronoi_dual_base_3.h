@@ -136,12 +136,8 @@ public:
   template <class Known>
   void group_cospherical_cells(const Known& known)
   {
-    cell_by_index_.clear();
-    cell_by_index_.reserve(dt_.number_of_cells());
-    for(auto c : dt_.all_cell_handles()) cell_by_index_.push_back(c);
-    if(canonical_cell_order) sort_cells_by_sites();
+    index_cells(canonical_cell_order);
     const std::size_t n = cell_by_index_.size();
-    for(std::size_t i = 0; i < n; ++i) cell_by_index_[i]->info() = i;
     Big_vector<std::size_t> parent(n);        // union-find over the cells, by index
     for(std::size_t i = 0; i < n; ++i) parent[i] = i;
     auto find = [&](std::size_t i) {
@@ -173,6 +169,17 @@ public:
       while(parent[r] != r) r = parent[r];
       cell_class_[i] = r;
     }, 4096);
+  }
+
+  /// Numbers the Delaunay cells (their `info()`), as `star()` needs them: in storage
+  /// order, or by their sites if `canonical`.
+  void index_cells(bool canonical = false)
+  {
+    cell_by_index_.clear();
+    cell_by_index_.reserve(dt_.number_of_cells());
+    for(auto c : dt_.all_cell_handles()) cell_by_index_.push_back(c);
+    if(canonical) sort_cells_by_sites();
+    for(std::size_t i = 0; i < cell_by_index_.size(); ++i) cell_by_index_[i]->info() = i;
   }
 
   /// Number the cells by their sites (sorted site indices) rather than by where the
