@@ -451,6 +451,25 @@ inline std::vector<std::vector<int> > balls_of_sites(const std::vector<Site>& si
   return balls;
 }
 
+// The mesh of the crust builder's cells, their rounded vertices merged along the cells'
+// edges; if that breaks a cell (rounding merged vertices into a knot), only equal ones
+// (the report says so). Judged like any mesh afterwards: the faces the rounding left
+// behind are mended too.
+template <class Builder>
+void assemble_crust_mesh(Builder& builder, const std::vector<std::string>& patch_names,
+                         const std::vector<std::string>& zone_names, int threads, Polyhedral_mesh_3& mesh, Report& r)
+{
+  builder.merge_mode = Builder::Merge::EDGES;
+  mesh = builder.assemble(patch_names, zone_names);
+  assign_cell_regions(builder, mesh);
+  std::string problem;
+  r.unmerged_assembly = !check_mesh_topology(mesh, problem, threads);
+  if(!r.unmerged_assembly) return;
+  builder.merge_mode = Builder::Merge::EQUAL;
+  mesh = builder.assemble(patch_names, zone_names);
+  assign_cell_regions(builder, mesh);
+}
+
 // The crust pipeline: balls on the surface, seeds at the corners of their union
 // (in pairs across the surface), the graded lattice inside; the whole Voronoi
 // cells of the seeds and lattice points of the regions.
@@ -514,8 +533,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
     builder.build_cells();
     r.time_cells += timer.time(); timer.reset();
     progress("assemble", 0);
-    mesh = builder.assemble(patch_names, zone_names);
-    assign_cell_regions(builder, mesh);
+    assemble_crust_mesh(builder, patch_names, zone_names, options.threads, mesh, r);
     r.time_assemble += timer.time(); timer.reset();
     if(build == crust_mesh_builds) break;
     std::size_t n = mark_sites_of_rejected_faces(mesh, builder.site_of_cell(), limits, remover, centre, volume);
@@ -527,13 +545,6 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
     r.time_mending += timer.time(); timer.reset();
   }
   r.removed_sites = builder.number_of_removed_sites();
-  std::string problem;
-  if(!check_mesh_topology(mesh, problem, options.threads)) {     // rounding merged vertices into a knot: merge only equal ones
-    builder.merge_mode = Voronoi_dual_base_3<EK>::Merge::EQUAL;
-    mesh = builder.assemble(patch_names, zone_names);
-    assign_cell_regions(builder, mesh);
-    r.unmerged_assembly = true;
-  }
   r.tetrahedra = builder.triangulation().number_of_finite_cells();
   r.sites = builder.triangulation().number_of_vertices();
   mesh.region_names = region_names(surface, bg);
