@@ -452,22 +452,16 @@ inline std::vector<std::vector<int> > balls_of_sites(const std::vector<Site>& si
 }
 
 // The mesh of the crust builder's cells, their rounded vertices merged along the cells'
-// edges; if that breaks a cell (rounding merged vertices into a knot), only equal ones
-// (the report says so). Judged like any mesh afterwards: the faces the rounding left
-// behind are mended too.
+// edges (`unmerged` false) or, where that breaks a cell (rounding merged vertices into
+// a knot), only the equal ones.
 template <class Builder>
-void assemble_crust_mesh(Builder& builder, const std::vector<std::string>& patch_names,
-                         const std::vector<std::string>& zone_names, int threads, Polyhedral_mesh_3& mesh, Report& r)
+Polyhedral_mesh_3 assemble_crust_mesh(Builder& builder, const std::vector<std::string>& patch_names,
+                                      const std::vector<std::string>& zone_names, bool unmerged)
 {
-  builder.merge_mode = Builder::Merge::EDGES;
-  mesh = builder.assemble(patch_names, zone_names);
+  builder.merge_mode = unmerged ? Builder::Merge::EQUAL : Builder::Merge::EDGES;
+  Polyhedral_mesh_3 mesh = builder.assemble(patch_names, zone_names);
   assign_cell_regions(builder, mesh);
-  std::string problem;
-  r.unmerged_assembly = !check_mesh_topology(mesh, problem, threads);
-  if(!r.unmerged_assembly) return;
-  builder.merge_mode = Builder::Merge::EQUAL;
-  mesh = builder.assemble(patch_names, zone_names);
-  assign_cell_regions(builder, mesh);
+  return mesh;
 }
 
 // The crust pipeline: balls on the surface, seeds at the corners of their union
@@ -533,10 +527,22 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
     builder.build_cells();
     r.time_cells += timer.time(); timer.reset();
     progress("assemble", 0);
-    assemble_crust_mesh(builder, patch_names, zone_names, options.threads, mesh, r);
+    mesh = assemble_crust_mesh(builder, patch_names, zone_names, false);
     r.time_assemble += timer.time(); timer.reset();
-    if(build == crust_mesh_builds) break;
-    std::size_t n = mark_sites_of_rejected_faces(mesh, builder.site_of_cell(), limits, remover, centre, volume);
+    auto judge = [&] {
+      const std::size_t n = mark_sites_of_rejected_faces(mesh, builder.site_of_cell(), limits, remover, centre, volume,
+                                                         options.threads);
+      r.time_mending += timer.time(); timer.reset();
+      return n;
+    };
+    std::size_t n = build == crust_mesh_builds ? 0 : judge();
+    if(n == 0) {      // the mesh to give: its topology checked, else merged less and judged again
+      std::string problem;
+      r.unmerged_assembly = !check_mesh_topology(mesh, problem, options.threads);
+      if(r.unmerged_assembly) mesh = assemble_crust_mesh(builder, patch_names, zone_names, true);
+      r.time_assemble += timer.time(); timer.reset();
+      if(build < crust_mesh_builds && r.unmerged_assembly) n = judge();
+    }
     if(n == 0) break;
     for(int round = 0; n > 0 && round < crust_mending_rounds; ++round) {
       const std::vector<std::size_t> changed = builder.remove_sites(remover.marks);

@@ -86,6 +86,9 @@ struct Face_limits
   Face_limits(double max_skewness, double max_non_orthogonality)
     : max_skewness(max_skewness), cos_max_non_orthogonality(std::cos(max_non_orthogonality * 3.14159265358979323846 / 180))
   {}
+  /// `cosine`: between the cell centres' line and the face normal (internal faces only).
+  bool rejects(double skewness, bool internal, double cosine) const
+  { return skewness > max_skewness || (internal && cosine < cos_max_non_orthogonality); }
 };
 
 /// Marks the sites of the rejected faces of `mesh` (`site_of_cell[c]`: the site of
@@ -93,9 +96,9 @@ struct Face_limits
 /// many sites it marked.
 inline std::size_t mark_sites_of_rejected_faces(const Polyhedral_mesh_3& mesh, const std::vector<std::size_t>& site_of_cell,
                                                 const Face_limits& limits, Site_remover& remover,
-                                                std::vector<Vec3>& centre, std::vector<double>& volume)
+                                                std::vector<Vec3>& centre, std::vector<double>& volume, int threads = 1)
 {
-  const Mesh_geometry g = compute_geometry(mesh);
+  const Mesh_geometry g = compute_geometry(mesh, threads);
   for(std::size_t c = 0; c < mesh.number_of_cells; ++c) {
     centre[site_of_cell[c]] = g.cell_centres[c];
     volume[site_of_cell[c]] = g.cell_volumes[c];
@@ -103,10 +106,10 @@ inline std::size_t mark_sites_of_rejected_faces(const Polyhedral_mesh_3& mesh, c
   remover.clear();
   const std::size_t ni = mesh.neighbour.size();
   for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    const bool skewed = face_skewness(mesh, g, f) > limits.max_skewness;
-    const bool non_orthogonal
-      = f < ni && face_orthogonality(g, f, mesh.owner[f], mesh.neighbour[f]) < limits.cos_max_non_orthogonality;
-    if(!skewed && !non_orthogonal) continue;
+    const bool internal = f < ni;
+    if(!limits.rejects(face_skewness(mesh, g, f), internal,
+                       internal ? face_orthogonality(g, f, mesh.owner[f], mesh.neighbour[f]) : 1.0))
+      continue;
     const std::size_t a = site_of_cell[mesh.owner[f]];
     if(f >= ni) remover.boundary_face(a);
     else remover.internal_face(a, site_of_cell[mesh.neighbour[f]], g.cell_volumes[mesh.owner[f]],
@@ -150,10 +153,10 @@ std::size_t mark_sites_of_rejected_faces(const Builder& builder, const std::vect
       const Foam_face_geometry& fg = cell[k].geometry[i];
       const bool internal = sites[f.site].ref >= 0;
       const Vec3* nei = internal ? &centre[f.site] : nullptr;
-      const bool skewed = skewness(fg.centre, fg.area, centre[a], nei, f.points.size(),
-                                   [&](std::size_t j) -> const Vec3& { return f.points[j]; }) > limits.max_skewness;
-      const bool non_orthogonal = internal && orthogonality(centre[a], centre[f.site], fg.area) < limits.cos_max_non_orthogonality;
-      if(skewed || non_orthogonal) rejected[k].push_back(internal ? std::ptrdiff_t(f.site) : -1);
+      const double skew = skewness(fg.centre, fg.area, centre[a], nei, f.points.size(),
+                                   [&](std::size_t j) -> const Vec3& { return f.points[j]; });
+      if(limits.rejects(skew, internal, internal ? orthogonality(centre[a], centre[f.site], fg.area) : 1.0))
+        rejected[k].push_back(internal ? std::ptrdiff_t(f.site) : -1);
     }
     std::vector<Shape_face>().swap(cell[k].faces);
   }, 256);
