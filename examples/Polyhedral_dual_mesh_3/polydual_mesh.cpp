@@ -254,6 +254,8 @@ int main(int argc, char** argv)
   Arguments a = parse(argc, argv);
   CGAL::Real_timer clock;     // the tool's own steps, beside the meshing phases
   clock.start();
+  CGAL::Real_timer total;     // the whole command, from the start of main()
+  total.start();
   double time_read = 0, time_check = 0, time_write = 0, time_quality = 0;
   std::string error;
   PDM::Triangle_surface_3 surface;
@@ -348,10 +350,11 @@ int main(int argc, char** argv)
                                     : std::to_string(report.flattened_faces) + " rejected faces flattened"))
               << "\n"
               << "time: read " << time_read << " s, classify " << report.time_classify << " s, sample " << report.time_sample
-              << " s, delaunay " << report.time_delaunay << " s, cells " << report.time_cells << " s, assemble "
-              << report.time_assemble << " s"
+              << " s, delaunay " << report.time_delaunay << " s, cospherical " << report.time_cospherical << " s, cells "
+              << report.time_cells << " s, assemble " << report.time_assemble << " s"
               << (report.balls ? ", mending " + std::to_string(report.time_mending) + " s" : std::string())
-              << ", check " << time_check << " s, write " << time_write << " s, quality " << time_quality << " s\n";
+              << ", release " << report.time_release << " s, check " << time_check << " s, write " << time_write
+              << " s, quality " << time_quality << " s, total " << total.time() << " s\n";
     PDM::print_mesh_quality(std::cout, q, mesh);
     if(a.split_regions) print_regions(std::cout, regions);
   }

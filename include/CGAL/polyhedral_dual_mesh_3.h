@@ -103,6 +103,7 @@ struct Report
   bool general_pipeline = false;
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
   double time_mending = 0;          ///< crust pipeline: removing the sites of rejected faces (the rounds' cells and assembly are in theirs)
+  double time_release = 0;          ///< freeing the triangulation and the other data of the meshing, once the mesh is made
 };
 
 namespace internal {
@@ -135,14 +136,19 @@ void protect_boundary(const Domain_3<EK>& d, double h, std::vector<Site>& sites,
                       std::unique_ptr<Protection_3<EK> >& protection)
 {
   protection.reset(new Protection_3<EK>(d, h));
+  protection->threads = sampler.threads;
   protection->build(sites);
   std::vector<Site> kept;
-  for(const Site& s : sites)
-    if(s.kind != Site::FACE || protection->admits(s.point, {s.ref})) kept.push_back(s);
+  collect_in_order(sampler.threads, sites.size(), 1024, [&](std::size_t i, std::vector<Site>& out) {
+    const Site& s = sites[i];
+    if(s.kind != Site::FACE || protection->admits(s.point, {s.ref})) out.push_back(s);
+  }, kept);
   sites.swap(kept);
   protection->build(sites);
   Protection_3<EK>* p = protection.get();
-  sampler.admit = [p](const std::array<double, 3>& x) { return p->admits(x, {}); };
+  sampler.admit = [p](const std::array<double, 3>& x, double clearance) {
+    return clearance >= p->max_radius() || p->admits(x, {});     // the balls are centred on the surface
+  };
 }
 
 inline void remove_duplicate_sites(std::vector<Site>& sites)
@@ -222,6 +228,7 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
 
   progress("sample", 0);
   Sampler_3<EK> sampler(domain, queries, h);
+  sampler.threads = options.threads;
   std::vector<Site> sites;
   std::unique_ptr<Protection_3<EK> > protection;
   // user points on the boundary: they are the boundary sample (with the model vertices)
@@ -614,6 +621,7 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   }
   if(!planar && options.pipeline == Pipeline::GENERAL) mesh = general_pipeline<EK>(surface, options, h, r, timer);
   else if(!planar) mesh = crust_pipeline<EK>(surface, options, h, r, timer);
+  r.time_release = timer.time();
   r.cells = mesh.number_of_cells;
   if(report) *report = r;
   return mesh;

@@ -12,6 +12,7 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/foam_face_checks_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/huge_page_allocator.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 
 #include <algorithm>
@@ -100,15 +101,15 @@ inline double face_warpage(const Polyhedral_mesh_3& mesh, const std::vector<std:
 
 struct Mesh_geometry
 {
-  std::vector<Vec3> face_centres, face_areas, cell_centres;
-  std::vector<double> cell_volumes;
+  Big_vector<Vec3> face_centres, face_areas, cell_centres;
+  Big_vector<double> cell_volumes;
 };
 
 /// The faces of each cell in face order (a counting sort of the owners and
 /// neighbours): those of cell c are `face[start[c]]`, ..., `face[start[c + 1] - 1]`.
 struct Faces_of_cells
 {
-  std::vector<std::size_t> start, face;
+  Big_vector<std::size_t> start, face;
 
   explicit Faces_of_cells(const Polyhedral_mesh_3& mesh) : start(mesh.number_of_cells + 1, 0)
   {
@@ -119,7 +120,7 @@ struct Faces_of_cells
     }
     for(std::size_t c = 0; c < mesh.number_of_cells; ++c) start[c + 1] += start[c];
     face.resize(start.back());
-    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    Big_vector<std::size_t> next(start.begin(), start.end() - 1);
     for(std::size_t f = 0; f < mesh.faces.size(); ++f) {
       face[next[mesh.owner[f]]++] = f;
       if(f < ni) face[next[mesh.neighbour[f]]++] = f;
@@ -218,21 +219,54 @@ inline double face_orthogonality(const Mesh_geometry& g, std::size_t f, std::siz
   return orthogonality(g.cell_centres[own], g.cell_centres[nei], g.face_areas[f]);
 }
 
+/// Scratch space of `is_concave()`, one per thread.
+struct Cell_scratch
+{
+  std::vector<std::size_t> points;
+  std::vector<Vec3> coordinates;
+  std::vector<std::size_t> table;     // open addressing: point index + 1, 0 for a free slot
+};
+
+// The distinct points of cell c's faces, in the order first met, into `scratch.points`.
+inline void distinct_cell_points(const Polyhedral_mesh_3& mesh, const Faces_of_cells& of, std::size_t c,
+                                 Cell_scratch& scratch)
+{
+  std::size_t n = 0;
+  for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k) n += mesh.faces[of.face[k]].size();
+  std::size_t size = 16;
+  while(size < 2 * n) size *= 2;
+  if(scratch.table.size() < size) scratch.table.assign(size, 0);
+  const std::size_t mask = size - 1;
+  scratch.points.clear();
+  for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
+    for(std::size_t id : mesh.faces[of.face[k]]) {
+      std::size_t slot = std::size_t((std::uint64_t(id) * 0x9e3779b97f4a7c15ull) >> 40) & mask;
+      while(scratch.table[slot] != 0 && scratch.table[slot] != id + 1) slot = (slot + 1) & mask;
+      if(scratch.table[slot] == 0) { scratch.table[slot] = id + 1; scratch.points.push_back(id); }
+    }
+  for(std::size_t id : scratch.points) {      // free the slots again
+    std::size_t slot = std::size_t((std::uint64_t(id) * 0x9e3779b97f4a7c15ull) >> 40) & mask;
+    while(scratch.table[slot] != id + 1) slot = (slot + 1) & mask;
+    scratch.table[slot] = 0;
+  }
+}
+
 /// Whether the cell holds a point outside the plane of one of its faces (not holding
 /// that point) by more than 1e-9 of its bounding-box diagonal; faces below 1e-9 of its
-/// surface area `sum_mag` are not tested against. `cell_points` is scratch.
+/// surface area `sum_mag` are not tested against.
 inline bool is_concave(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, const Faces_of_cells& of, std::size_t c,
-                       double sum_mag, std::vector<std::size_t>& cell_points)
+                       double sum_mag, Cell_scratch& scratch)
 {
-  cell_points.clear();
-  for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
-    cell_points.insert(cell_points.end(), mesh.faces[of.face[k]].begin(), mesh.faces[of.face[k]].end());
-  std::sort(cell_points.begin(), cell_points.end());
-  cell_points.erase(std::unique(cell_points.begin(), cell_points.end()), cell_points.end());
+  std::vector<std::size_t>& cell_points = scratch.points;
+  std::vector<Vec3>& xyz = scratch.coordinates;
+  distinct_cell_points(mesh, of, c, scratch);
+  xyz.clear();
   Vec3 lo = {{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
   Vec3 hi = (-1.0) * lo;
-  for(std::size_t id : cell_points)
-    for(int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], mesh.points[id][i]); hi[i] = std::max(hi[i], mesh.points[id][i]); }
+  for(std::size_t id : cell_points) {
+    xyz.push_back(mesh.points[id]);
+    for(int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], xyz.back()[i]); hi[i] = std::max(hi[i], xyz.back()[i]); }
+  }
   const double tolerance = 1e-9 * (cell_points.empty() ? 0. : norm(hi - lo));   // of the cell size
   const double tiny_face = 1e-9;     // of the cell's surface area
   for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
@@ -241,10 +275,14 @@ inline bool is_concave(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, co
     const double mag_area = norm(g.face_areas[f]);
     if(!(mag_area > tiny_face * sum_mag)) continue;     // its points' rounding decides its plane
     const Vec3 normal = ((mesh.owner[f] == c) ? 1.0 : -1.0) / mag_area * g.face_areas[f];
-    const std::vector<std::size_t>& own_points = mesh.faces[f];
-    for(std::size_t id : cell_points)
-      if(std::find(own_points.begin(), own_points.end(), id) == own_points.end()
-         && dot(normal, mesh.points[id] - g.face_centres[f]) > tolerance)
+    const Vec3& centre = g.face_centres[f];
+    double highest = -std::numeric_limits<double>::max();     // over all the cell's points first
+    for(const Vec3& x : xyz) highest = std::max(highest, dot(normal, x - centre));
+    if(!(highest > tolerance)) continue;
+    const std::vector<std::size_t>& own_points = mesh.faces[f];     // then without the face's own (warped) points
+    for(std::size_t i = 0; i < cell_points.size(); ++i)
+      if(dot(normal, xyz[i] - centre) > tolerance
+         && std::find(own_points.begin(), own_points.end(), cell_points[i]) == own_points.end())
         return true;
   }
   return false;
@@ -256,9 +294,9 @@ inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, c
                         int threads = 1)
 {
   const std::size_t nc = mesh.number_of_cells;
-  std::vector<unsigned char> flags(nc, 0);     // 1: not closed, 2: concave
+  Big_vector<unsigned char> flags(nc, 0);     // 1: not closed, 2: concave
   for_each_index(threads, nc, [&](std::size_t c) {
-    thread_local std::vector<std::size_t> cell_points;
+    thread_local Cell_scratch scratch;
     Vec3 sum_area = {{0, 0, 0}};
     double sum_mag = 0;
     for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
@@ -268,7 +306,7 @@ inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, c
       sum_mag += norm(g.face_areas[f]);
     }
     // closedness tolerance: |sum of outward area vectors| > 1e-6 * total face area
-    flags[c] = (norm(sum_area) > 1e-6 * sum_mag ? 1 : 0) | (is_concave(mesh, g, of, c, sum_mag, cell_points) ? 2 : 0);
+    flags[c] = (norm(sum_area) > 1e-6 * sum_mag ? 1 : 0) | (is_concave(mesh, g, of, c, sum_mag, scratch) ? 2 : 0);
   }, 1024);
   for(unsigned char x : flags) { q.non_closed_cells += (x & 1); q.concave_cells += (x >> 1); }
 }
@@ -286,63 +324,97 @@ inline bool is_wrongly_oriented(const Polyhedral_mesh_3& mesh, const Mesh_geomet
   return false;
 }
 
+// The face measures of a block of faces, reduced.
+struct Face_measures
+{
+  double max_skewness = 0, max_warpage = 0, max_angle = 0, sum_angle = 0, max_ratio = 1;
+  std::size_t wrong = 0;
+};
+
+inline void measure_face(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, std::size_t f, Face_measures& x)
+{
+  x.max_skewness = std::max(x.max_skewness, face_skewness(mesh, g, f));
+  x.max_warpage = std::max(x.max_warpage, face_warpage(mesh, mesh.faces[f], g.face_areas[f]));
+  x.wrong += is_wrongly_oriented(mesh, g, f);
+  if(f >= mesh.neighbour.size()) return;
+  const double cosine = face_orthogonality(g, f, mesh.owner[f], mesh.neighbour[f]);
+  const double angle = std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180.0 / 3.14159265358979323846;
+  x.max_angle = std::max(x.max_angle, angle);
+  x.sum_angle += angle;
+  const double v1 = std::abs(g.cell_volumes[mesh.owner[f]]), v2 = std::abs(g.cell_volumes[mesh.neighbour[f]]);
+  const double smaller = std::min(v1, v2), larger = std::max(v1, v2);
+  x.max_ratio = std::max(x.max_ratio, smaller > 0 ? larger / smaller : std::numeric_limits<double>::infinity());
+}
+
+// Skewness, warpage, orientation, non-orthogonality and volume ratio of every face:
+// in fixed blocks of faces on the threads, the blocks reduced in order (the same
+// average for any number of threads).
 inline void check_faces(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, Mesh_quality& q, int threads = 1)
 {
-  const std::size_t ni = mesh.neighbour.size();
-  struct Face_measures { double skewness, warpage, angle, ratio; bool wrong; };
-  std::vector<Face_measures> m(mesh.faces.size());     // on the threads; reduced in face order
-  for_each_index(threads, mesh.faces.size(), [&](std::size_t f) {
-    Face_measures& x = m[f];
-    x.skewness = face_skewness(mesh, g, f);
-    x.warpage = face_warpage(mesh, mesh.faces[f], g.face_areas[f]);
-    x.wrong = is_wrongly_oriented(mesh, g, f);
-    x.angle = 0;
-    x.ratio = 1;
-    if(f >= ni) return;
-    const double cosine = face_orthogonality(g, f, mesh.owner[f], mesh.neighbour[f]);
-    x.angle = std::acos(std::max(-1.0, std::min(1.0, cosine))) * 180.0 / 3.14159265358979323846;
-    const double v1 = std::abs(g.cell_volumes[mesh.owner[f]]), v2 = std::abs(g.cell_volumes[mesh.neighbour[f]]);
-    const double smaller = std::min(v1, v2), larger = std::max(v1, v2);
-    x.ratio = smaller > 0 ? larger / smaller : std::numeric_limits<double>::infinity();
-  }, 4096);
+  const std::size_t ni = mesh.neighbour.size(), nf = mesh.faces.size(), block = 4096;
+  std::vector<Face_measures> blocks((nf + block - 1) / block);
+  for_each_index(threads, blocks.size(), [&](std::size_t b) {
+    for(std::size_t f = b * block; f < std::min(nf, (b + 1) * block); ++f) measure_face(mesh, g, f, blocks[b]);
+  });
   double sum_angle = 0;
-  for(std::size_t f = 0; f < m.size(); ++f)
+  for(const Face_measures& x : blocks)
   {
-    q.max_skewness = std::max(q.max_skewness, m[f].skewness);
-    q.max_warpage = std::max(q.max_warpage, m[f].warpage);
-    q.wrongly_oriented_faces += m[f].wrong;
-    if(f >= ni) continue;
-    q.max_non_orthogonality = std::max(q.max_non_orthogonality, m[f].angle);
-    sum_angle += m[f].angle;
-    q.max_volume_ratio = std::max(q.max_volume_ratio, m[f].ratio);
+    q.max_skewness = std::max(q.max_skewness, x.max_skewness);
+    q.max_warpage = std::max(q.max_warpage, x.max_warpage);
+    q.wrongly_oriented_faces += x.wrong;
+    q.max_non_orthogonality = std::max(q.max_non_orthogonality, x.max_angle);
+    sum_angle += x.sum_angle;
+    q.max_volume_ratio = std::max(q.max_volume_ratio, x.max_ratio);
   }
   q.average_non_orthogonality = ni > 0 ? sum_angle / double(ni) : 0.;
 }
 
 inline bool fail(std::string& problem, const std::string& what) { problem = what; return false; }
 
-inline bool check_face_indices(const Polyhedral_mesh_3& mesh, std::string& problem)
+// Whether face f has a point out of range, a repeated point or fewer than 3 points,
+// or an owner or neighbour out of range or out of order; the problem if so.
+inline bool face_is_valid(const Polyhedral_mesh_3& mesh, std::size_t f, std::vector<std::size_t>& sorted,
+                          std::string* problem)
+{
+  auto bad = [&](const std::string& what) {
+    if(problem != nullptr) *problem = "face " + std::to_string(f) + ": " + what;
+    return false;
+  };
+  const std::vector<std::size_t>& face = mesh.faces[f];
+  for(std::size_t id : face)
+    if(id >= mesh.points.size()) return bad("point index out of range");
+  sorted.assign(face.begin(), face.end());
+  std::sort(sorted.begin(), sorted.end());
+  if(sorted.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    return bad("fewer than 3 distinct points or a repeated point");
+  if(mesh.owner[f] >= mesh.number_of_cells) return bad("owner out of range");
+  if(f < mesh.neighbour.size())
+  {
+    if(mesh.neighbour[f] >= mesh.number_of_cells) return bad("neighbour out of range");
+    if(mesh.owner[f] >= mesh.neighbour[f]) return bad("owner >= neighbour (internal face)");
+  }
+  return true;
+}
+
+// Every face valid (on `threads` threads; the first invalid face is reported).
+inline bool check_face_indices(const Polyhedral_mesh_3& mesh, std::string& problem, int threads = 1)
 {
   if(mesh.owner.size() != mesh.faces.size())
     return fail(problem, "owner has " + std::to_string(mesh.owner.size()) + " entries for "
                          + std::to_string(mesh.faces.size()) + " faces");
   if(mesh.neighbour.size() > mesh.faces.size()) return fail(problem, "more neighbours than faces");
-  for(std::size_t f = 0; f < mesh.faces.size(); ++f)
-  {
-    const std::vector<std::size_t>& face = mesh.faces[f];
-    for(std::size_t id : face)
-      if(id >= mesh.points.size()) return fail(problem, "face " + std::to_string(f) + ": point index out of range");
-    std::vector<std::size_t> sorted = face;
-    std::sort(sorted.begin(), sorted.end());
-    if(std::unique(sorted.begin(), sorted.end()) - sorted.begin() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-      return fail(problem, "face " + std::to_string(f) + ": fewer than 3 distinct points or a repeated point");
-    if(mesh.owner[f] >= mesh.number_of_cells) return fail(problem, "face " + std::to_string(f) + ": owner out of range");
-    if(f < mesh.neighbour.size())
-    {
-      if(mesh.neighbour[f] >= mesh.number_of_cells) return fail(problem, "face " + std::to_string(f) + ": neighbour out of range");
-      if(mesh.owner[f] >= mesh.neighbour[f]) return fail(problem, "internal face " + std::to_string(f) + ": owner >= neighbour");
+  const std::size_t nf = mesh.faces.size(), block = 4096;
+  std::vector<std::size_t> first_invalid((nf + block - 1) / block, nf);
+  for_each_index(threads, first_invalid.size(), [&](std::size_t b) {
+    thread_local std::vector<std::size_t> sorted;
+    for(std::size_t f = b * block; f < std::min(nf, (b + 1) * block) && first_invalid[b] == nf; ++f)
+      if(!face_is_valid(mesh, f, sorted, nullptr)) first_invalid[b] = f;
+  });
+  for(std::size_t f : first_invalid)
+    if(f < nf) {
+      std::vector<std::size_t> sorted;
+      return face_is_valid(mesh, f, sorted, &problem);
     }
-  }
   return true;
 }
 
@@ -392,6 +464,48 @@ inline bool cell_is_closed(const Polyhedral_mesh_3& mesh, const Faces_of_cells& 
   return true;
 }
 
+// Scratch space of `cell_is_closed_fast()`: an open-addressing table of the cell's
+// undirected edges (smaller point << 32 | larger point), each with the directions seen.
+struct Edge_table
+{
+  std::vector<std::uint64_t> key;
+  std::vector<unsigned char> seen;     // bit 0: smaller -> larger, bit 1: larger -> smaller
+  std::vector<std::size_t> used;
+};
+
+// Whether cell c's edges, oriented outward, pair up (point indices below 2^32): every
+// undirected edge once in each direction, in a hash table of the cell's edges.
+inline bool cell_is_closed_fast(const Polyhedral_mesh_3& mesh, const Faces_of_cells& of, std::size_t c, Edge_table& t)
+{
+  std::size_t n = 0;
+  for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k) n += mesh.faces[of.face[k]].size();
+  std::size_t size = 16;
+  while(size < 2 * n) size *= 2;
+  if(t.key.size() < size) { t.key.assign(size, 0); t.seen.assign(size, 0); }
+  const std::size_t mask = size - 1;
+  t.used.clear();
+  bool closed = true;
+  for(std::size_t k = of.start[c]; k < of.start[c + 1] && closed; ++k)
+  {
+    const std::size_t f = of.face[k];
+    const std::vector<std::size_t>& face = mesh.faces[f];
+    const bool out = mesh.owner[f] == c;
+    for(std::size_t i = 0; i < face.size() && closed; ++i)
+    {
+      const std::uint64_t a = face[i], b = face[i + 1 < face.size() ? i + 1 : 0];
+      const std::uint64_t key = (std::min(a, b) << 32) | std::max(a, b);
+      const unsigned char direction = ((a < b) == out) ? 1 : 2;
+      std::size_t slot = std::size_t((key * 0x9e3779b97f4a7c15ull) >> 40) & mask;
+      while(t.seen[slot] != 0 && t.key[slot] != key) slot = (slot + 1) & mask;
+      if(t.seen[slot] == 0) { t.key[slot] = key; t.used.push_back(slot); }
+      closed = (t.seen[slot] & direction) == 0 && a != b;     // not twice in one direction
+      t.seen[slot] |= direction;
+    }
+  }
+  for(std::size_t slot : t.used) { closed = closed && t.seen[slot] == 3; t.seen[slot] = 0; }
+  return closed;
+}
+
 /// Each cell's edges, oriented outward, must pair up: a->b once and b->a once (cell by
 /// cell on `threads` threads; the first cell that fails is reported).
 inline bool check_cells_closed(const Polyhedral_mesh_3& mesh, std::string& problem, int threads = 1)
@@ -399,8 +513,14 @@ inline bool check_cells_closed(const Polyhedral_mesh_3& mesh, std::string& probl
   const Faces_of_cells of(mesh);
   for(std::size_t c = 0; c < mesh.number_of_cells; ++c)
     if(of.size(c) == 0) return fail(problem, "cell " + std::to_string(c) + " has no face");
-  std::vector<char> closed(mesh.number_of_cells, 1);
+  const bool small = mesh.points.size() <= (std::size_t(1) << 32);     // the fast keys' range
+  Big_vector<char> closed(mesh.number_of_cells, 1);
   for_each_index(threads, mesh.number_of_cells, [&](std::size_t c) {
+    if(small) {
+      thread_local Edge_table table;
+      closed[c] = cell_is_closed_fast(mesh, of, c, table);
+      return;
+    }
     thread_local std::vector<std::pair<std::size_t, std::size_t> > edges;
     std::string ignored;
     closed[c] = cell_is_closed(mesh, of, c, edges, ignored);
@@ -427,16 +547,6 @@ inline bool is_baffle_pair(const Polyhedral_mesh_3& mesh, std::size_t a, std::si
   return true;
 }
 
-// A hash of the sorted points of a face (`key` is scratch).
-inline std::uint64_t sorted_face_hash(const std::vector<std::size_t>& face, std::vector<std::size_t>& key)
-{
-  key.assign(face.begin(), face.end());
-  std::sort(key.begin(), key.end());
-  std::uint64_t h = key.size();
-  for(std::size_t x : key) h ^= std::uint64_t(x) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-  return h;
-}
-
 inline bool same_point_set(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b)
 {
   if(a.size() != b.size()) return false;
@@ -446,39 +556,44 @@ inline bool same_point_set(const std::vector<std::size_t>& a, const std::vector<
   return x == y;
 }
 
-/// No two faces on the same points (but the two sides of a baffle), no unused point:
-/// the faces sorted by a hash of their point sets, those of equal hashes compared.
+/// No two faces on the same points (but the two sides of a baffle), no unused point.
+/// Two faces on the same points have the same smallest point: the faces are bucketed
+/// by it (a counting sort), and only the faces of a bucket compared, on the threads.
 inline bool check_duplicates_and_unused(const Polyhedral_mesh_3& mesh, std::string& problem, int threads = 1)
 {
-  const std::size_t nf = mesh.faces.size();
-  std::vector<std::pair<std::uint64_t, std::size_t> > hashed(nf);
+  const std::size_t nf = mesh.faces.size(), np = mesh.points.size();
+  Big_vector<std::size_t> smallest(nf), start(np + 1, 0);
   for_each_index(threads, nf, [&](std::size_t f) {
-    thread_local std::vector<std::size_t> key;
-    hashed[f] = std::make_pair(sorted_face_hash(mesh.faces[f], key), f);
+    smallest[f] = mesh.faces[f].empty() ? 0 : *std::min_element(mesh.faces[f].begin(), mesh.faces[f].end());
   }, 4096);
-  parallel_sort(threads, hashed);     // distinct pairs: the same order for any threads
-  std::vector<bool> paired(nf, false);
-  std::size_t first_g = nf, first_f = nf;       // the first clash in face order, as (g, f)
-  for(std::size_t i = 0; i < nf;)
+  for(std::size_t f = 0; f < nf; ++f) ++start[smallest[f] + 1];
+  for(std::size_t p = 0; p < np; ++p) start[p + 1] += start[p];
+  Big_vector<std::size_t> bucket(nf);      // the faces by smallest point, in face order within each
   {
-    std::size_t j = i + 1;
-    while(j < nf && hashed[j].first == hashed[i].first) ++j;
-    for(std::size_t k = i + 1; k < j; ++k)       // each face against the first earlier one on its points
-      for(std::size_t l = i; l < k; ++l)
-      {
-        const std::size_t g = hashed[l].second, f = hashed[k].second;
-        if(!same_point_set(mesh.faces[g], mesh.faces[f])) continue;
-        if(!paired[g] && is_baffle_pair(mesh, g, f)) paired[g] = paired[f] = true;
-        else if(f < first_f) { first_g = g; first_f = f; }
-        break;
-      }
-    i = j;
+    Big_vector<std::size_t> next(start.begin(), start.end() - 1);
+    for(std::size_t f = 0; f < nf; ++f) bucket[next[smallest[f]]++] = f;
   }
-  if(first_f < nf)
-    return fail(problem, "faces " + std::to_string(first_g) + " and " + std::to_string(first_f) + " have the same points");
-  std::vector<bool> used(mesh.points.size(), false);
-  for(const std::vector<std::size_t>& face : mesh.faces) for(std::size_t id : face) used[id] = true;
-  for(std::size_t p = 0; p < used.size(); ++p)
+  Big_vector<char> paired(nf, 0);
+  const std::size_t block = 4096, blocks = (np + block - 1) / block;
+  std::vector<std::pair<std::size_t, std::size_t> > clash(blocks, std::make_pair(nf, nf));    // (f, g), first f
+  for_each_index(threads, blocks, [&](std::size_t b) {
+    for(std::size_t p = b * block; p < std::min(np, (b + 1) * block); ++p)
+      for(std::size_t k = start[p] + 1; k < start[p + 1]; ++k)       // each face against the first earlier one on its points
+        for(std::size_t l = start[p]; l < k; ++l)
+        {
+          const std::size_t g = bucket[l], f = bucket[k];
+          if(mesh.faces[g].size() != mesh.faces[f].size() || !same_point_set(mesh.faces[g], mesh.faces[f])) continue;
+          if(!paired[g] && is_baffle_pair(mesh, g, f)) paired[g] = paired[f] = 1;
+          else if(f < clash[b].first) clash[b] = std::make_pair(f, g);
+          break;
+        }
+  });
+  const auto first = *std::min_element(clash.begin(), clash.end());
+  if(first.first < nf)
+    return fail(problem, "faces " + std::to_string(first.second) + " and " + std::to_string(first.first) + " have the same points");
+  Big_vector<char> used(np, 0);
+  for(const std::vector<std::size_t>& face : mesh.faces) for(std::size_t id : face) used[id] = 1;
+  for(std::size_t p = 0; p < np; ++p)
     if(!used[p]) return fail(problem, "point " + std::to_string(p) + " is not used by any face");
   return true;
 }
@@ -565,7 +680,7 @@ TBB; 0 all cores), with the same answer for any number.
 inline bool check_mesh_topology(const Polyhedral_mesh_3& mesh, std::string& problem, int threads = 1)
 {
   problem.clear();
-  return internal::check_face_indices(mesh, problem)
+  return internal::check_face_indices(mesh, problem, threads)
       && internal::check_face_order_and_patches(mesh, problem)
       && internal::check_cells_closed(mesh, problem, threads)
       && internal::check_duplicates_and_unused(mesh, problem, threads);

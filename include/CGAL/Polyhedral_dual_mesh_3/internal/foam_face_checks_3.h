@@ -57,7 +57,7 @@ Foam_face_geometry foam_face_geometry(const Points& points, const Indices& face)
   Foam_vec sum_n{{0, 0, 0}}, sum_ac{{0, 0, 0}};
   double sum_a = 0;
   for(std::size_t i = 0; i < n; ++i) {
-    const auto &a = at(i), &b = at((i + 1) % n);
+    const auto &a = at(i), &b = at(i + 1 < n ? i + 1 : 0);
     const Foam_vec u{{b[0] - a[0], b[1] - a[1], b[2] - a[2]}}, w{{mean[0] - a[0], mean[1] - a[1], mean[2] - a[2]}};
     const Foam_vec t{{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]}};
     const double m = std::sqrt(foam_dot(t, t));

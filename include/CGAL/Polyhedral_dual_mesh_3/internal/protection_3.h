@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_PROTECTION_3_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -45,6 +46,8 @@ class Protection_3
 public:
   Protection_3(const Domain_3<EK>& d, double h) : d_(d), step_(0.25 * h), cell_(h) {}
 
+  int threads = 1;     ///< the same balls for any number
+
   /// Builds the balls from the sites on each face's closure.
   void build(const std::vector<Site>& boundary_sites)
   {
@@ -56,9 +59,19 @@ public:
     for(std::size_t f = 0; f < d_.faces.size(); ++f) {
       if(closure[f].empty()) continue;
       typename Search::Tree tree(closure[f].begin(), closure[f].end());
-      for(std::size_t t : d_.faces[f].triangles) sample_triangle(t, int(f), tree);
+      tree.build();      // before the parallel queries
+      const std::vector<std::size_t>& triangles = d_.faces[f].triangles;
+      collect_in_order(threads, triangles.size(), 8, [&](std::size_t i, std::vector<Ball>& balls) {
+        sample_triangle(triangles[i], int(f), tree, balls);
+      }, balls_);
     }
-    for(std::size_t b = 0; b < balls_.size(); ++b) insert_in_grid(b);
+    reach_ = 1;
+    max_radius_ = 0;
+    for(std::size_t b = 0; b < balls_.size(); ++b) {
+      reach_ = std::max(reach_, long(std::ceil(balls_[b].r / cell_)));
+      max_radius_ = std::max(max_radius_, balls_[b].r);
+      insert_in_grid(b);
+    }
   }
 
   /// Is a site that lies on the closures of `faces` (none for an interior site) admissible at p?
@@ -80,6 +93,9 @@ public:
     return true;
   }
 
+  /// The largest ball's radius: a point farther than it from the surface is in no ball.
+  double max_radius() const { return max_radius_; }
+
   std::vector<int> faces_of(const Site& s) const
   {
     switch(s.kind) {
@@ -94,6 +110,7 @@ private:
   const Domain_3<EK>& d_;
   double step_, cell_;
   long reach_ = 1;
+  double max_radius_ = 0;
   std::vector<Ball> balls_;
   std::unordered_map<std::uint64_t, std::vector<std::size_t> > grid_;
 
@@ -101,7 +118,7 @@ private:
   static std::uint64_t pack(long x, long y, long z)
   { return (std::uint64_t(x & 0x1fffff) << 42) | (std::uint64_t(y & 0x1fffff) << 21) | std::uint64_t(z & 0x1fffff); }
 
-  void sample_triangle(std::size_t t, int f, const typename Search::Tree& tree)
+  void sample_triangle(std::size_t t, int f, const typename Search::Tree& tree, std::vector<Ball>& balls) const
   {
     const auto& T = d_.triangle(t);
     const auto &a = d_.surface.points[T[0]], &b = d_.surface.points[T[1]], &c = d_.surface.points[T[2]];
@@ -116,8 +133,7 @@ private:
                                        w * a[2] + u * b[2] + v * c[2]}};
         Search search(tree, Point(x[0], x[1], x[2]), 1);
         const double r = std::sqrt(search.begin()->second) + 2 * step_;
-        balls_.push_back({x, r, f});
-        reach_ = std::max(reach_, long(std::ceil(r / cell_)));
+        balls.push_back({x, r, f});
       }
   }
 

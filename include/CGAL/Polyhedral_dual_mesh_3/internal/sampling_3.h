@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SAMPLING_3_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -135,7 +136,10 @@ public:
   typedef std::array<double, 3> Vec;
   double face_margin = 0.5;
   double interior_margin = 0.25;
-  std::function<bool(const Vec&)> admit = [](const Vec&) { return true; };   // protecting balls
+  /// Whether an interior site may be at p, at least `clearance` from the surface
+  /// (the protecting balls).
+  std::function<bool(const Vec& p, double clearance)> admit = [](const Vec&, double) { return true; };
+  int threads = 1;     ///< for the interior lattice (the same sites for any number)
 
   Sampler_3(const Domain_3<EK>& d, const Surface_queries& q, double h) : d_(d), q_(q), h_(h) {}
 
@@ -149,7 +153,11 @@ public:
 
   void sample_interior(std::vector<Site>& out) const
   {
-    for_each_bcc_column(bbox(), h_, [&](const Bcc_column& c) { sample_column(c, out); });
+    std::vector<Bcc_column> columns;
+    for_each_bcc_column(bbox(), h_, [&](const Bcc_column& c) { columns.push_back(c); });
+    collect_in_order(threads, columns.size(), 64, [&](std::size_t i, std::vector<Site>& sites) {
+      sample_column(columns[i], sites);
+    }, out);
   }
 
   /// User points on the boundary (exactly on a model face or edge; model vertices are
@@ -187,7 +195,8 @@ public:
   {
     for(const Vec& p : pts) {
       const Surface_queries::Point_3 x(p[0], p[1], p[2]);
-      if(q_.distance_to_surface(x) >= interior_margin * h_ && q_.is_inside(x) && admit(p)) out.push_back({p, Site::INTERIOR, -1});
+      const double dist = q_.distance_to_surface(x);
+      if(dist >= interior_margin * h_ && q_.is_inside(x) && admit(p, dist)) out.push_back({p, Site::INTERIOR, -1});
     }
   }
 
@@ -203,18 +212,29 @@ private:
     return b;
   }
 
+  // The column's points inside, `interior_margin` H from the surface and admitted.
+  // The distance to the surface changes by at most the step along the column: it is
+  // queried only where its lower bound from the last query falls below the margin,
+  // and the side is tested again only outside the last queried point's empty ball.
   void sample_column(const Bcc_column& c, std::vector<Site>& out) const
   {
+    const double margin = interior_margin * h_;
     bool known = false, inside = false;
     double known_z = 0, known_d = 0;
     for(int k = 0; k < c.n; ++k) {
       const double z = c.z(k);
-      const Surface_queries::Point_3 p(c.x, c.y, z);
-      const double dist = q_.distance_to_surface(p);
-      if(dist < interior_margin * h_) { known = false; continue; }
-      // the ball of radius known_d around the last tested point holds no surface
-      if(!(known && std::abs(z - known_z) < known_d)) { inside = q_.is_inside(p); known = true; known_z = z; known_d = dist; }
-      if(inside && admit({{c.x, c.y, z}})) out.push_back({{{c.x, c.y, z}}, Site::INTERIOR, -1});
+      double clearance = known ? known_d - std::abs(z - known_z) : -1;
+      if(!(clearance >= margin)) {
+        const Surface_queries::Point_3 p(c.x, c.y, z);
+        const double dist = q_.distance_to_surface(p);
+        if(dist < margin) { known = false; continue; }
+        // the ball of radius known_d around the last queried point holds no surface
+        if(!(known && std::abs(z - known_z) < known_d)) inside = q_.is_inside(p);
+        known = true;
+        known_z = z;
+        known_d = clearance = dist;
+      }
+      if(inside && admit({{c.x, c.y, z}}, clearance)) out.push_back({{{c.x, c.y, z}}, Site::INTERIOR, -1});
     }
   }
 
