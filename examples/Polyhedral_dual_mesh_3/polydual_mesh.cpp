@@ -1,6 +1,7 @@
 // polydual_mesh: polyhedral (dual) mesh of a solid for OpenFOAM and VTK.
 #include <CGAL/polyhedral_dual_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_points.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
@@ -8,6 +9,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/split_regions.h>
 #include <CGAL/Real_timer.h>
 
+#include <charconv>
 #include <cmath>
 #include <algorithm>
 #include <cstdlib>
@@ -74,6 +76,8 @@ const char* usage =
   "                          region0 from constant/polyMesh. With --baffles, the internal\n"
   "                          surfaces inside a region become baffles\n"
   "  --binary                binary OpenFOAM files\n"
+  "  --write-sites FILE.xyz  also write the Delaunay sites of the mesh (x y z per line, in\n"
+  "                          site order), e.g. to time a triangulation of them\n"
   "  --threads N             threads sampling (crust pipeline), building the cells, their\n"
   "                          cospherical classes and the mesh (planar and crust pipelines;\n"
   "                          0: all cores; default 1). The mesh is the same for any N\n"
@@ -86,7 +90,7 @@ const char* usage =
 struct Arguments
 {
   std::vector<std::string> inputs;
-  std::string output, points, format = "openfoam";
+  std::string output, points, sites, format = "openfoam";
   std::vector<PDM::Triangle_surface_3::Region_seed> regions;
   PDM::Options options;
   bool binary = false, quiet = false, baffles = false, split_regions = false;
@@ -154,6 +158,7 @@ Arguments parse(int argc, char** argv)
       else usage_error("--pipeline takes auto, planar, general or crust, got '" + m + "'");
     }
     else if(s == "--points") a.points = value();
+    else if(s == "--write-sites") { a.sites = value(); a.options.report_sites = true; }
     else if(s == "--region") a.regions.push_back(region_seed(value()));
     else if(s == "--format") a.format = value();
     else if(s == "--binary") a.binary = true;
@@ -171,22 +176,30 @@ Arguments parse(int argc, char** argv)
   return a;
 }
 
-bool read_points(const std::string& path, std::vector<std::array<double, 3> >& pts, std::string& error)
+// The sites, x y z per line with the shortest exact decimal form, written to a
+// temporary file renamed at the end.
+bool write_sites(const std::string& path, const std::vector<std::array<double, 3> >& sites, std::string& error)
 {
-  std::ifstream in(path);
-  if(!in) { error = path + ": cannot open"; return false; }
-  std::string line;
-  for(std::size_t n = 1; std::getline(in, line); ++n) {
-    std::istringstream is(line);
-    std::array<double, 3> p;
-    if(line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
-    if(!(is >> p[0] >> p[1] >> p[2]) || !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
-      error = path + ":" + std::to_string(n) + ": expected three finite coordinates";
-      return false;
+  namespace fs = std::filesystem;
+  const std::string tmp = path + ".tmp";
+  std::ofstream out(tmp, std::ios::binary);
+  std::string buffer;
+  char number[32];
+  for(const auto& p : sites) {
+    for(int i = 0; i < 3; ++i) {
+      const auto r = std::to_chars(number, number + sizeof(number), p[std::size_t(i)]);
+      buffer.append(number, r.ptr);
+      buffer.push_back(i < 2 ? ' ' : '\n');
     }
-    pts.push_back(p);
+    if(buffer.size() > (1u << 20)) { out.write(buffer.data(), std::streamsize(buffer.size())); buffer.clear(); }
   }
-  if(pts.empty()) { error = path + ": no points"; return false; }
+  out.write(buffer.data(), std::streamsize(buffer.size()));
+  out.close();
+  std::error_code ec;
+  if(!out) error = tmp + ": cannot write";
+  else fs::rename(tmp, path, ec);
+  if(ec) error = path + ": " + ec.message();
+  if(!out || ec) { fs::remove(tmp, ec); return false; }
   return true;
 }
 
@@ -265,7 +278,7 @@ int main(int argc, char** argv)
     return 1;
   }
   for(const auto& seed : a.regions) surface.region_seeds.push_back(seed);   // after the input's own seeds
-  if(!a.points.empty() && !read_points(a.points, a.options.points, error)) {
+  if(!a.points.empty() && !PDM::IO::read_points(a.points, a.options.points, error)) {
     std::cerr << "polydual_mesh: " << error << "\n";
     return 1;
   }
@@ -357,6 +370,10 @@ int main(int argc, char** argv)
               << " s, quality " << time_quality << " s, total " << total.time() << " s\n";
     PDM::print_mesh_quality(std::cout, q, mesh);
     if(a.split_regions) print_regions(std::cout, regions);
+  }
+  if(!a.sites.empty() && !write_sites(a.sites, report.site_points, error)) {
+    std::cerr << "polydual_mesh: " << error << "\n";
+    return 1;
   }
   std::cout << "polydual_mesh: " << a.output << ": cells=" << q.cells << " faces=" << q.faces << " points=" << q.points
             << " maxNonOrtho=" << q.max_non_orthogonality << " maxSkewness=" << q.max_skewness

@@ -32,6 +32,7 @@
 #include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -84,6 +85,9 @@ struct Options
   /// the assembled mesh in the planar and crust pipelines (with TBB; without it, one):
   /// 1 (default) sequential, 0 all cores. The mesh is the same for any number.
   int threads = 1;
+  /// If true, `Report::site_points` gets the Delaunay sites of the mesh, the vertices of
+  /// its triangulation (after the crust pipeline's mending), in site order.
+  bool report_sites = false;
 };
 
 /// \ingroup PkgPolyhedralDualMesh3Functions
@@ -104,7 +108,27 @@ struct Report
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
   double time_mending = 0;          ///< crust pipeline: removing the sites of rejected faces (the rounds' cells and assembly are in theirs)
   double time_release = 0;          ///< freeing the triangulation and the other data of the meshing, once the mesh is made
+  std::vector<std::array<double, 3> > site_points;   ///< the Delaunay sites, if `Options::report_sites`
 };
+
+namespace internal {
+
+// The triangulation's vertices in the order of their site indices, into the report.
+template <class DT>
+void report_site_points(const DT& dt, const Options& options, Report& r)
+{
+  if(!options.report_sites) return;
+  std::vector<std::pair<std::size_t, std::array<double, 3> > > sites;
+  sites.reserve(dt.number_of_vertices());
+  for(auto v : dt.finite_vertex_handles())
+    sites.emplace_back(v->info(), std::array<double, 3>{{v->point().x(), v->point().y(), v->point().z()}});
+  std::sort(sites.begin(), sites.end());
+  r.site_points.clear();
+  r.site_points.reserve(sites.size());
+  for(const auto& s : sites) r.site_points.push_back(s.second);
+}
+
+} // namespace internal
 
 namespace internal {
 
@@ -138,13 +162,15 @@ void protect_boundary(const Domain_3<EK>& d, double h, std::vector<Site>& sites,
   protection.reset(new Protection_3<EK>(d, h));
   protection->threads = sampler.threads;
   protection->build(sites);
-  std::vector<Site> kept;
-  collect_in_order(sampler.threads, sites.size(), 1024, [&](std::size_t i, std::vector<Site>& out) {
+  std::vector<char> admitted(sites.size());
+  for_each_index(sampler.threads, sites.size(), [&](std::size_t i) {
     const Site& s = sites[i];
-    if(s.kind != Site::FACE || protection->admits(s.point, {s.ref})) out.push_back(s);
-  }, kept);
+    admitted[i] = s.kind != Site::FACE || protection->admits(s.point, {s.ref});
+  }, 1024);
+  std::vector<Site> kept, removed;
+  for(std::size_t i = 0; i < sites.size(); ++i) (admitted[i] ? kept : removed).push_back(sites[i]);
   sites.swap(kept);
-  protection->build(sites);
+  protection->remove_sites(removed, sites);
   Protection_3<EK>* p = protection.get();
   sampler.admit = [p](const std::array<double, 3>& x, double clearance) {
     return clearance >= p->max_radius() || p->admits(x, {});     // the balls are centred on the surface
@@ -265,6 +291,10 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   phase(r.time_cells);
 
   progress("assemble", 0);
+  r.tetrahedra = builder.triangulation().number_of_finite_cells();
+  report_site_points(builder.triangulation(), options, r);
+  builder.release_triangulation();
+  std::vector<std::vector<Cone<EK> > >().swap(pieces);
   Polyhedral_mesh_3 mesh = builder.assemble(surface.patch_names);
   mesh.region_names = {"region0"};
   for(const auto& seed : surface.region_seeds) {      // one region: the seeds name it
@@ -282,7 +312,6 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   r.concave_edges = std::size_t(domain.number_of_concave_edges());
   r.model_vertices = domain.corners.size();
   r.sites = sites.size();
-  r.tetrahedra = builder.triangulation().number_of_finite_cells();
   r.empty_cells = builder.number_of_empty_cells();
   return mesh;
 }
@@ -431,6 +460,7 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   r.sites = sites.size();
   r.tetrahedra = builder.triangulation().number_of_finite_cells();
   r.cut_sites = builder.number_of_cut_cells();
+  report_site_points(builder.triangulation(), options, r);
   return mesh;
 }
 
@@ -560,6 +590,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   r.removed_sites = builder.number_of_removed_sites();
   r.tetrahedra = builder.triangulation().number_of_finite_cells();
   r.sites = builder.triangulation().number_of_vertices();
+  report_site_points(builder.triangulation(), options, r);
   mesh.region_names = region_names(surface, bg);
   r.time_assemble += timer.time(); timer.reset();
 

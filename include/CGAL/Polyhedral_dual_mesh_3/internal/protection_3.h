@@ -19,6 +19,8 @@
 
 #include <cmath>
 #include <memory>
+#include <set>
+#include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
@@ -41,7 +43,7 @@ class Protection_3
   typedef Search_traits_3<Exact_predicates_inexact_constructions_kernel> Traits;
   typedef Orthogonal_k_neighbor_search<Traits> Search;
   typedef Traits::Point_d Point;
-  struct Ball { std::array<double, 3> c; double r; int face; };
+  struct Ball { std::array<double, 3> c; double r; int face; std::array<double, 3> nearest; };
 
 public:
   Protection_3(const Domain_3<EK>& d, double h) : d_(d), step_(0.25 * h), cell_(h) {}
@@ -65,13 +67,36 @@ public:
         sample_triangle(triangles[i], int(f), tree, balls);
       }, balls_);
     }
-    reach_ = 1;
-    max_radius_ = 0;
-    for(std::size_t b = 0; b < balls_.size(); ++b) {
-      reach_ = std::max(reach_, long(std::ceil(balls_[b].r / cell_)));
-      max_radius_ = std::max(max_radius_, balls_[b].r);
-      insert_in_grid(b);
-    }
+    update_reach();
+    sort_into_grid();
+  }
+
+  /// The balls once `removed` sites are gone and `kept` are left: those whose nearest
+  /// site was removed grow to the nearest kept one (the same balls as `build(kept)`).
+  void remove_sites(const std::vector<Site>& removed, const std::vector<Site>& kept)
+  {
+    std::vector<std::set<std::array<double, 3> > > gone(d_.faces.size());
+    for(const Site& s : removed)
+      for(int f : faces_of(s)) gone[std::size_t(f)].insert(s.point);
+    std::vector<std::vector<Point> > closure(d_.faces.size());
+    for(const Site& s : kept)
+      for(int f : faces_of(s))
+        if(!gone[std::size_t(f)].empty()) closure[std::size_t(f)].emplace_back(s.point[0], s.point[1], s.point[2]);
+    std::vector<std::unique_ptr<typename Search::Tree> > trees(d_.faces.size());
+    for(std::size_t f = 0; f < d_.faces.size(); ++f)
+      if(!gone[f].empty() && !closure[f].empty()) {
+        trees[f].reset(new typename Search::Tree(closure[f].begin(), closure[f].end()));
+        trees[f]->build();
+      }
+    for_each_index(threads, balls_.size(), [&](std::size_t b) {
+      Ball& B = balls_[b];
+      const std::size_t f = std::size_t(B.face);
+      if(gone[f].count(B.nearest) == 0) return;
+      if(!trees[f]) throw std::logic_error("a model face lost every site of its closure");
+      Search search(*trees[f], Point(B.c[0], B.c[1], B.c[2]), 1);
+      set_radius(B, search);
+    }, 1024);
+    update_reach();
   }
 
   /// Is a site that lies on the closures of `faces` (none for an interior site) admissible at p?
@@ -83,7 +108,7 @@ public:
         for(long z = k[2] - reach_; z <= k[2] + reach_; ++z) {
           auto it = grid_.find(pack(x, y, z));
           if(it == grid_.end()) continue;
-          for(std::size_t b : it->second) {
+          for(std::size_t b = it->second.first; b < it->second.second; ++b) {
             const Ball& B = balls_[b];
             if(std::find(faces.begin(), faces.end(), B.face) != faces.end()) continue;
             const double dx = p[0] - B.c[0], dy = p[1] - B.c[1], dz = p[2] - B.c[2];
@@ -112,7 +137,7 @@ private:
   long reach_ = 1;
   double max_radius_ = 0;
   std::vector<Ball> balls_;
-  std::unordered_map<std::uint64_t, std::vector<std::size_t> > grid_;
+  std::unordered_map<std::uint64_t, std::pair<std::size_t, std::size_t> > grid_;   // grid cell -> its balls' range
 
   long key(double x) const { return long(std::floor(x / cell_)); }
   static std::uint64_t pack(long x, long y, long z)
@@ -132,12 +157,48 @@ private:
         const std::array<double, 3> x{{w * a[0] + u * b[0] + v * c[0], w * a[1] + u * b[1] + v * c[1],
                                        w * a[2] + u * b[2] + v * c[2]}};
         Search search(tree, Point(x[0], x[1], x[2]), 1);
-        const double r = std::sqrt(search.begin()->second) + 2 * step_;
-        balls.push_back({x, r, f});
+        balls.push_back({x, 0, f, {{0, 0, 0}}});
+        set_radius(balls.back(), search);
       }
   }
 
-  void insert_in_grid(std::size_t b) { grid_[pack(key(balls_[b].c[0]), key(balls_[b].c[1]), key(balls_[b].c[2]))].push_back(b); }
+  // r(x), the distance from the ball's centre to its nearest site, + 2 step.
+  void set_radius(Ball& b, const Search& search) const
+  {
+    const auto nearest = *search.begin();     // (a copy: the iterator makes the pair on the fly)
+    b.nearest = {{nearest.first.x(), nearest.first.y(), nearest.first.z()}};
+    b.r = std::sqrt(nearest.second) + 2 * step_;
+  }
+
+  void update_reach()
+  {
+    reach_ = 1;
+    max_radius_ = 0;
+    for(const Ball& b : balls_) {
+      reach_ = std::max(reach_, long(std::ceil(b.r / cell_)));
+      max_radius_ = std::max(max_radius_, b.r);
+    }
+  }
+
+  // The balls sorted by grid cell (then by index), each cell's range in the grid.
+  void sort_into_grid()
+  {
+    std::vector<std::pair<std::uint64_t, std::size_t> > keyed(balls_.size());
+    for_each_index(threads, balls_.size(), [&](std::size_t b) {
+      keyed[b] = std::make_pair(pack(key(balls_[b].c[0]), key(balls_[b].c[1]), key(balls_[b].c[2])), b);
+    }, 4096);
+    parallel_sort(threads, keyed);
+    std::vector<Ball> sorted(balls_.size());
+    for_each_index(threads, balls_.size(), [&](std::size_t i) { sorted[i] = balls_[keyed[i].second]; }, 4096);
+    balls_.swap(sorted);
+    grid_.clear();
+    for(std::size_t i = 0; i < keyed.size();) {
+      std::size_t j = i + 1;
+      while(j < keyed.size() && keyed[j].first == keyed[i].first) ++j;
+      grid_.emplace(keyed[i].first, std::make_pair(i, j));
+      i = j;
+    }
+  }
 };
 
 } // namespace internal

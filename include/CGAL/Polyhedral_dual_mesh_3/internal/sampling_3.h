@@ -18,7 +18,10 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
 
 #include <cmath>
 #include <cstdint>
@@ -87,6 +90,45 @@ private:
   Seg_tree seg_tree_;
   Mesh mesh_;
   std::unique_ptr<Side_of_triangle_mesh<Mesh, IK> > side_;
+};
+
+/// Walks through points near each other (a lattice column, points along a Hilbert
+/// curve) and tells for each whether it is inside and at least `margin` from the
+/// surface, with a lower bound of its distance to it. The distance changes by at most
+/// the step between two points: it is queried only where its bound from the last
+/// query falls below the margin, and the side is tested again only outside the last
+/// queried point's ball, which holds no surface.
+class Clearance_walk
+{
+public:
+  typedef std::array<double, 3> Vec;
+  Clearance_walk(const Surface_queries& q, double margin) : q_(q), margin_(margin) {}
+
+  /// Whether p is inside and at least the margin from the surface; `clearance` is then
+  /// at most its distance to the surface and at least the margin.
+  bool inside(const Vec& p, double& clearance)
+  {
+    const double step = known_ ? std::sqrt((p[0] - last_[0]) * (p[0] - last_[0]) + (p[1] - last_[1]) * (p[1] - last_[1])
+                                           + (p[2] - last_[2]) * (p[2] - last_[2]))
+                               : 0.;
+    clearance = known_ ? last_d_ - step : -1;
+    if(clearance >= margin_) return inside_;
+    const Surface_queries::Point_3 x(p[0], p[1], p[2]);
+    const double dist = q_.distance_to_surface(x);
+    if(dist < margin_) { known_ = false; return false; }
+    if(!(known_ && step < last_d_)) inside_ = q_.is_inside(x);
+    known_ = true;
+    last_ = p;
+    last_d_ = clearance = dist;
+    return inside_;
+  }
+
+private:
+  const Surface_queries& q_;
+  double margin_;
+  bool known_ = false, inside_ = false;
+  Vec last_{{0, 0, 0}};
+  double last_d_ = 0;
 };
 
 /// A vertical column of the interior lattice: points (x, y, z(k)), k < n.
@@ -162,48 +204,86 @@ public:
 
   /// User points on the boundary (exactly on a model face or edge; model vertices are
   /// sites anyway) become boundary sites; returns how many.
+  /// (Walked along a Hilbert curve: the distance to the surface is queried only where
+  /// its bound from the last query allows the point on it.)
   std::size_t user_boundary_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
   {
-    std::size_t n = 0;
-    for(const Vec& p : pts) {
-      const Surface_queries::Point_3 x(p[0], p[1], p[2]);
-      if(q_.distance_to_surface(x) > 1e-9 * h_) continue;
-      const typename EK::Point_3 P(p[0], p[1], p[2]);
-      const int e = edge_containing(P);
-      if(e >= 0) { out.push_back({p, Site::EDGE, e}); ++n; continue; }
-      const int f = d_.triangle_face[q_.nearest_triangle(x)];
-      bool corner = false;
-      for(std::size_t c : d_.corners) corner = corner || d_.epoints[c] == P;
-      if(corner) continue;
-      if(f >= 0 && d_.faces[std::size_t(f)].plane.has_on(P)) { out.push_back({p, Site::FACE, f}); ++n; }
-    }
-    return n;
+    const std::size_t before = out.size();
+    const std::vector<std::size_t> order = hilbert_order(pts);
+    const double tolerance = 1e-9 * h_;
+    collect_in_order(threads, blocks(pts), 1, [&](std::size_t b, std::vector<Site>& sites) {
+      Vec last{{0, 0, 0}};
+      double last_d = -1;
+      for(std::size_t i = b * block; i < std::min(pts.size(), (b + 1) * block); ++i) {
+        const Vec& p = pts[order[i]];
+        if(last_d >= 0 && last_d - norm(sub(p, last)) > tolerance) continue;
+        const Surface_queries::Point_3 x(p[0], p[1], p[2]);
+        last = p;
+        last_d = q_.distance_to_surface(x);
+        if(last_d > tolerance) continue;
+        const typename EK::Point_3 P(p[0], p[1], p[2]);
+        const int e = edge_containing(P);
+        if(e >= 0) { sites.push_back({p, Site::EDGE, e}); continue; }
+        bool corner = false;
+        for(std::size_t c : d_.corners) corner = corner || d_.epoints[c] == P;
+        if(corner) continue;
+        const int f = d_.triangle_face[q_.nearest_triangle(x)];
+        if(f >= 0 && d_.faces[std::size_t(f)].plane.has_on(P)) sites.push_back({p, Site::FACE, f});
+      }
+    }, out);
+    return out.size() - before;
   }
 
   /// User points strictly inside (with user boundary points: no margin, the user
   /// answers for conformity).
   void user_interior_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
   {
-    for(const Vec& p : pts) {
-      const Surface_queries::Point_3 x(p[0], p[1], p[2]);
-      if(q_.distance_to_surface(x) > 1e-9 * h_ && q_.is_inside(x)) out.push_back({p, Site::INTERIOR, -1});
-    }
+    const double off_surface = std::nextafter(1e-9 * h_, 1.0);     // more than 1e-9 H from it
+    walk_points(pts, off_surface, [](const Vec&, double) { return true; }, out);
   }
 
-  /// User points: kept if inside and away from the surface.
+  /// User points: kept if inside, `interior_margin` H from the surface and admitted.
   void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
   {
-    for(const Vec& p : pts) {
-      const Surface_queries::Point_3 x(p[0], p[1], p[2]);
-      const double dist = q_.distance_to_surface(x);
-      if(dist >= interior_margin * h_ && q_.is_inside(x) && admit(p, dist)) out.push_back({p, Site::INTERIOR, -1});
-    }
+    walk_points(pts, interior_margin * h_, admit, out);
   }
 
 private:
   const Domain_3<EK>& d_;
   const Surface_queries& q_;
   double h_;
+  static constexpr std::size_t block = 4096;     // points walked in sequence, on one thread
+
+  static std::size_t blocks(const std::vector<Vec>& pts) { return (pts.size() + block - 1) / block; }
+
+  static std::vector<std::size_t> hilbert_order(const std::vector<Vec>& pts)
+  {
+    typedef Exact_predicates_inexact_constructions_kernel K;
+    std::vector<K::Point_3> points;
+    points.reserve(pts.size());
+    for(const Vec& p : pts) points.emplace_back(p[0], p[1], p[2]);
+    std::vector<std::size_t> order(pts.size());
+    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    typedef Spatial_sort_traits_adapter_3<K, Pointer_property_map<K::Point_3>::type> Traits;
+    hilbert_sort(order.begin(), order.end(), Traits(make_property_map(points)), Hilbert_sort_median_policy());
+    return order;
+  }
+
+  // The points inside, `margin` from the surface and admitted, walked along a Hilbert
+  // curve in blocks on the threads (the sites come in that order).
+  template <class Admit>
+  void walk_points(const std::vector<Vec>& pts, double margin, const Admit& admitted, std::vector<Site>& out) const
+  {
+    const std::vector<std::size_t> order = hilbert_order(pts);
+    collect_in_order(threads, blocks(pts), 1, [&](std::size_t b, std::vector<Site>& sites) {
+      Clearance_walk walk(q_, margin);
+      double clearance;
+      for(std::size_t i = b * block; i < std::min(pts.size(), (b + 1) * block); ++i) {
+        const Vec& p = pts[order[i]];
+        if(walk.inside(p, clearance) && admitted(p, clearance)) sites.push_back({p, Site::INTERIOR, -1});
+      }
+    }, out);
+  }
 
   Bbox_3 bbox() const
   {
@@ -213,28 +293,13 @@ private:
   }
 
   // The column's points inside, `interior_margin` H from the surface and admitted.
-  // The distance to the surface changes by at most the step along the column: it is
-  // queried only where its lower bound from the last query falls below the margin,
-  // and the side is tested again only outside the last queried point's empty ball.
   void sample_column(const Bcc_column& c, std::vector<Site>& out) const
   {
-    const double margin = interior_margin * h_;
-    bool known = false, inside = false;
-    double known_z = 0, known_d = 0;
+    Clearance_walk walk(q_, interior_margin * h_);
+    double clearance;
     for(int k = 0; k < c.n; ++k) {
-      const double z = c.z(k);
-      double clearance = known ? known_d - std::abs(z - known_z) : -1;
-      if(!(clearance >= margin)) {
-        const Surface_queries::Point_3 p(c.x, c.y, z);
-        const double dist = q_.distance_to_surface(p);
-        if(dist < margin) { known = false; continue; }
-        // the ball of radius known_d around the last queried point holds no surface
-        if(!(known && std::abs(z - known_z) < known_d)) inside = q_.is_inside(p);
-        known = true;
-        known_z = z;
-        known_d = clearance = dist;
-      }
-      if(inside && admit({{c.x, c.y, z}}, clearance)) out.push_back({{{c.x, c.y, z}}, Site::INTERIOR, -1});
+      const Vec p{{c.x, c.y, c.z(k)}};
+      if(walk.inside(p, clearance) && admit(p, clearance)) out.push_back({p, Site::INTERIOR, -1});
     }
   }
 

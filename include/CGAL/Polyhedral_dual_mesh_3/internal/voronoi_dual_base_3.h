@@ -574,6 +574,16 @@ public:
   std::size_t number_of_cells() const { return n_cells_; }
   const std::vector<Raw_face>& faces() const { return faces_; }
   const DT& triangulation() const { return dt_; }
+
+  /// Frees the triangulation and what names its cells, once the cells are built:
+  /// `assemble()` needs only the faces and the vertex registry.
+  void release_triangulation()
+  {
+    dt_.clear();
+    std::vector<Vertex_handle>().swap(handle_);
+    Big_vector<std::size_t>().swap(cell_class_);
+    Big_vector<Cell_handle>().swap(cell_by_index_);
+  }
   double spacing() const { return spacing_; }
 
 protected:
