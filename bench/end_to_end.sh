@@ -5,12 +5,12 @@
 #     sequential, and the parallel triangulation on 2 threads for reference), and
 #   - OpenFOAM's own pipeline from the same box STL (tetgen -pq1.4a V, tetgenToFoam,
 #     polyDualMesh 60), up to FOAM_MAX cells.
-# Models: the box at about CELLS cells (planar pipeline), and the box with RANDOM random
+# Models: the box at about CELLS cells (planar pipeline), and the box with RANDOM_POINTS random
 # points given by --points (--size 0.015). Every run writes a binary OpenFOAM case.
 # Writes OUT/end_to_end.md (the table), OUT/end_to_end.tsv and, with matplotlib,
 # OUT/time_per_cell.png and OUT/memory_per_cell.png; prints the table.
 #
-# usage: [CELLS="100000 1000000 5000000"] [THREADS="1 2"] [RANDOM=300000] [FOAM_MAX=1000000]
+# usage: [CELLS="100000 1000000 5000000"] [THREADS="1 2"] [RANDOM_POINTS=300000] [FOAM_MAX=1000000]
 #        bench/end_to_end.sh [BUILD_DIR] [SHARED_DIR] [OUT]
 # (as root it installs tetgen and python3-matplotlib if they are missing)
 set -euo pipefail
@@ -20,7 +20,7 @@ shared="${2:-$here/../../shared}"
 out="${3:-$here/../build/end_to_end}"
 CELLS="${CELLS:-100000 1000000 5000000}"
 THREADS="${THREADS:-1 2}"
-RANDOM_POINTS="${RANDOM:-300000}"
+RANDOM_POINTS="${RANDOM_POINTS:-300000}"
 FOAM_MAX="${FOAM_MAX:-1000000}"
 box="$shared/geometry/box/box.stl"
 mkdir -p "$out"
@@ -75,14 +75,14 @@ run_foam() {  # CELLS: tetgen -pq1.4a V on the STL, tetgenToFoam, polyDualMesh 6
   foam_ensure_system "$d"
   sed -i 's/^writeFormat .*/writeFormat     binary;/' "$d/system/controlDict"     # as the tool writes
   cp "$box" "$d/box.stl"
-  # a box of volume 1: about 5.7 tetrahedra per vertex, one dual cell per vertex
-  local v; v=$(awk -v n="$n" 'BEGIN { printf "%.3g", 1 / (5.7 * n) }')
+  # a box of volume 1: one dual cell per tetrahedron vertex; tetgen -q makes about half
+  # its tetrahedra smaller than the bound, about 5.7 per vertex
+  local v; v=$(awk -v n="$n" 'BEGIN { printf "%.3g", 2 / (5.7 * n) }')
   local a b c
-  a=$(timed "$d/tetgen" tetgen -pq1.4a"$v" "$d/box.stl") || return 0
-  b=$(cd "$d" && timed "$d/tetgenToFoam" tetgenToFoam box.1) || return 0
-  c=$(cd "$d" && timed "$d/polyDualMesh" polyDualMesh 60 -overwrite) || return 0
-  local cells; cells=$(sed -n 's/^ *nCells: *\([0-9]*\).*/\1/p' "$d/polyDualMesh.log" | tail -1)
-  [ -n "$cells" ] || cells=$(head -1 "$d/box.1.node" | awk '{ print $1 }')
+  a=$(timed "$d.tetgen" tetgen -pq1.4a"$v" "$d/box.stl") || return 0
+  b=$(cd "$d" && timed "$d.tetgenToFoam" tetgenToFoam box.1) || return 0
+  c=$(cd "$d" && timed "$d.polyDualMesh" polyDualMesh 60 -overwrite) || return 0
+  local cells; cells=$(grep -a -m1 -o 'nCells: *[0-9]*' "$d/constant/polyMesh/owner" | grep -o '[0-9]*')
   awk -v n="foam" -v c="$cells" -v a="$a" -v b="$b" -v cc="$c" 'BEGIN {
     split(a, x, " "); split(b, y, " "); split(cc, z, " ");
     w = x[1] + y[1] + z[1]; p = x[2]; if (y[2] > p) p = y[2]; if (z[2] > p) p = z[2];
@@ -111,6 +111,18 @@ table="$out/end_to_end.md"
   echo "| case | threads | cells | wall s | peak MB | CGAL Delaunay s (seq / 2 threads) | ratio | us per cell | KB per cell | phases (s) |"
   echo "|---|---|---|---|---|---|---|---|---|---|"
   tail -n +2 "$tsv" | awk -F'\t' '{ printf "| %s | %s | %s | %s | %s | %s / %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $9, $10, $11, $12 }'
+  echo
+  /usr/bin/python3 - "$tsv" <<'EOF'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1]), delimiter="\t"))
+tool = [r for r in rows if r["case"].startswith("box")]
+for f in (r for r in rows if r["case"] == "foam"):
+    for t in sorted({r["threads"] for r in tool}):
+        near = min((r for r in tool if r["threads"] == t), key=lambda r: abs(int(r["cells"]) - int(f["cells"])), default=None)
+        if near is None: continue
+        print("- OpenFOAM pipeline at %s cells against polydual_mesh on %s thread(s) at %s cells, per cell: %.1fx the time, %.1fx the memory" % (
+            f["cells"], t, near["cells"], float(f["us_per_cell"]) / float(near["us_per_cell"]), float(f["KB_per_cell"]) / float(near["KB_per_cell"])))
+EOF
 } > "$table"
 cat "$table"
 
