@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -341,15 +342,24 @@ int main(int argc, char** argv)
   }
   time_check = clock.time();
   clock.reset();
-  if(!write_outputs(a, mesh, regions, error)) {
+  // with threads, the quality summary (read only, the same for any threads) is
+  // computed while the files are written
+  auto quality = [&] {
+    CGAL::Real_timer t;
+    t.start();
+    PDM::Mesh_quality result = PDM::compute_mesh_quality(mesh, a.options.threads);
+    time_quality = t.time();
+    return result;
+  };
+  std::future<PDM::Mesh_quality> summary = std::async(a.options.threads == 1 ? std::launch::deferred : std::launch::async, quality);
+  const bool written = write_outputs(a, mesh, regions, error);
+  time_write = clock.time();
+  const PDM::Mesh_quality q = summary.get();
+  if(!written) {
     std::cerr << "polydual_mesh: " << error << "\n";
     return 1;
   }
   for(const std::string& n : notes) std::cerr << "note: " << n << "\n";
-  time_write = clock.time();
-  clock.reset();
-  const PDM::Mesh_quality q = PDM::compute_mesh_quality(mesh, a.options.threads);
-  time_quality = clock.time();
   const double v = report.domain_volume;
   if(!a.quiet) {
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
@@ -367,7 +377,8 @@ int main(int argc, char** argv)
               << report.time_cells << " s, assemble " << report.time_assemble << " s"
               << (report.balls ? ", mending " + std::to_string(report.time_mending) + " s" : std::string())
               << ", release " << report.time_release << " s, check " << time_check << " s, write " << time_write
-              << " s, quality " << time_quality << " s, total " << total.time() << " s\n";
+              << " s, quality " << time_quality << (a.options.threads == 1 ? " s" : " s (while writing)") << ", total "
+              << total.time() << " s\n";
     PDM::print_mesh_quality(std::cout, q, mesh);
     if(a.split_regions) print_regions(std::cout, regions);
   }

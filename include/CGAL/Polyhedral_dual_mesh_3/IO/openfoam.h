@@ -118,6 +118,10 @@ inline void write_faces(std::ostream& os, const Polyhedral_mesh_3& mesh, bool bi
     return;
   }
   std::vector<Foam_label> offsets(1, 0), ids;
+  std::size_t total = 0;
+  for(const std::vector<std::size_t>& f : mesh.faces) total += f.size();
+  offsets.reserve(mesh.faces.size() + 1);
+  ids.reserve(total);
   for(const std::vector<std::size_t>& f : mesh.faces)
   {
     ids.insert(ids.end(), f.begin(), f.end());
