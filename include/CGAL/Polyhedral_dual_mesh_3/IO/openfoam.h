@@ -56,44 +56,54 @@ inline const char* foam_footer()
   return "\n\n// ************************************************************************* //\n";
 }
 
-/// Writes a binary contiguous list as OpenFOAM does: count, newline, '(' raw bytes ')'.
-template <class T>
-void write_binary_list(std::ostream& os, const std::vector<T>& values)
+/// Raw bytes through a small buffer: `fill(push)` calls `push(x)` for each value x, in
+/// order, each converted to T (no copy of the whole list).
+template <class T, class Fill>
+void write_raw(std::ostream& os, const Fill& fill)
 {
-  os << values.size() << "\n";
-  if(values.empty()) return;
+  std::vector<T> buffer;
+  buffer.reserve(std::size_t(1) << 16);
+  auto flush = [&] {
+    os.write(reinterpret_cast<const char*>(buffer.data()), std::streamsize(buffer.size() * sizeof(T)));
+    buffer.clear();
+  };
+  fill([&](auto x) {
+    buffer.push_back(T(x));
+    if(buffer.size() == buffer.capacity()) flush();
+  });
+  flush();
+}
+
+/// A binary list of `n` values of type T, as OpenFOAM writes it: count, newline, '(' raw bytes ')'.
+template <class T, class Fill>
+void write_binary_list(std::ostream& os, std::size_t n, const Fill& fill)
+{
+  os << n << "\n";
+  if(n == 0) return;
   os << "(";
-  os.write(reinterpret_cast<const char*>(values.data()), std::streamsize(values.size() * sizeof(T)));
+  write_raw<T>(os, fill);
   os << ")";
 }
 
-inline void write_labels(std::ostream& os, const std::vector<Foam_label>& labels, bool binary)
+/// Labels: binary straight from the indices, ASCII one per line.
+inline void write_labels(std::ostream& os, const std::vector<std::size_t>& values, bool binary)
 {
-  if(binary) { write_binary_list(os, labels); return; }
-  os << labels.size() << "\n(\n";
-  for(Foam_label l : labels) os << l << "\n";
+  if(binary) {
+    write_binary_list<Foam_label>(os, values.size(), [&](const auto& push) { for(std::size_t v : values) push(v); });
+    return;
+  }
+  os << values.size() << "\n(\n";
+  for(std::size_t v : values) os << v << "\n";
   os << ")";
-}
-
-inline std::vector<Foam_label> to_labels(const std::vector<std::size_t>& values)
-{
-  return std::vector<Foam_label>(values.begin(), values.end());
 }
 
 inline void write_points(std::ostream& os, const Polyhedral_mesh_3& mesh, bool binary)
 {
   if(binary)
   {
-    std::vector<double> xyz;
-    xyz.reserve(3 * mesh.points.size());
-    for(const std::array<double, 3>& p : mesh.points) xyz.insert(xyz.end(), p.begin(), p.end());
-    os << mesh.points.size() << "\n";
-    if(!mesh.points.empty())
-    {
-      os << "(";
-      os.write(reinterpret_cast<const char*>(xyz.data()), std::streamsize(xyz.size() * sizeof(double)));
-      os << ")";
-    }
+    write_binary_list<double>(os, mesh.points.size(), [&](const auto& push) {
+      for(const std::array<double, 3>& p : mesh.points) { push(p[0]); push(p[1]); push(p[2]); }
+    });
     return;
   }
   os.precision(std::numeric_limits<double>::max_digits10);
@@ -117,19 +127,17 @@ inline void write_faces(std::ostream& os, const Polyhedral_mesh_3& mesh, bool bi
     os << ")";
     return;
   }
-  std::vector<Foam_label> offsets(1, 0), ids;
+  write_binary_list<Foam_label>(os, mesh.faces.size() + 1, [&](const auto& push) {
+    std::size_t offset = 0;
+    push(offset);
+    for(const std::vector<std::size_t>& f : mesh.faces) push(offset += f.size());
+  });
+  os << "\n";
   std::size_t total = 0;
   for(const std::vector<std::size_t>& f : mesh.faces) total += f.size();
-  offsets.reserve(mesh.faces.size() + 1);
-  ids.reserve(total);
-  for(const std::vector<std::size_t>& f : mesh.faces)
-  {
-    ids.insert(ids.end(), f.begin(), f.end());
-    offsets.push_back(Foam_label(ids.size()));
-  }
-  write_binary_list(os, offsets);
-  os << "\n";
-  write_binary_list(os, ids);
+  write_binary_list<Foam_label>(os, total, [&](const auto& push) {
+    for(const std::vector<std::size_t>& f : mesh.faces) for(std::size_t id : f) push(id);
+  });
 }
 
 inline bool is_wall_name(const std::string& name) { return name.find("wall") != std::string::npos
@@ -264,9 +272,9 @@ inline bool write_poly_mesh(const std::filesystem::path& dir, const Polyhedral_m
       && write_foam_file(dir / "faces", foam_header(binary ? "faceCompactList" : "faceList", loc, "faces", binary),
                          [&](std::ostream& os) { write_faces(os, mesh, binary); }, error)
       && write_foam_file(dir / "owner", foam_header("labelList", loc, "owner", binary, mesh_note(mesh)),
-                         [&](std::ostream& os) { write_labels(os, to_labels(mesh.owner), binary); }, error)
+                         [&](std::ostream& os) { write_labels(os, mesh.owner, binary); }, error)
       && write_foam_file(dir / "neighbour", foam_header("labelList", loc, "neighbour", binary, mesh_note(mesh)),
-                         [&](std::ostream& os) { write_labels(os, to_labels(mesh.neighbour), binary); }, error)
+                         [&](std::ostream& os) { write_labels(os, mesh.neighbour, binary); }, error)
       && write_foam_file(dir / "boundary", foam_header("polyBoundaryMesh", loc, "boundary", false),
                          [&](std::ostream& os) { write_boundary(os, mesh); }, error)
       && (mesh.region_names.size() <= 1
