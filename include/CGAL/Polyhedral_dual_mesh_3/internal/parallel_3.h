@@ -73,7 +73,7 @@ void collect_in_order(int threads, std::size_t n, std::size_t block, const Fn& f
   });
   std::size_t total = out.size();
   for(const auto& p : parts) total += p.size();
-  out.reserve(total);
+  if(total > out.capacity()) out.reserve(std::max(total, 2 * out.capacity()));     // amortised over calls
   for(auto& p : parts) {
     out.insert(out.end(), p.begin(), p.end());
     std::vector<T>().swap(p);

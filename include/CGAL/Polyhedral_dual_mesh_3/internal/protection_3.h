@@ -14,10 +14,13 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 
+#include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -42,6 +45,7 @@ class Protection_3
 {
   typedef Search_traits_3<Exact_predicates_inexact_constructions_kernel> Traits;
   typedef Orthogonal_k_neighbor_search<Traits> Search;
+  typedef CGAL::Fuzzy_sphere<Traits> Sphere;
   typedef Traits::Point_d Point;
   struct Ball { std::array<double, 3> c; double r; int face; std::array<double, 3> nearest; };
 
@@ -103,9 +107,18 @@ public:
   bool admits(const std::array<double, 3>& p, const std::vector<int>& faces) const
   {
     const long k[3] = {key(p[0]), key(p[1]), key(p[2])};
+    // how far p is from grid cell j along axis i (0 inside its slab), less a slack for
+    // the rounding of the cells' bounds: only cells surely out of reach are skipped
+    auto gap = [&](int i, long j) {
+      const double lo = double(j) * cell_, hi = lo + cell_, x = p[std::size_t(i)];
+      return std::max(0., (x < lo ? lo - x : (x > hi ? x - hi : 0.)) - 1e-9 * cell_);
+    };
+    const double reach2 = max_radius_ * max_radius_;
     for(long x = k[0] - reach_; x <= k[0] + reach_; ++x)
       for(long y = k[1] - reach_; y <= k[1] + reach_; ++y)
         for(long z = k[2] - reach_; z <= k[2] + reach_; ++z) {
+          const double gx = gap(0, x), gy = gap(1, y), gz = gap(2, z);
+          if(gx * gx + gy * gy + gz * gz >= reach2) continue;     // no ball of that cell reaches p
           auto it = grid_.find(pack(x, y, z));
           if(it == grid_.end()) continue;
           for(std::size_t b = it->second.first; b < it->second.second; ++b) {
@@ -143,6 +156,10 @@ private:
   static std::uint64_t pack(long x, long y, long z)
   { return (std::uint64_t(x & 0x1fffff) << 42) | (std::uint64_t(y & 0x1fffff) << 21) | std::uint64_t(z & 0x1fffff); }
 
+  // The balls of the samples of triangle t, a grid of n + 1 rows. The nearest sites
+  // of a block of samples are among those within 2 R + D of the block's centre (R: the
+  // block's radius, D: the centre's nearest site): one range search per block, then
+  // each sample's nearest among them, as a nearest-neighbour query would find it.
   void sample_triangle(std::size_t t, int f, const typename Search::Tree& tree, std::vector<Ball>& balls) const
   {
     const auto& T = d_.triangle(t);
@@ -151,15 +168,51 @@ private:
       return std::sqrt((p[0]-q[0])*(p[0]-q[0]) + (p[1]-q[1])*(p[1]-q[1]) + (p[2]-q[2])*(p[2]-q[2]));
     };
     const int n = std::max(1, int(std::ceil(std::max({len(a, b), len(b, c), len(c, a)}) / step_)));
+    auto sample = [&](int i, int j) {
+      const double u = double(i) / n, v = double(j) / n, w = 1 - u - v;
+      return std::array<double, 3>{{w * a[0] + u * b[0] + v * c[0], w * a[1] + u * b[1] + v * c[1],
+                                    w * a[2] + u * b[2] + v * c[2]}};
+    };
+    const std::size_t first = balls.size();
     for(int i = 0; i <= n; ++i)
-      for(int j = 0; i + j <= n; ++j) {
-        const double u = double(i) / n, v = double(j) / n, w = 1 - u - v;
-        const std::array<double, 3> x{{w * a[0] + u * b[0] + v * c[0], w * a[1] + u * b[1] + v * c[1],
-                                       w * a[2] + u * b[2] + v * c[2]}};
-        Search search(tree, Point(x[0], x[1], x[2]), 1);
-        balls.push_back({x, 0, f, {{0, 0, 0}}});
-        set_radius(balls.back(), search);
+      for(int j = 0; i + j <= n; ++j) balls.push_back({sample(i, j), 0, f, {{0, 0, 0}}});
+    auto index = [&](int i, int j) { return first + std::size_t(i * (n + 1) - i * (i - 1) / 2 + j); };   // row i starts after rows 0..i-1
+    const int block = 8;
+    std::vector<Point> candidates;
+    for(int bi = 0; bi <= n; bi += block)
+      for(int bj = 0; bi + bj <= n; bj += block) {
+        std::array<double, 3> centre{{0, 0, 0}};
+        int count = 0;
+        for(int i = bi; i < bi + block && i <= n; ++i)
+          for(int j = bj; j < bj + block && i + j <= n; ++j, ++count)
+            for(int k = 0; k < 3; ++k) centre[std::size_t(k)] += balls[index(i, j)].c[std::size_t(k)];
+        for(double& x : centre) x /= count;
+        double radius = 0;
+        for(int i = bi; i < bi + block && i <= n; ++i)
+          for(int j = bj; j < bj + block && i + j <= n; ++j) radius = std::max(radius, len(balls[index(i, j)].c, centre));
+        Search nearest(tree, Point(centre[0], centre[1], centre[2]), 1);
+        const double reach = (2 * radius + std::sqrt((*nearest.begin()).second)) * (1 + 1e-9) + 1e-300;
+        candidates.clear();
+        tree.search(std::back_inserter(candidates), Sphere(Point(centre[0], centre[1], centre[2]), reach, 0.));
+        for(int i = bi; i < bi + block && i <= n; ++i)
+          for(int j = bj; j < bj + block && i + j <= n; ++j) set_radius(balls[index(i, j)], candidates);
       }
+  }
+
+  // r(x), the distance from the ball's centre to the nearest of `sites` (which holds its
+  // nearest site), + 2 step; squared distances summed as the neighbour search sums them.
+  void set_radius(Ball& b, const std::vector<Point>& sites) const
+  {
+    double best = std::numeric_limits<double>::infinity();
+    for(const Point& p : sites) {
+      const double h0 = b.c[0] - p.x(), h1 = b.c[1] - p.y(), h2 = b.c[2] - p.z();
+      double d = h0 * h0;
+      d += h1 * h1;
+      d += h2 * h2;
+      if(d < best) { best = d; b.nearest = {{p.x(), p.y(), p.z()}}; }
+    }
+    if(!(best < std::numeric_limits<double>::infinity())) throw std::logic_error("no site near a protecting ball");
+    b.r = std::sqrt(best) + 2 * step_;
   }
 
   // r(x), the distance from the ball's centre to its nearest site, + 2 step.
