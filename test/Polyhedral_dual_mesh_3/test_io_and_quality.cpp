@@ -1,6 +1,7 @@
 // Tests of the readers, the OpenFOAM / VTK writers and the mesh quality checks.
 // Usage: test_io_and_quality [path/to/shared/geometry]
 
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_points.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
@@ -163,6 +164,77 @@ void test_wrong_orientation()
   PDM::Polyhedral_mesh_3 extra = make_block(1);
   extra.points.push_back({{5, 5, 5}});
   PDM3_CHECK(!PDM::check_mesh_topology(extra, problem) && problem.find("not used") != std::string::npos);
+}
+
+// The hash-table topology checks, on one and two threads: a missing face, a face used
+// twice, a repeated point, a duplicate face; and the concavity test on a dented cell.
+void test_topology_defects()
+{
+  for(int threads : {1, 2}) {
+    std::string problem;
+    PDM::Polyhedral_mesh_3 open = make_block(2);
+    open.faces.pop_back(); open.owner.pop_back(); --open.patches.back().size;   // a wall face gone
+    PDM3_CHECK(!PDM::check_mesh_topology(open, problem, threads) && problem.find("not closed") != std::string::npos);
+
+    PDM::Polyhedral_mesh_3 repeated = make_block(1);
+    repeated.faces[2][1] = repeated.faces[2][0];
+    PDM3_CHECK(!PDM::check_mesh_topology(repeated, problem, threads) && problem.find("repeated point") != std::string::npos);
+
+    // a face listed twice in one cell: an edge used twice in one direction
+    PDM::Polyhedral_mesh_3 block = make_block(2);
+    PDM::Polyhedral_mesh_3 listed_twice = block;
+    listed_twice.faces.insert(listed_twice.faces.begin(), block.faces[0]);
+    listed_twice.owner.insert(listed_twice.owner.begin(), block.owner[0]);
+    listed_twice.neighbour.insert(listed_twice.neighbour.begin(), block.neighbour[0]);
+    for(auto& patch : listed_twice.patches) ++patch.start;
+    PDM3_CHECK(!PDM::check_mesh_topology(listed_twice, problem, threads) && problem.find("used twice") != std::string::npos);
+
+    // two copies of the block on the same points: every cell closed, every face twice
+    PDM::Polyhedral_mesh_3 copies;
+    copies.points = block.points;
+    copies.faces = {block.faces[0], block.faces[0]};
+    copies.owner = {0, 2};
+    copies.neighbour = {1, 3};
+    for(const auto& patch : block.patches) {
+      std::vector<std::pair<std::vector<std::size_t>, std::size_t> > faces;
+      for(std::size_t copy = 0; copy < 2; ++copy)
+        for(std::size_t f = patch.start; f < patch.start + patch.size; ++f) faces.push_back({block.faces[f], block.owner[f] + 2 * copy});
+      add_patch(copies, patch.name, faces);
+    }
+    copies.number_of_cells = 4;
+    PDM3_CHECK(!PDM::check_mesh_topology(copies, problem, threads) && problem == "faces 0 and 1 have the same points");
+
+    // the internal quad as two triangles: valid
+    PDM::Polyhedral_mesh_3 split = block;
+    const std::vector<std::size_t> quad = block.faces[0];
+    split.faces[0] = {quad[0], quad[1], quad[2]};
+    split.faces.insert(split.faces.begin() + 1, std::vector<std::size_t>{quad[0], quad[2], quad[3]});
+    split.owner.insert(split.owner.begin() + 1, split.owner[0]);
+    split.neighbour.insert(split.neighbour.begin() + 1, split.neighbour[0]);
+    for(auto& patch : split.patches) ++patch.start;
+    PDM3_CHECK(PDM::check_mesh_topology(split, problem, threads));
+    PDM3_CHECK(PDM::compute_mesh_quality(split, threads).concave_cells == 0);
+
+    // a cube whose lid's centre is pushed in (four triangles): concave, still closed
+    PDM::Polyhedral_mesh_3 dent = make_block(1);
+    const std::vector<std::size_t> top = dent.faces[dent.patches[2].start];
+    dent.points.push_back({{0.5, 0.5, 0.8}});
+    const std::size_t apex = dent.points.size() - 1;
+    std::vector<std::pair<std::vector<std::size_t>, std::size_t> > fan;
+    for(std::size_t i = 0; i < 4; ++i) fan.push_back({{top[i], top[(i + 1) % 4], apex}, 0});
+    PDM::Polyhedral_mesh_3 dented;
+    dented.points = dent.points;
+    for(std::size_t p = 0; p < dent.patches.size(); ++p) {
+      std::vector<std::pair<std::vector<std::size_t>, std::size_t> > faces;
+      if(p == 2) faces = fan;
+      else for(std::size_t f = dent.patches[p].start; f < dent.patches[p].start + dent.patches[p].size; ++f) faces.push_back({dent.faces[f], 0});
+      add_patch(dented, dent.patches[p].name, faces);
+    }
+    dented.number_of_cells = 1;
+    PDM3_CHECK(PDM::check_mesh_topology(dented, problem, threads));
+    const PDM::Mesh_quality q = PDM::compute_mesh_quality(dented, threads);
+    PDM3_CHECK(q.concave_cells == 1 && q.non_closed_cells == 0 && near(q.total_volume, 1 - 0.2 / 3, 1e-12));
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -421,6 +493,25 @@ const char* const tetgen_l_prism_poly =
   "1 0 4\n4 1 2 8 7\n1 0 4\n4 2 3 9 8\n1 0 4\n4 3 4 10 9\n"
   "1 0 4\n4 4 5 11 10\n1 0 4\n4 5 6 12 11\n1 0 4\n4 6 1 7 12\n"
   "0\n";
+
+void test_read_points(const fs::path& dir)
+{
+  std::vector<std::array<double, 3> > pts;
+  std::string error;
+  write_text(dir / "p.xyz", "# points\n0 0 0\r\n\n  1.5 -2e-3 +3 0 0 1\n\t# more\n4 5 6");
+  PDM3_CHECK(PDM::IO::read_points((dir / "p.xyz").string(), pts, error));
+  PDM3_CHECK(pts.size() == 3 && pts[1][0] == 1.5 && pts[1][1] == -2e-3 && pts[1][2] == 3 && pts[2][2] == 6);
+  for(const char* bad : {"0 0 0\n1 nan 2\n", "0 0\n", "1 2 x\n", "1 2 inf\n"}) {
+    pts.clear();
+    write_text(dir / "bad.xyz", bad);
+    PDM3_CHECK(!PDM::IO::read_points((dir / "bad.xyz").string(), pts, error));
+    std::cout << "  expected failure: " << error << "\n";
+    PDM3_CHECK(error.find("bad.xyz:") != std::string::npos);
+  }
+  write_text(dir / "empty.xyz", "# nothing\n\n");
+  PDM3_CHECK(!PDM::IO::read_points((dir / "empty.xyz").string(), pts, error) && error.find("no points") != std::string::npos);
+  PDM3_CHECK(!PDM::IO::read_points((dir / "missing.xyz").string(), pts, error) && error.find("cannot open") != std::string::npos);
+}
 
 void test_tetgen_readers(const fs::path& dir)
 {
@@ -807,7 +898,9 @@ int main(int argc, char** argv)
   test_two_hexes();
   test_warpage();
   test_wrong_orientation();
+  test_topology_defects();
   test_readers(dir);
+  test_read_points(dir);
   test_tetgen_readers(dir);
   if(argc > 1) { test_shared_geometry(argv[1]); test_shared_tetgen(argv[1], dir); }
   else std::cout << "no geometry directory given: shared geometry tests skipped\n";
