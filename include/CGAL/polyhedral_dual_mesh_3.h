@@ -28,8 +28,6 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Real_timer.h>
-#include <CGAL/Spatial_sort_traits_adapter_3.h>
-#include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
 
 #include <algorithm>
@@ -189,17 +187,12 @@ inline void remove_duplicate_sites(std::vector<Site>& sites)
 // along the curve (a small bandwidth, as OpenFOAM's renumberMesh would make it).
 inline void sort_sites_along_hilbert_curve(std::vector<Site>& sites)
 {
-  typedef Exact_predicates_inexact_constructions_kernel K;
-  std::vector<K::Point_3> points;
+  std::vector<std::array<double, 3> > points;
   points.reserve(sites.size());
-  for(const Site& s : sites) points.emplace_back(s.point[0], s.point[1], s.point[2]);
-  std::vector<std::size_t> order(sites.size());
-  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  typedef Spatial_sort_traits_adapter_3<K, Pointer_property_map<K::Point_3>::type> Traits;
-  hilbert_sort(order.begin(), order.end(), Traits(make_property_map(points)), Hilbert_sort_median_policy());
+  for(const Site& s : sites) points.push_back(s.point);
   std::vector<Site> sorted;
   sorted.reserve(sites.size());
-  for(std::size_t i : order) sorted.push_back(sites[i]);
+  for(std::size_t i : hilbert_order(points)) sorted.push_back(sites[i]);
   sites.swap(sorted);
 }
 

@@ -92,6 +92,20 @@ private:
   std::unique_ptr<Side_of_triangle_mesh<Mesh, IK> > side_;
 };
 
+/// The indices of `pts` in the order of a Hilbert curve through them (median policy).
+inline std::vector<std::size_t> hilbert_order(const std::vector<std::array<double, 3> >& pts)
+{
+  typedef Exact_predicates_inexact_constructions_kernel K;
+  std::vector<K::Point_3> points;
+  points.reserve(pts.size());
+  for(const auto& p : pts) points.emplace_back(p[0], p[1], p[2]);
+  std::vector<std::size_t> order(pts.size());
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  typedef Spatial_sort_traits_adapter_3<K, Pointer_property_map<K::Point_3>::type> Traits;
+  hilbert_sort(order.begin(), order.end(), Traits(make_property_map(points)), Hilbert_sort_median_policy());
+  return order;
+}
+
 /// Walks through points near each other (a lattice column, points along a Hilbert
 /// curve) and tells for each whether it is inside and at least `margin` from the
 /// surface, with a lower bound of its distance to it. The distance changes by at most
@@ -255,19 +269,6 @@ private:
   static constexpr std::size_t block = 4096;     // points walked in sequence, on one thread
 
   static std::size_t blocks(const std::vector<Vec>& pts) { return (pts.size() + block - 1) / block; }
-
-  static std::vector<std::size_t> hilbert_order(const std::vector<Vec>& pts)
-  {
-    typedef Exact_predicates_inexact_constructions_kernel K;
-    std::vector<K::Point_3> points;
-    points.reserve(pts.size());
-    for(const Vec& p : pts) points.emplace_back(p[0], p[1], p[2]);
-    std::vector<std::size_t> order(pts.size());
-    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    typedef Spatial_sort_traits_adapter_3<K, Pointer_property_map<K::Point_3>::type> Traits;
-    hilbert_sort(order.begin(), order.end(), Traits(make_property_map(points)), Hilbert_sort_median_policy());
-    return order;
-  }
 
   // The points inside, `margin` from the surface and admitted, walked along a Hilbert
   // curve in blocks on the threads (the sites come in that order).
