@@ -18,6 +18,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/crust_filter_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/crust_sampler_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/local_frame_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/dual_builder_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/protection_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/background_mesh_3.h>
@@ -221,12 +222,17 @@ namespace internal {
 inline void check_user_sample_conforms(const Polyhedral_mesh_3& mesh, const Triangle_surface_3& s)
 {
   const double model = enclosed_volume(s);
+  const std::array<double, 3> r = reference_point(s);
+  auto local = [&](std::size_t i) {
+    const auto& p = mesh.points[i];
+    return std::array<double, 3>{{p[0] - r[0], p[1] - r[1], p[2] - r[2]}};
+  };
   double cells = 0;
   for(std::size_t f = mesh.neighbour.size(); f < mesh.faces.size(); ++f) {   // divergence theorem on the boundary faces
     const auto& F = mesh.faces[f];
-    const auto& o = mesh.points[F[0]];
+    const auto o = local(F[0]);
     for(std::size_t k = 1; k + 1 < F.size(); ++k) {
-      const auto &b = mesh.points[F[k]], &c = mesh.points[F[k + 1]];
+      const auto b = local(F[k]), c = local(F[k + 1]);
       cells += (o[0] * (b[1] * c[2] - b[2] * c[1]) - o[1] * (b[0] * c[2] - b[2] * c[0]) + o[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
     }
   }
@@ -332,11 +338,12 @@ inline void patches_and_zones(const Triangle_surface_3& s, const Background_mesh
 // included) bound it; internal triangles bound none of the whole.
 inline double regions_volume(const Triangle_surface_3& s, const Background_mesh_3& bg)
 {
+  const std::array<double, 3> o = reference_point(s);
   double v = 0;
   for(std::size_t t = 0; t < s.triangles.size(); ++t) {
     const std::array<int, 2>& r = bg.triangle_regions[t];
     if((r[0] >= 0) == (r[1] >= 0)) continue;
-    const double w = origin_tetrahedron_volume(s, t);
+    const double w = tetrahedron_volume(s, t, o);
     v += r[0] >= 0 ? w : -w;   // the region on the negative side: the normal points out of it
   }
   return v;
@@ -593,31 +600,12 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
 
 } // namespace internal
 
-/*!
-\ingroup PkgPolyhedralDualMesh3Functions
-\brief Meshes the solid bounded by `surface` with polyhedral cells: the
-restricted Voronoi cells of a sample of spacing `options.size`, cut along the
-concave model edges (Algorithm IV).
+namespace internal {
 
-Models with planar faces and one region take the planar pipeline (cells cut
-from the local cone of the model at each site; every cell convex). Curved
-surfaces and models with several regions (internal surfaces) take the general
-pipeline: TetGen tetrahedralizes the surface as it is, and each cell is glued
-from the exact convex pieces (Voronoi cell ∩ tetrahedron) of one site, region
-and connected component; cells at concave feature edges are cut by the edge's
-bisecting plane.
-
-\tparam EK an exact-constructions kernel for the plane cuts (default `Epeck`)
-\pre `surface` is closed, free of self-intersections, and outward oriented
-where it bounds the outside (as `IO::read_triangle_surface()` guarantees).
-\throws std::invalid_argument for an impossible size, std::runtime_error when the
-model cannot be meshed (the message says why).
-*/
-template <class EK = Exact_predicates_exact_constructions_kernel>
-Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Options& options = Options(),
-                                         Report* report = nullptr)
+// polyhedral_dual_mesh_3() in the model's own coordinates
+template <class EK>
+Polyhedral_mesh_3 mesh_in_place(const Triangle_surface_3& surface, const Options& options, Report* report)
 {
-  using namespace internal;
   Report r;
   Real_timer timer;
   if(!(options.size >= 0) || !std::isfinite(options.size))
@@ -648,6 +636,48 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   r.time_release = timer.time();
   r.cells = mesh.number_of_cells;
   if(report) *report = r;
+  return mesh;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgPolyhedralDualMesh3Functions
+\brief Meshes the solid bounded by `surface` with polyhedral cells: the
+restricted Voronoi cells of a sample of spacing `options.size`, cut along the
+concave model edges (Algorithm IV).
+
+Models with planar faces and one region take the planar pipeline (cells cut
+from the local cone of the model at each site; every cell convex). Curved
+surfaces and models with several regions (internal surfaces) take the general
+pipeline: TetGen tetrahedralizes the surface as it is, and each cell is glued
+from the exact convex pieces (Voronoi cell ∩ tetrahedron) of one site, region
+and connected component; cells at concave feature edges are cut by the edge's
+bisecting plane.
+
+A model far from the origin (where its bounding box is nearer its centre than
+the origin on some axis) is meshed in a local frame, moved exactly by a round
+offset and moved back at the end: the sample, volumes and tolerances then
+depend on the model's size, not on its place.
+
+\tparam EK an exact-constructions kernel for the plane cuts (default `Epeck`)
+\pre `surface` is closed, free of self-intersections, and outward oriented
+where it bounds the outside (as `IO::read_triangle_surface()` guarantees).
+\throws std::invalid_argument for an impossible size, std::runtime_error when the
+model cannot be meshed (the message says why).
+*/
+template <class EK = Exact_predicates_exact_constructions_kernel>
+Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Options& options = Options(),
+                                         Report* report = nullptr)
+{
+  using namespace internal;
+  const std::array<double, 3> o = local_origin(surface);
+  if(is_origin(o)) return mesh_in_place<EK>(surface, options, report);
+  Options local = options;
+  move_points(local.points, o, -1);
+  Polyhedral_mesh_3 mesh = mesh_in_place<EK>(moved_to_local_frame(surface, o), local, report);
+  move_points(mesh.points, o, +1);
+  if(report) move_points(report->site_points, o, +1);
   return mesh;
 }
 

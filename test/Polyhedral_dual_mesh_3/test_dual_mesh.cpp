@@ -638,6 +638,92 @@ PDM::Polyhedral_mesh_3 mesh(const PDM::Triangle_surface_3& s, double size,
   return PDM::polyhedral_dual_mesh_3(s, o, report);
 }
 
+// ---------------------------------------------------------------------------
+// Far from the origin, scaled: the same mesh wherever the model lies
+// ---------------------------------------------------------------------------
+
+PDM::Triangle_surface_3 moved(PDM::Triangle_surface_3 s, double offset, double scale)
+{
+  for(Vec& p : s.points)
+    for(double& x : p) x = x * scale + offset;
+  return s;
+}
+
+/// Closed, conforming cells, none concave (by compute_mesh_quality(), which allows for
+/// the written coordinates' rounding), filling `volume`: what a moved mesh must be.
+std::string check_moved_mesh(const PDM::Polyhedral_mesh_3& m, double volume, double volume_tolerance)
+{
+  std::string problem;
+  PDM3_CHECK_MSG(PDM::check_mesh_topology(m, problem), problem);
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m, 2);
+  PDM3_CHECK_MSG(q.concave_cells == 0 && q.non_closed_cells == 0 && q.negative_volume_cells == 0
+                   && q.wrongly_oriented_faces == 0,
+                 std::to_string(q.concave_cells) + " concave, " + std::to_string(q.non_closed_cells) + " open, "
+                   + std::to_string(q.negative_volume_cells) + " negative cells, " + std::to_string(q.wrongly_oriented_faces)
+                   + " wrongly oriented faces");
+  const double error = std::abs(q.total_volume - volume) / volume;
+  PDM3_CHECK_MSG(error <= volume_tolerance, "volume " + str(q.total_volume) + " instead of " + str(volume));
+  std::ostringstream os;
+  os << m.number_of_cells << " cells, " << m.faces.size() << " faces, " << m.points.size() << " points, volume error "
+     << std::setprecision(3) << error;
+  return os.str();
+}
+
+// The user's lattice 7^3 of spacing 1/6, boundary included, in the unit cube at 1e5:
+// exactly its boxes (halves, quarters, eighths on the boundary), as at the origin.
+void far_lattice_case(const PDM::Triangle_surface_3& box)
+{
+  run_case("placement: lattice 7^3 in the box at 1e5", [&box]() {
+    const double offset = 1e5;
+    std::vector<std::array<double, 3> > pts;
+    for(int i = 0; i <= 6; ++i)
+      for(int j = 0; j <= 6; ++j)
+        for(int k = 0; k <= 6; ++k) pts.push_back({{offset + i / 6.0, offset + j / 6.0, offset + k / 6.0}});
+    const PDM::Polyhedral_mesh_3 m = mesh(moved(box, offset, 1), 1.0 / 6, PDM::Concave_method::CUT, nullptr, pts);
+    const std::string line = check_moved_mesh(m, 1.0, 1e-9);
+    PDM3_CHECK_MSG(m.number_of_cells == 343 && m.points.size() == 512 && m.faces.size() == 1176, line);
+    std::vector<int> faces_of(m.number_of_cells, 0);
+    for(std::size_t f = 0; f < m.faces.size(); ++f) {
+      ++faces_of[m.owner[f]];
+      if(f < m.neighbour.size()) ++faces_of[m.neighbour[f]];
+    }
+    for(std::size_t c = 0; c < m.number_of_cells; ++c)
+      PDM3_CHECK_MSG(faces_of[c] == 6, "cell " + std::to_string(c) + " has " + std::to_string(faces_of[c]) + " faces");
+    return line + "; every cell a box";
+  });
+}
+
+// Planar models: the same counts moved by 1e5 and 1e7 and scaled by 1e-6 and 1e4; curved
+// (crust) models: a valid mesh, the counts within 2% (the rounding of the moved input
+// vertices, up to 1e-9, flips a few of the sampler's greedy choices on symmetric models).
+void moved_model_cases(const std::string& name, const PDM::Triangle_surface_3& s, double size, bool planar)
+{
+  PDM::Polyhedral_mesh_3 reference;
+  const double volume = input_volume(s);
+  run_case("placement: " + name + " at the origin, size " + str(size), [&]() {
+    reference = mesh(s, size);
+    return check_moved_mesh(reference, volume, planar ? 1e-9 : 1e-2);
+  });
+  const std::array<std::pair<double, double>, 4> moves{{{1e5, 1}, {1e7, 1}, {0, 1e-6}, {0, 1e4}}};
+  for(const auto& move : moves)
+    run_case("placement: " + name + (move.first != 0 ? " moved by " + str(move.first) : " scaled by " + str(move.second)), [&, move]() {
+      PDM3_CHECK_MSG(reference.number_of_cells > 0, "no mesh at the origin");
+      const double scale = move.second;
+      const PDM::Polyhedral_mesh_3 m = mesh(moved(s, move.first, scale), size * scale);
+      const std::string line = check_moved_mesh(m, volume * scale * scale * scale, planar ? 1e-8 : 1e-2);
+      const auto counts = [](const PDM::Polyhedral_mesh_3& x) {
+        return std::array<double, 3>{{double(x.number_of_cells), double(x.faces.size()), double(x.points.size())}};
+      };
+      const std::array<double, 3> a = counts(m), b = counts(reference);
+      for(int k = 0; k < 3; ++k)
+        PDM3_CHECK_MSG(planar ? a[k] == b[k] : std::abs(a[k] - b[k]) <= 0.02 * b[k],
+                       line + "; at the origin " + std::to_string(reference.number_of_cells) + " cells, "
+                         + std::to_string(reference.faces.size()) + " faces, " + std::to_string(reference.points.size())
+                         + " points");
+      return line + (planar ? ", the counts at the origin" : "");
+    });
+}
+
 int main(int argc, char** argv)
 {
   const std::string geometry = argc > 1 ? argv[1] : "";
@@ -796,6 +882,16 @@ int main(int argc, char** argv)
   }
   else
     skip_case("cavityClipped", "no " + geometry + "/cavityClipped/cavityClipped.stl");
+
+  // (2a) far from the origin, scaled: the same mesh
+  if(have_geometry && fs::exists(geometry + "/box/box.stl")) {
+    far_lattice_case(read("box"));
+    moved_model_cases("box", read("box"), 0.1, true);
+  }
+  if(have_geometry && fs::exists(geometry + "/cavityClipped/cavityClipped.stl"))
+    moved_model_cases("cavityClipped", read("cavityClipped"), 0.1, true);
+  if(have_geometry && fs::exists(geometry + "/mergedPipes/mergedPipes.stl"))
+    moved_model_cases("mergedPipes", read("mergedPipes"), 0.2, false);
 
   // (2b) the general pipeline (TetGen pieces): exact on planar models, valid on curved ones
   if(have_geometry && fs::exists(geometry + "/cavityClipped/cavityClipped.stl"))

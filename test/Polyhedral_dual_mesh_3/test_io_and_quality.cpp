@@ -9,6 +9,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/make_baffles.h>
 #include <CGAL/Polyhedral_dual_mesh_3/split_regions.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/huge_page_allocator.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/local_frame_3.h>
 
 #include <algorithm>
 #include <array>
@@ -887,6 +888,42 @@ static void test_huge_page_allocator()
   PDM3_CHECK(big.size() == 10 && big[9] == (9u ^ 0x5a5a5au));
 }
 
+// The local frame of a far model: the model's points move there and back exactly, and
+// the frame is near the model (within its extent); models that reach within their size
+// of the origin stay where they are. A unit cube at 1e5 keeps its volume in the frame.
+void test_local_frame()
+{
+  using PDM::internal::local_origin;
+  PDM3_CHECK(local_origin(0, 1) == 0 && local_origin(-1, 1) == 0 && local_origin(0.3, 1) == 0);
+  PDM3_CHECK(local_origin(1e5, 1e5 + 1) == 1e5 && local_origin(-1e5 - 1, -1e5) == -1e5);
+  PDM3_CHECK(local_origin(7, 7) == 7);
+  std::mt19937_64 rng(7);
+  for(double offset : {1.5, 1e3, 1e5, 1e7, -1e7, 1e15})
+    for(double extent : {1e-6, 1., 1e3})
+    {
+      if(!(std::abs(offset) >= 2 * extent)) continue;
+      std::uniform_real_distribution<double> u(offset, offset + extent);
+      const double lo = offset, hi = offset + extent, o = local_origin(lo, hi);
+      PDM3_CHECK(o >= lo && o <= hi);
+      for(int i = 0; i < 1000; ++i) {
+        const double p = u(rng), local = p - o;
+        PDM3_CHECK(local + o == p && std::abs(local) <= extent);
+      }
+    }
+  PDM::Triangle_surface_3 cube;
+  for(int i = 0; i < 8; ++i) cube.points.push_back({{1e5 + (i & 1), 1e5 + ((i >> 1) & 1), 1e5 + ((i >> 2) & 1)}});
+  cube.triangles = {{{0, 2, 1}}, {{1, 2, 3}}, {{4, 5, 6}}, {{5, 7, 6}}, {{0, 1, 4}}, {{1, 5, 4}},
+                    {{2, 6, 3}}, {{3, 6, 7}}, {{0, 4, 2}}, {{2, 4, 6}}, {{1, 3, 5}}, {{3, 7, 5}}};
+  cube.triangle_patch.assign(12, 0);
+  cube.patch_names = {"walls"};
+  const auto o = local_origin(cube);
+  PDM3_CHECK(o[0] == 1e5 && o[1] == 1e5 && o[2] == 1e5);
+  const PDM::Triangle_surface_3 local = PDM::internal::moved_to_local_frame(cube, o);
+  PDM3_CHECK(local.points[7][0] == 1 && local.points[0][2] == 0);
+  PDM3_CHECK(near(PDM::enclosed_volume(cube), 1, 1e-15) && near(PDM::enclosed_volume(local), 1, 1e-15));
+  std::cout << "local frame: exact moves there and back, the unit cube at 1e5 encloses 1\n";
+}
+
 int main(int argc, char** argv)
 {
   std::random_device device;
@@ -899,6 +936,7 @@ int main(int argc, char** argv)
   test_warpage();
   test_wrong_orientation();
   test_topology_defects();
+  test_local_frame();
   test_readers(dir);
   test_read_points(dir);
   test_tetgen_readers(dir);

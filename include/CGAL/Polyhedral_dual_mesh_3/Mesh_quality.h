@@ -252,8 +252,9 @@ inline void distinct_cell_points(const Polyhedral_mesh_3& mesh, const Faces_of_c
 }
 
 /// Whether the cell holds a point outside the plane of one of its faces (not holding
-/// that point) by more than 1e-9 of its bounding-box diagonal; faces below 1e-9 of its
-/// surface area `sum_mag` are not tested against.
+/// that point) by more than 1e-9 of its bounding-box diagonal, plus what the rounding
+/// of coordinates far from the origin explains; faces below 1e-9 of its surface area
+/// `sum_mag` are not tested against.
 inline bool is_concave(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, const Faces_of_cells& of, std::size_t c,
                        double sum_mag, Cell_scratch& scratch)
 {
@@ -267,13 +268,19 @@ inline bool is_concave(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, co
     xyz.push_back(mesh.points[id]);
     for(int i = 0; i < 3; ++i) { lo[i] = std::min(lo[i], xyz.back()[i]); hi[i] = std::max(hi[i], xyz.back()[i]); }
   }
-  const double tolerance = 1e-9 * (cell_points.empty() ? 0. : norm(hi - lo));   // of the cell size
+  const double size = cell_points.empty() ? 0. : norm(hi - lo);
+  // the points' own rounding, far from the origin: a coordinate's ulp, in the point and
+  // in the face's centre, and turning the face's normal by up to that over its size
+  const double magnitude = std::max({std::abs(lo[0]), std::abs(lo[1]), std::abs(lo[2]),
+                                     std::abs(hi[0]), std::abs(hi[1]), std::abs(hi[2])});
+  const double rounding = 16 * std::numeric_limits<double>::epsilon() * magnitude;
   const double tiny_face = 1e-9;     // of the cell's surface area
   for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
   {
     const std::size_t f = of.face[k];
     const double mag_area = norm(g.face_areas[f]);
     if(!(mag_area > tiny_face * sum_mag)) continue;     // its points' rounding decides its plane
+    const double tolerance = 1e-9 * size + rounding * (1 + size / std::sqrt(mag_area));
     const Vec3 normal = ((mesh.owner[f] == c) ? 1.0 : -1.0) / mag_area * g.face_areas[f];
     const Vec3& centre = g.face_centres[f];
     double highest = -std::numeric_limits<double>::max();     // over all the cell's points first
@@ -608,7 +615,10 @@ by pyramids around the average of the face centres, non-orthogonality, skewness 
 pyramids as in `primitiveMeshCheck`). A cell is not closed if the norm of the sum of its
 outward face area vectors exceeds 1e-6 times the sum of their norms; it is concave if a
 point of the cell lies outside the plane of one of its faces (not holding that point) by
-more than 1e-9 of its bounding-box diagonal. Faces of less than 1e-9 of the cell's surface
+more than 1e-9 of its bounding-box diagonal, plus 16 ulps of its largest coordinate
+(1 + its diagonal over the face's square-root area) times: far from the origin, the
+points' own rounding. The measures are those of the written coordinates, as OpenFOAM
+computes them. Faces of less than 1e-9 of the cell's surface
 area are not tested against: the rounding of their points decides their plane (a Voronoi
 edge of length 1e-10 turns a face's normal by degrees); a reflex edge is still found from
 the larger of its two faces. Expects `check_mesh_topology()` to pass. Runs on `threads`

@@ -47,11 +47,24 @@ struct Triangle_surface_3
 
 namespace internal {
 
-// The signed volume of the tetrahedron (origin, triangle t of s).
-inline double origin_tetrahedron_volume(const Triangle_surface_3& s, std::size_t t)
+// The signed volume of the tetrahedron (o, triangle t of s). Summed over a closed
+// surface with o near it (its first point), the products of coordinates stay of the
+// model's size wherever the model lies: from the true origin, a unit model at 1e5
+// would lose its volume to cancellation.
+inline double tetrahedron_volume(const Triangle_surface_3& s, std::size_t t, const std::array<double, 3>& o)
 {
-  const auto &a = s.points[s.triangles[t][0]], &b = s.points[s.triangles[t][1]], &c = s.points[s.triangles[t][2]];
+  std::array<double, 3> a, b, c;
+  for(int k = 0; k < 3; ++k) {
+    a[k] = s.points[s.triangles[t][0]][k] - o[k];
+    b[k] = s.points[s.triangles[t][1]][k] - o[k];
+    c[k] = s.points[s.triangles[t][2]][k] - o[k];
+  }
   return (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+}
+
+inline std::array<double, 3> reference_point(const Triangle_surface_3& s)
+{
+  return s.points.empty() ? std::array<double, 3>{{0, 0, 0}} : s.points.front();
 }
 
 } // namespace internal
@@ -64,11 +77,12 @@ whole).
 */
 inline double enclosed_volume(const Triangle_surface_3& s, const std::vector<std::string>& internal = {})
 {
+  const std::array<double, 3> o = internal::reference_point(s);
   double v = 0;
   for(std::size_t i = 0; i < s.triangles.size(); ++i) {
     if(!internal.empty() && std::find(internal.begin(), internal.end(), s.patch_names[s.triangle_patch[i]]) != internal.end())
       continue;
-    v += internal::origin_tetrahedron_volume(s, i);
+    v += internal::tetrahedron_volume(s, i, o);
   }
   return v;
 }
