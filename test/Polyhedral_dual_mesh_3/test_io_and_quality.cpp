@@ -888,6 +888,72 @@ static void test_huge_page_allocator()
   PDM3_CHECK(big.size() == 10 && big[9] == (9u ^ 0x5a5a5au));
 }
 
+// OFF text of the given points and triangles.
+std::string off_text(const std::vector<Point>& points, const std::vector<std::array<int, 3> >& triangles)
+{
+  std::ostringstream os;
+  os.precision(17);
+  os << "OFF\n" << points.size() << " " << triangles.size() << " 0\n";
+  for(const Point& p : points) os << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const auto& t : triangles) os << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  return os.str();
+}
+
+// The degenerate inputs of a real model's export: each read right or refused by name.
+void test_degenerate_inputs(const fs::path& dir)
+{
+  std::vector<Point> P;
+  for(int i = 0; i < 8; ++i) P.push_back({{double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)}});
+  const std::vector<std::array<int, 3> > T = {{{0, 2, 1}}, {{1, 2, 3}}, {{4, 5, 6}}, {{5, 7, 6}}, {{0, 1, 4}}, {{1, 5, 4}},
+                                              {{2, 6, 3}}, {{3, 6, 7}}, {{0, 4, 2}}, {{2, 4, 6}}, {{1, 3, 5}}, {{3, 7, 5}}};
+  auto shifted = [&](const Point& d) {     // the cube moved by d, its indices after the first 8
+    std::vector<Point> Q = P;
+    std::vector<std::array<int, 3> > U = T;
+    for(const Point& p : P) Q.push_back({{p[0] + d[0], p[1] + d[1], p[2] + d[2]}});
+    for(const auto& t : T) U.push_back({{t[0] + 8, t[1] + 8, t[2] + 8}});
+    return std::make_pair(Q, U);
+  };
+  std::vector<std::array<int, 3> > dup = T;
+  dup.push_back(T[4]);
+  write_text(dir / "duplicated.off", off_text(P, dup));
+  expect_failure(dir / "duplicated.off", "duplicated triangles");
+  const auto vertex = shifted({{1, 1, 1}});
+  write_text(dir / "touchVertex.off", off_text(vertex.first, vertex.second));
+  expect_failure(dir / "touchVertex.off", "pinches");
+  const auto edge = shifted({{1, 1, 0}});
+  write_text(dir / "touchEdge.off", off_text(edge.first, edge.second));
+  expect_failure(dir / "touchEdge.off", "non-manifold edges");
+  {
+    std::vector<Point> Q = P;
+    Q.push_back({{0.5, 1, 1}});   // splits the top's edge (0,1,1)-(1,1,1), not the back's
+    std::vector<std::array<int, 3> > U;
+    for(const auto& t : T)
+      if(t != std::array<int, 3>{{4, 5, 6}} && t != std::array<int, 3>{{5, 7, 6}}) U.push_back(t);
+    U.push_back({{4, 5, 8}}); U.push_back({{4, 8, 6}}); U.push_back({{5, 7, 8}});
+    write_text(dir / "tJunction.off", off_text(Q, U));
+    expect_failure(dir / "tJunction.off", "open");
+  }
+  {
+    // one facet writes the corner (1,1,1) one ulp off: welded, the cube is closed
+    std::vector<Point> Q = P;
+    Q.push_back({{std::nextafter(1., 2.), 1, std::nextafter(1., 0.)}});
+    std::vector<std::array<int, 3> > U = T;
+    U[3] = {{5, 8, 6}};
+    write_text(dir / "lastBit.off", off_text(Q, U));
+    PDM::Triangle_surface_3 s;
+    std::string error;
+    std::size_t welded = 0;
+    PDM3_CHECK(PDM::IO::read_triangle_surface((dir / "lastBit.off").string(), s, error, nullptr, &welded));
+    PDM3_CHECK(welded == 1 && s.points.size() == 8 && near(surface_volume(s), 1));
+    // 1e-6 apart is a feature, not rounding: not welded (and the cube is open there)
+    Q.back() = {{1 + 1e-6, 1, 1}};
+    write_text(dir / "notWelded.off", off_text(Q, U));
+    expect_failure(dir / "notWelded.off", "open");
+  }
+  std::cout << "degenerate inputs: duplicated, pinched, touching at an edge, T-junction refused by name; "
+               "a vertex one ulp off welded\n";
+}
+
 // The local frame of a far model: the model's points move there and back exactly, and
 // the frame is near the model (within its extent); models that reach within their size
 // of the origin stay where they are. A unit cube at 1e5 keeps its volume in the frame.
@@ -924,6 +990,34 @@ void test_local_frame()
   std::cout << "local frame: exact moves there and back, the unit cube at 1e5 encloses 1\n";
 }
 
+// Inputs the fuzzer (scripts/fuzz.sh) or a hostile file brought up, kept in
+// fuzz/regressions: every reader refuses each with a message, allocating nothing for the
+// counts they announce. Then a polygon of 300,000 nodes: refused for its repeats, quickly.
+void test_fuzz_regressions(const fs::path& dir)
+{
+  const fs::path regressions = fs::path(__FILE__).parent_path() / "fuzz" / "regressions";
+  std::size_t n = 0;
+  for(const auto& entry : fs::directory_iterator(regressions)) {
+    PDM::Triangle_surface_3 s;
+    std::string error;
+    PDM3_CHECK(!PDM::IO::read_triangle_surface(entry.path().string(), s, error) && !error.empty());
+    std::cout << "  refused: " << entry.path().filename().string() << ": " << error << "\n";
+    ++n;
+  }
+  PDM3_CHECK(n >= 8);
+  const fs::path big = dir / "big_polygon.poly";
+  {
+    std::ofstream out(big);
+    out << "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n1 0\n1\n300000";
+    for(int i = 0; i < 300000; ++i) out << ' ' << i % 4;
+    out << "\n0\n0\n";
+  }
+  PDM::Triangle_surface_3 s;
+  std::string error;
+  PDM3_CHECK(!PDM::IO::read_triangle_surface(big.string(), s, error) && error.find("repeats node") != std::string::npos);
+  std::cout << "fuzz regressions: " << n << " hostile inputs refused; a polygon of 300,000 nodes: " << error << "\n";
+}
+
 int main(int argc, char** argv)
 {
   std::random_device device;
@@ -939,6 +1033,8 @@ int main(int argc, char** argv)
   test_local_frame();
   test_readers(dir);
   test_read_points(dir);
+  test_fuzz_regressions(dir);
+  test_degenerate_inputs(dir);
   test_tetgen_readers(dir);
   if(argc > 1) { test_shared_geometry(argv[1]); test_shared_tetgen(argv[1], dir); }
   else std::cout << "no geometry directory given: shared geometry tests skipped\n";

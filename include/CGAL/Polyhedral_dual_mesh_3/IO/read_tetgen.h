@@ -125,6 +125,18 @@ inline bool parse_count(std::string_view token, const char* what, std::size_t li
   return true;
 }
 
+/// A count the file announces for items of a line each: the rest of the file, at two
+/// bytes a line at least, must be able to hold them (nothing is allocated for a count a
+/// corrupt or hostile file makes up).
+inline bool count_fits(const Line_reader& reader, std::size_t count, const char* what, std::size_t line,
+                       std::string& problem)
+{
+  if(count <= reader.bytes_left() / 2 + 1) return true;
+  problem = at_line(line, std::to_string(count) + " " + what + " announced, but the rest of the file ("
+                          + std::to_string(reader.bytes_left()) + " bytes) cannot hold them");
+  return false;
+}
+
 /// Parses an optional non-negative integer (`value` keeps its default if `token` is empty).
 inline bool parse_optional_count(std::string_view token, const char* what, std::size_t line,
                                  std::size_t& value, std::string& problem)
@@ -165,6 +177,7 @@ inline bool parse_tetgen_node_lines(Line_reader& reader, std::size_t count, Tetg
                                     std::string& problem)
 {
   std::string_view line;
+  if(!count_fits(reader, count, "nodes", reader.line_number(), problem)) return false;
   plc.nodes.reserve(count);
   for(std::size_t i = 0; i < count; ++i)
   {
@@ -274,9 +287,15 @@ inline bool parse_tetgen_polygon(std::string_view& rest, const Tetgen_plc& plc, 
     }
     std::size_t id = 0;
     if(!parse_tetgen_index(token, plc, line, id, problem)) return false;
-    if(std::find(polygon.begin(), polygon.end(), id) != polygon.end())
-    { problem = at_line(line, "polygon repeats node " + std::string(token)); return false; }
     polygon.push_back(id);
+  }
+  std::vector<std::size_t> sorted = polygon;     // repeats: k log k, for polygons of any size
+  std::sort(sorted.begin(), sorted.end());
+  const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
+  if(repeat != sorted.end())
+  {
+    problem = at_line(line, "polygon repeats node " + std::to_string(static_cast<long long>(*repeat) + plc.first_id));
+    return false;
   }
   return true;
 }
@@ -303,6 +322,7 @@ inline bool parse_tetgen_facet_header(Line_reader& reader, std::size_t& count, b
      || !parse_optional_count(next_token(rest), "boundary marker flag", ln, markers, problem))
     return false;
   if(count == 0) { problem = at_line(ln, "no facets"); return false; }
+  if(!count_fits(reader, count, "facets", ln, problem)) return false;
   has_markers = markers != 0;
   return true;
 }
@@ -333,6 +353,7 @@ inline bool parse_tetgen_points(Line_reader& reader, std::size_t count, const ch
                                 std::vector<Point_array>& points, std::string& problem)
 {
   std::string_view line;
+  if(!count_fits(reader, count, what, reader.line_number(), problem)) return false;
   for(std::size_t i = 0; i < count; ++i)
   {
     if(!expect_line(reader, line, item_of(i, count, what), problem)) return false;
@@ -363,6 +384,9 @@ inline bool parse_poly_facet(Line_reader& reader, Tetgen_plc& plc, bool has_mark
     return false;
   if(has_markers && !parse_tetgen_marker(next_token(rest), f.line, f.marker, problem)) return false;
   if(polygons == 0) { problem = at_line(f.line, "facet without polygons"); return false; }
+  if(!count_fits(reader, polygons, "polygons", f.line, problem)
+     || !count_fits(reader, holes, "facet holes", f.line, problem))
+    return false;
   f.polygons.resize(polygons);
   for(std::size_t j = 0; j < polygons; ++j)
   {
@@ -438,6 +462,7 @@ inline bool parse_tetgen_regions(Line_reader& reader, Tetgen_plc& plc, std::stri
   std::size_t count = 0;
   if(!parse_tetgen_section_count(reader, "number of regions", present, count, problem)) return false;
   std::string_view line;
+  if(!count_fits(reader, count, "regions", reader.line_number(), problem)) return false;
   plc.regions.resize(count);
   for(std::size_t i = 0; i < count; ++i)
     if(!expect_line(reader, line, item_of(i, count, "region"), problem)

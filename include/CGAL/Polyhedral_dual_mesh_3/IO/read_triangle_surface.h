@@ -26,6 +26,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -129,6 +130,7 @@ public:
   }
 
   std::size_t line_number() const { return line_number_; }
+  std::size_t bytes_left() const { return pos_ < text_.size() ? text_.size() - pos_ : 0; }
 
 private:
   const std::string& text_;
@@ -566,13 +568,65 @@ inline bool read_triangle_soup(const std::string& path, Triangle_soup& soup, std
   return ok;
 }
 
+class Union_find
+{
+public:
+  explicit Union_find(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), std::size_t(0)); }
+  std::size_t find(std::size_t x)
+  {
+    while(parent_[x] != x) { parent_[x] = parent_[parent_[x]]; x = parent_[x]; }
+    return x;
+  }
+  void unite(std::size_t x, std::size_t y)
+  { x = find(x); y = find(y); if(x != y) parent_[std::max(x, y)] = std::min(x, y); }
+private:
+  std::vector<std::size_t> parent_;
+};
+
 // ---------------------------------------------------------------------------
 // Merging duplicate vertices (sort based, O(n log n))
 // ---------------------------------------------------------------------------
 
-/// Merges points with exactly equal coordinates and drops unreferenced points.
+/// Points that differ only in their last digits (within 1e-12 of the model's size, or
+/// 4 ulps of its largest coordinate): CAD exports write a shared vertex of two facets
+/// twice, rounded differently. Each such point is sent to the first of its group in
+/// `representative`; returns how many were.
+inline std::size_t weld_nearly_equal_points(const Triangle_surface_3& s, std::vector<std::size_t>& representative)
+{
+  const std::size_t n = s.points.size();
+  if(n == 0) return 0;
+  Point_array lo = s.points[0], hi = s.points[0];
+  double magnitude = 0;
+  for(const Point_array& p : s.points)
+    for(int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+      magnitude = std::max(magnitude, std::abs(p[k]));
+    }
+  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1])
+                                    + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double tol = std::max(1e-12 * diagonal, 4 * std::numeric_limits<double>::epsilon() * magnitude);
+  std::vector<std::size_t> order;     // the distinct points, by x
+  for(std::size_t i = 0; i < n; ++i)
+    if(representative[i] == i) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&s](std::size_t a, std::size_t b) { return s.points[a][0] < s.points[b][0]; });
+  Union_find groups(n);
+  for(std::size_t i = 0; i < order.size(); ++i)
+    for(std::size_t j = i + 1; j < order.size() && s.points[order[j]][0] - s.points[order[i]][0] <= tol; ++j) {
+      const Point_array &p = s.points[order[i]], &q = s.points[order[j]];
+      if(std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol) groups.unite(order[i], order[j]);
+    }
+  std::size_t welded = 0;
+  for(std::size_t i : order)
+    if(groups.find(i) != i) ++welded;
+  for(std::size_t i = 0; i < n; ++i) representative[i] = groups.find(representative[i]);
+  return welded;
+}
+
+/// Merges points with exactly equal coordinates, welds those that differ only in their
+/// last digits, and drops unreferenced points; returns how many were welded.
 /// New points are numbered in the order of their first use by a triangle.
-inline void merge_duplicate_points(Triangle_surface_3& s)
+inline std::size_t merge_duplicate_points(Triangle_surface_3& s)
 {
   const std::size_t n = s.points.size();
   std::vector<std::size_t> order(n);
@@ -591,6 +645,7 @@ inline void merge_duplicate_points(Triangle_surface_3& s)
     const bool same = i > 0 && s.points[order[i]] == s.points[order[i - 1]];
     representative[order[i]] = same ? representative[order[i - 1]] : order[i];
   }
+  const std::size_t welded = weld_nearly_equal_points(s, representative);
   const std::size_t unset = std::size_t(-1);
   std::vector<std::size_t> new_id(n, unset);
   std::vector<Point_array> points;
@@ -608,6 +663,7 @@ inline void merge_duplicate_points(Triangle_surface_3& s)
     }
   points.shrink_to_fit();
   s.points.swap(points);
+  return welded;
 }
 
 /// Removes patches that hold no triangle, renumbering the others.
@@ -658,6 +714,30 @@ inline void check_degenerate_triangles(const Triangle_surface_3& s, std::vector<
                        + format_point(s.points[s.triangles[first][0]]));
 }
 
+/// Two triangles on the same three vertices (a triangle listed twice, or twice with
+/// opposite orientations): named as such, before they show up as non-manifold edges.
+inline void check_duplicate_triangles(const Triangle_surface_3& s, std::vector<std::string>& problems)
+{
+  std::vector<std::pair<std::array<std::size_t, 3>, std::size_t> > sorted;
+  sorted.reserve(s.triangles.size());
+  for(std::size_t t = 0; t < s.triangles.size(); ++t) {
+    std::array<std::size_t, 3> v = s.triangles[t];
+    std::sort(v.begin(), v.end());
+    sorted.emplace_back(v, t);
+  }
+  std::sort(sorted.begin(), sorted.end());
+  std::size_t count = 0, first = 0, second = 0;
+  for(std::size_t i = 1; i < sorted.size(); ++i)
+    if(sorted[i].first == sorted[i - 1].first && count++ == 0) {
+      first = sorted[i - 1].second;
+      second = sorted[i].second;
+    }
+  if(count > 0)
+    problems.push_back(std::to_string(count) + " duplicated triangles (on the same three vertices), first: triangles "
+                       + std::to_string(first) + " and " + std::to_string(second) + " at "
+                       + format_point(s.points[s.triangles[first][0]]));
+}
+
 struct Edge_use
 {
   std::size_t a, b;     // a < b
@@ -667,20 +747,6 @@ struct Edge_use
   { return a != o.a ? a < o.a : (b != o.b ? b < o.b : triangle < o.triangle); }
 };
 
-class Union_find
-{
-public:
-  explicit Union_find(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), std::size_t(0)); }
-  std::size_t find(std::size_t x)
-  {
-    while(parent_[x] != x) { parent_[x] = parent_[parent_[x]]; x = parent_[x]; }
-    return x;
-  }
-  void unite(std::size_t x, std::size_t y)
-  { x = find(x); y = find(y); if(x != y) parent_[std::max(x, y)] = std::min(x, y); }
-private:
-  std::vector<std::size_t> parent_;
-};
 
 /// Side `positive` of triangle `t` (the side its normal points to) has index 2t, the other 2t+1.
 inline std::size_t side_index(std::size_t t, bool positive) { return 2 * t + (positive ? 0 : 1); }
@@ -749,9 +815,9 @@ inline void glue_radially(const Triangle_surface_3& s, const Edge_use* uses, std
 
 struct Edge_report
 {
-  std::size_t open = 0, non_manifold = 0, inconsistent = 0, non_manifold_vertices = 0;
+  std::size_t open = 0, non_manifold = 0, inconsistent = 0, non_manifold_vertices = 0, pinched_vertices = 0;
   std::size_t junctions = 0;   // edges used by more than two triangles (region junctions)
-  std::string first_open, first_non_manifold, first_inconsistent, first_vertex;
+  std::string first_open, first_non_manifold, first_inconsistent, first_vertex, first_pinch;
 };
 
 inline void add_problems(const Edge_report& r, std::vector<std::string>& problems)
@@ -767,6 +833,9 @@ inline void add_problems(const Edge_report& r, std::vector<std::string>& problem
   if(r.non_manifold_vertices > 0)
     problems.push_back(std::to_string(r.non_manifold_vertices) + " non-manifold vertices, first at "
                        + r.first_vertex);
+  if(r.pinched_vertices > 0 && r.non_manifold_vertices == 0)
+    problems.push_back(std::to_string(r.pinched_vertices) + " vertices where the surface pinches (solids "
+                       "touching at a point: separate fans of triangles), first at " + r.first_pinch);
 }
 
 /// Counts, for each (vertex, shell), the fans of corners; more than one is a non-manifold vertex.
@@ -784,6 +853,34 @@ inline void check_vertex_fans(const Triangle_surface_3& s, Side_gluing& g, Edge_
       last_vertex = fans[i].first;
       if(r.non_manifold_vertices++ == 0) r.first_vertex = format_point(s.points[last_vertex]);
     }
+}
+
+/// The triangles around a vertex, joined across the edges they share there, form one
+/// fan (or, where regions meet, fans joined at junction edges). Two solids touching at
+/// a vertex give two fans: the vertex pinches, and no cell can be built around it.
+inline void check_vertex_pinches(const Triangle_surface_3& s, const std::vector<Edge_use>& edges, Edge_report& r)
+{
+  auto corner = [&](std::size_t t, std::size_t v) {
+    const std::array<std::size_t, 3>& tr = s.triangles[t];
+    return 3 * t + (tr[0] == v ? 0 : (tr[1] == v ? 1 : 2));
+  };
+  Union_find fans(3 * s.triangles.size());
+  for(std::size_t i = 0, j = 0; i < edges.size(); i = j) {
+    for(j = i + 1; j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b; ++j) {
+      fans.unite(corner(edges[i].triangle, edges[i].a), corner(edges[j].triangle, edges[i].a));
+      fans.unite(corner(edges[i].triangle, edges[i].b), corner(edges[j].triangle, edges[i].b));
+    }
+  }
+  std::vector<std::size_t> root(s.points.size(), std::size_t(-1));
+  std::vector<char> pinched(s.points.size(), 0);
+  for(std::size_t c = 0; c < 3 * s.triangles.size(); ++c) {
+    const std::size_t v = s.triangles[c / 3][c % 3], f = fans.find(c);
+    if(root[v] == std::size_t(-1)) root[v] = f;
+    else if(root[v] != f && !pinched[v]) {
+      pinched[v] = 1;
+      if(r.pinched_vertices++ == 0) r.first_pinch = format_point(s.points[v]);
+    }
+  }
 }
 
 /// A shell passing twice through one edge makes that edge non-manifold.
@@ -836,6 +933,7 @@ inline void check_edges_and_vertices(const Triangle_surface_3& s, Side_gluing& g
     if(shell_repeats(g, wedge_ranges[k].first, wedge_ranges[k].second))
       if(r.non_manifold++ == 0) r.first_non_manifold = format_edge(s, edges[range_edge[k]]);
   check_vertex_fans(s, g, r);
+  check_vertex_pinches(s, edges, r);
 }
 
 inline double six_signed_volume(const Point_array& c, const Point_array& p, const Point_array& q,
@@ -992,6 +1090,7 @@ inline bool validate_and_orient(Triangle_surface_3& s, bool& flipped, std::strin
 
   std::vector<std::string> problems;
   check_degenerate_triangles(s, problems);
+  check_duplicate_triangles(s, problems);
   if(problems.empty())
   {
     Side_gluing gluing(s.triangles.size());
@@ -1034,17 +1133,20 @@ inline std::string describe_inputs(const std::vector<std::string>& paths)
 \brief Reads several surface files (`.stl`, `.off`, `.obj`, TetGen `.smesh` and `.poly`,
 case-insensitive) into one surface, keeping patch names (equal names from different files
 share a patch) and region seeds, and merging vertices with exactly equal coordinates
-across files.
+across files. Vertices that differ only in their last digits (within 1e-12 of the
+model's size, or 4 ulps of its largest coordinate, as CAD exports round a shared vertex
+differently in two facets) are welded; `*welded` (if not null) tells how many.
 
-The result is checked: not empty, no degenerate triangles, closed, edge- and
-vertex-manifold, consistently oriented and free of self-intersections. It is then
+The result is checked: not empty, no degenerate or duplicated triangles, closed, edge-
+and vertex-manifold (no pinched vertex where solids touch at a point), consistently
+oriented and free of self-intersections. It is then
 oriented outward (enclosed volume positive), pieces nested in another without
 sharing triangles as cavities (the meshes leave them out); `*flipped` (if not null)
 tells whether triangles were reversed. On failure `out` is left unchanged and `error` names the
 file and the problem.
 */
 inline bool read_triangle_surfaces(const std::vector<std::string>& paths, Triangle_surface_3& out,
-                                   std::string& error, bool* flipped = nullptr)
+                                   std::string& error, bool* flipped = nullptr, std::size_t* welded = nullptr)
 {
   if(paths.empty()) { error = "no input file given"; return false; }
   internal::Triangle_soup soup;
@@ -1057,7 +1159,7 @@ inline bool read_triangle_surfaces(const std::vector<std::string>& paths, Triang
   surface.triangle_patch.swap(soup.surface.triangle_patch);
   surface.patch_names.swap(soup.surface.patch_names);
   surface.region_seeds.swap(soup.surface.region_seeds);
-  internal::merge_duplicate_points(surface);
+  const std::size_t welded_points = internal::merge_duplicate_points(surface);
   internal::remove_empty_patches(surface);
 
   bool was_flipped = false;
@@ -1068,6 +1170,7 @@ inline bool read_triangle_surfaces(const std::vector<std::string>& paths, Triang
     return false;
   }
   if(flipped != nullptr) *flipped = was_flipped;
+  if(welded != nullptr) *welded = welded_points;
   std::swap(out, surface);
   return true;
 }
@@ -1091,9 +1194,9 @@ consistently oriented before the checks. Volume holes are read but not used. See
 `IO/read_tetgen.h` for the format.
 */
 inline bool read_triangle_surface(const std::string& path, Triangle_surface_3& out,
-                                  std::string& error, bool* flipped = nullptr)
+                                  std::string& error, bool* flipped = nullptr, std::size_t* welded = nullptr)
 {
-  return read_triangle_surfaces(std::vector<std::string>(1, path), out, error, flipped);
+  return read_triangle_surfaces(std::vector<std::string>(1, path), out, error, flipped, welded);
 }
 
 } // namespace IO
