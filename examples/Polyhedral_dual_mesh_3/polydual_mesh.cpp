@@ -19,6 +19,8 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <csignal>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -216,36 +218,30 @@ void check_size(const PDM::Triangle_surface_3& s, double h)
   }
 }
 
-// Writes `mesh`, or with --split-regions the meshes `regions`, in the formats asked for.
+// Writes `mesh`, or with --split-regions the meshes `regions`, in the formats asked for:
+// all into a temporary directory that replaces the output directory when complete.
 bool write_outputs(const Arguments& a, const PDM::Polyhedral_mesh_3& mesh,
                    const std::vector<PDM::Polyhedral_mesh_3>& regions, std::string& error)
 {
   namespace fs = std::filesystem;
   const bool foam = a.format.find("openfoam") != std::string::npos;
   const bool vtu = a.format.find("vtu") != std::string::npos;
-  if(foam && !(a.split_regions ? PDM::IO::write_openfoam_regions(a.output, regions, a.binary, error)
-                               : PDM::IO::write_openfoam(a.output, mesh, a.binary, error)))
-    return false;
-  if(vtu) {
+  auto write_vtk = [&](const fs::path& dir, std::string& err) {
+    if(!vtu) return true;
     std::error_code ec;
-    bool ok = true;
-    if(!a.split_regions) {
-      fs::create_directories(fs::path(a.output) / "VTK", ec);
-      const std::string base = (fs::path(a.output) / "VTK").string();
-      ok = !ec && PDM::IO::write_vtu(base + "/mesh.vtu", mesh, error, base + "/boundary.vtp");
+    for(std::size_t r = 0; r < (a.split_regions ? regions.size() : 1); ++r) {
+      const fs::path sub = a.split_regions ? dir / "VTK" / regions[r].region_names[0] : dir / "VTK";
+      fs::create_directories(sub, ec);
+      if(ec) { err = sub.string() + ": " + ec.message(); return false; }
+      if(!PDM::IO::write_vtu((sub / "mesh.vtu").string(), a.split_regions ? regions[r] : mesh, err,
+                             (sub / "boundary.vtp").string()))
+        return false;
     }
-    for(std::size_t r = 0; ok && a.split_regions && r < regions.size(); ++r) {
-      const fs::path dir = fs::path(a.output) / "VTK" / regions[r].region_names[0];
-      fs::create_directories(dir, ec);
-      ok = !ec && PDM::IO::write_vtu((dir / "mesh.vtu").string(), regions[r], error, (dir / "boundary.vtp").string());
-    }
-    if(ec) error = a.output + ": " + ec.message();
-    if(!ok) {
-      if(!foam) fs::remove_all(a.output, ec);
-      return false;
-    }
-  }
-  return true;
+    return true;
+  };
+  if(!foam) return PDM::IO::write_directory_atomically(a.output, write_vtk, error);
+  return a.split_regions ? PDM::IO::write_openfoam_regions(a.output, regions, a.binary, error, write_vtk)
+                         : PDM::IO::write_openfoam(a.output, mesh, a.binary, error, write_vtk);
 }
 
 // One line per region mesh: its size, volume and interface patches.
@@ -261,9 +257,7 @@ void print_regions(std::ostream& os, const std::vector<PDM::Polyhedral_mesh_3>& 
   }
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+int run(int argc, char** argv)
 {
   Arguments a = parse(argc, argv);
   CGAL::Real_timer clock;     // the tool's own steps, beside the meshing phases
@@ -274,7 +268,8 @@ int main(int argc, char** argv)
   std::string error;
   PDM::Triangle_surface_3 surface;
   bool flipped = false;
-  if(!PDM::IO::read_triangle_surfaces(a.inputs, surface, error, &flipped)) {
+  std::size_t welded = 0;
+  if(!PDM::IO::read_triangle_surfaces(a.inputs, surface, error, &flipped, &welded)) {
     std::cerr << "polydual_mesh: " << error << "\n";
     return 1;
   }
@@ -285,7 +280,9 @@ int main(int argc, char** argv)
   }
   if(!a.quiet) {
     std::cerr << "read " << surface.triangles.size() << " triangles, " << surface.patch_names.size() << " patches"
-              << (flipped ? " (orientation flipped to outward)" : "") << "\n";
+              << (flipped ? " (orientation flipped to outward)" : "")
+              << (welded ? " (" + std::to_string(welded) + " vertices welded to a neighbour differing in the last digits)"
+                         : std::string()) << "\n";
     a.options.progress = [](const std::string& phase, double f) {
       std::cerr << "\r" << phase << " " << std::setw(3) << int(100 * f) << "%" << (f >= 1 ? "\n" : "") << std::flush;
     };
@@ -390,4 +387,23 @@ int main(int argc, char** argv)
             << " maxNonOrtho=" << q.max_non_orthogonality << " maxSkewness=" << q.max_skewness
             << " concaveCells=" << q.concave_cells << " volumeError=" << std::abs(q.total_volume - v) / v << "\n";
   return 0;
+}
+
+} // namespace
+
+// What escapes run() (memory exhausted, an error no step expected) still ends with a
+// message and the exit status of a failed meshing; the output is written last, by rename.
+int main(int argc, char** argv)
+{
+#ifdef SIGXFSZ
+  std::signal(SIGXFSZ, SIG_IGN);     // over a file-size limit, a write fails with a message instead
+#endif
+  try {
+    return run(argc, argv);
+  } catch(const std::bad_alloc&) {
+    std::cerr << "\npolydual_mesh: out of memory\n";
+  } catch(const std::exception& e) {
+    std::cerr << "\npolydual_mesh: internal error: " << e.what() << "\n";
+  }
+  return 3;
 }

@@ -15,8 +15,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -25,10 +29,22 @@
 #include <utility>
 #include <vector>
 
+#if defined(__linux__)
+#include <fcntl.h>      // AT_FDCWD, for renameat2()
+#endif
+
 namespace CGAL {
 namespace Polyhedral_dual_meshes_3 {
 namespace IO {
 namespace internal {
+
+/// ": " and the system's reason for the last failed call, if it gave one (a full disk,
+/// a file-size limit).
+inline std::string system_reason()
+{
+  return errno != 0 ? std::string(": ") + std::strerror(errno) : std::string();
+}
+
 
 typedef std::int32_t Foam_label;
 
@@ -227,13 +243,14 @@ inline const char* fv_solution_body()
 template <class Body>
 bool write_foam_file(const std::filesystem::path& path, const std::string& header, Body body, std::string& error)
 {
+  errno = 0;
   std::ofstream os(path, std::ios::binary);
-  if(!os) { error = "cannot create " + path.string(); return false; }
+  if(!os) { error = "cannot create " + path.string() + system_reason(); return false; }
   os << header;
   body(os);
   os << foam_footer();
   os.close();
-  if(!os) { error = "write error on " + path.string(); return false; }
+  if(!os) { error = "cannot write " + path.string() + system_reason(); return false; }
   return true;
 }
 
@@ -319,7 +336,8 @@ inline std::filesystem::path unused_sibling(const std::filesystem::path& base, c
   }
 }
 
-/// Whether `dir` may be replaced: absent, empty, or holding an OpenFOAM case.
+/// Whether `dir` may be replaced: absent, empty, or holding an OpenFOAM case (or the
+/// VTK/ files of an earlier run).
 inline bool is_replaceable_case(const std::filesystem::path& dir)
 {
   std::error_code ec;
@@ -327,13 +345,34 @@ inline bool is_replaceable_case(const std::filesystem::path& dir)
   if(!std::filesystem::is_directory(dir, ec)) return false;
   if(std::filesystem::is_empty(dir, ec)) return true;
   return std::filesystem::exists(dir / "constant" / "polyMesh", ec)
-      || std::filesystem::exists(dir / "system" / "controlDict", ec);
+      || std::filesystem::exists(dir / "system" / "controlDict", ec)
+      || std::filesystem::exists(dir / "VTK", ec);
 }
 
-/// Moves the finished `tmp` case to `dir`, replacing an older case only after that.
+/// Swaps the directories `a` and `b` in one step (Linux renameat2 RENAME_EXCHANGE);
+/// false where the system or the file system cannot.
+inline bool exchange_directories(const std::filesystem::path& a, const std::filesystem::path& b)
+{
+#if defined(__linux__) && defined(RENAME_EXCHANGE)
+  return ::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0;
+#else
+  (void)a; (void)b;
+  return false;
+#endif
+}
+
+/// Moves the finished `tmp` case to `dir`. An older case there is exchanged with it in
+/// one step, so that `dir` holds the old case or the new one whenever the process is
+/// killed; then the old one, now at `tmp`, is removed. Where the exchange is not
+/// available, the old case is moved aside first.
 inline bool install_case(const std::filesystem::path& tmp, const std::filesystem::path& dir, std::string& error)
 {
   std::error_code ec;
+  if(std::filesystem::exists(dir, ec) && exchange_directories(tmp, dir))
+  {
+    std::filesystem::remove_all(tmp, ec);
+    return true;
+  }
   std::filesystem::path old;
   if(std::filesystem::exists(dir, ec))
   {
@@ -408,6 +447,19 @@ inline bool write_region_properties(const std::filesystem::path& dir, const std:
 
 /*!
 \ingroup PkgPolyhedralDualMesh3IO
+\brief Lets `fill(tmp, error)` write files into a fresh temporary sibling directory `tmp`
+of `dir`, which then replaces `dir` (absent, empty, an OpenFOAM case or the `VTK/` output
+of an earlier run) as in `write_openfoam()`; nothing is left behind if `fill` fails.
+*/
+inline bool write_directory_atomically(const std::string& dir,
+                                       const std::function<bool(const std::filesystem::path&, std::string&)>& fill,
+                                       std::string& error)
+{
+  return internal::write_case_atomically(dir, fill, error);
+}
+
+/*!
+\ingroup PkgPolyhedralDualMesh3IO
 \brief Writes `mesh` as the OpenFOAM case `case_dir`: `constant/polyMesh/{points,faces,
 owner,neighbour,boundary}` (plus `cellZones`, one zone per region, if there is more than
 one region) and minimal `system/{controlDict,fvSchemes,fvSolution}`.
@@ -415,18 +467,24 @@ one region) and minimal `system/{controlDict,fvSchemes,fvSolution}`.
 ASCII uses full double precision; binary writes `faceCompactList` faces, 32-bit labels
 and 64-bit scalars. A patch is written with its `Polyhedral_mesh_3::Patch::type` and
 `entries` if it has a type; else patches whose name contains "wall" get type `wall`, the
-others `patch`. Face zones are written as `faceZones`. The case is written into a temporary sibling directory that replaces
-`case_dir` (an empty directory or a previous case) only when complete.
+others `patch`. Face zones are written as `faceZones`.
+
+The case is written into a temporary sibling directory that replaces `case_dir` (an
+empty directory or a previous case) only when complete, in one step on Linux: killed at
+any moment, `case_dir` holds the previous case or the new one. `also(tmp, error)`, if
+given, writes more files into the case before that (e.g. `VTK/mesh.vtu`).
 */
 inline bool write_openfoam(const std::string& case_dir, const Polyhedral_mesh_3& mesh, bool binary,
-                           std::string& error)
+                           std::string& error,
+                           const std::function<bool(const std::filesystem::path&, std::string&)>& also = nullptr)
 {
   if(!internal::check_writable_mesh(mesh, error)) return false;
   return internal::write_case_atomically(case_dir, [&](const std::filesystem::path& tmp, std::string& err) {
     return internal::make_directories(tmp / "constant" / "polyMesh", err)
         && internal::make_directories(tmp / "system", err)
         && internal::write_poly_mesh(tmp / "constant" / "polyMesh", mesh, binary, err)
-        && internal::write_system_files(tmp / "system", err);
+        && internal::write_system_files(tmp / "system", err)
+        && (!also || also(tmp, err));
   }, error);
 }
 
@@ -444,12 +502,12 @@ OpenFOAM case `case_dir`, the layout of `splitMeshRegions` and `chtMultiRegionFo
 Run OpenFOAM's tools with `-region R` (e.g. `checkMesh -case case_dir -region R`). Region
 names must be distinct OpenFOAM words (no blank, quote, slash, `;`, braces or brackets)
 other than `region0`, which OpenFOAM takes for its default region, read from
-`constant/polyMesh`; `false` is returned otherwise, or if `regions` is empty. The case is written into a
-temporary sibling directory that replaces `case_dir` (an empty directory or a previous
-case) only when complete.
+`constant/polyMesh`; `false` is returned otherwise, or if `regions` is empty. The case replaces `case_dir`
+when complete, as in `write_openfoam()`, which also says what `also` does.
 */
 inline bool write_openfoam_regions(const std::string& case_dir, const std::vector<Polyhedral_mesh_3>& regions,
-                                   bool binary, std::string& error)
+                                   bool binary, std::string& error,
+                                   const std::function<bool(const std::filesystem::path&, std::string&)>& also = nullptr)
 {
   namespace fs = std::filesystem;
   if(regions.empty()) { error = "no region to write"; return false; }
@@ -474,7 +532,8 @@ inline bool write_openfoam_regions(const std::string& case_dir, const std::vecto
         return false;
     }
     return internal::write_region_properties(tmp / "constant", names, err)
-        && internal::write_control_dict(tmp / "system", err);
+        && internal::write_control_dict(tmp / "system", err)
+        && (!also || also(tmp, err));
   }, error);
 }
 

@@ -13,8 +13,10 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -166,11 +168,13 @@ bool write_file_atomically(const std::string& path, Writer writer, std::string& 
   suffix << ".tmp-" << std::hex << device();
   const std::string tmp = path + suffix.str();
   {
+    errno = 0;
     std::ofstream os(tmp, std::ios::binary);
-    if(!os) { error = "cannot create " + tmp; return false; }
+    auto reason = [] { return errno != 0 ? std::string(": ") + std::strerror(errno) : std::string(); };
+    if(!os) { error = "cannot create " + tmp + reason(); return false; }
     writer(os);
     os.close();
-    if(!os) { error = "write error on " + tmp; std::remove(tmp.c_str()); return false; }
+    if(!os) { error = "cannot write " + tmp + reason(); std::remove(tmp.c_str()); return false; }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
