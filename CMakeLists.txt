@@ -26,6 +26,12 @@ endif()
 set(PDM3_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Shared test directory (contains geometry/ and tools/); passed to the tests")
 option(PDM3_INSTALL_TOOL "Install the command-line tool polydual_mesh" ON)
+# scripts/sanitize.sh (run by .ci/run) builds the tests with both sanitizers.
+option(PDM3_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(PDM3_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # include(CTest) must come BEFORE find_package(CGAL): CGAL_add_test.cmake declares
 # option(BUILD_TESTING OFF), and if it runs first no ctest test is registered.
@@ -98,6 +104,9 @@ if(TARGET CGAL::TBB_support)
 endif()
 if(BUILD_TESTING)
   add_subdirectory(test/Polyhedral_dual_mesh_3)
+  # one target for the unit tests alone, built in parallel (the top-level Makefile builds
+  # the targets named on its command line one after the other): scripts/sanitize.sh
+  add_custom_target(unit_tests DEPENDS test_io_and_quality test_dual_mesh)
 endif()
 
 # ----------------------------------------------------------------------------

@@ -3,8 +3,10 @@
 # Polyhedral_dual_mesh_3. Runs apt-get only as root and only if a package is missing.
 set -euo pipefail
 
+# clang and libclang-rt-14-dev: libFuzzer and the sanitizers' runtime for scripts/fuzz.sh
 PACKAGES=(build-essential cmake libcgal-dev libboost-dev libgmp-dev libmpfr-dev
-          libeigen3-dev libtet1.5-dev libtbb-dev openfoam python3 time ca-certificates)
+          libeigen3-dev libtet1.5-dev libtbb-dev openfoam python3 time ca-certificates
+          clang libclang-rt-14-dev)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -25,6 +27,4 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 
 apt-get update
-DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-    build-essential cmake libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev \
-    libtet1.5-dev libtbb-dev openfoam python3 time ca-certificates
+DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${PACKAGES[@]}"

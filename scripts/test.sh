@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPDM3_SHARED_DIR="$(pwd)/../shared" && cmake --build build -j2 && ctest --test-dir build --output-on-failure
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPDM3_SHARED_DIR="$(pwd)/../shared" && cmake --build build -j2 && ctest --test-dir build --output-on-failure --no-tests=error

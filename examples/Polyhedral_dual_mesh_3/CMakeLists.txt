@@ -89,6 +89,20 @@ foreach(src IN LISTS PDM3_NAMED_EXAMPLES)
   endif()
 endforeach()
 
+# The tool as test/Polyhedral_dual_mesh_3/tool_checks.sh runs it: the same source with its
+# assertions on (-UNDEBUG), as the unit tests are; the installed tool stays optimised.
+if(BUILD_TESTING AND TARGET polydual_mesh)
+  add_executable(polydual_mesh_checked polydual_mesh.cpp)
+  target_link_libraries(polydual_mesh_checked PRIVATE ${PDM3_EXAMPLES_LIB})
+  foreach(opt CGAL::Eigen3_support CGAL::TBB_support PDM3::TetGen)
+    if(TARGET ${opt})
+      target_link_libraries(polydual_mesh_checked PRIVATE ${opt})
+    endif()
+  endforeach()
+  target_compile_options(polydual_mesh_checked PRIVATE
+    $<$<CXX_COMPILER_ID:MSVC>:/UNDEBUG> $<$<NOT:$<CXX_COMPILER_ID:MSVC>>:-UNDEBUG>)
+endif()
+
 # ... and any other example. CONFIGURE_DEPENDS re-runs CMake when a file is added.
 file(GLOB PDM3_OTHER_EXAMPLES CONFIGURE_DEPENDS
      RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")

@@ -89,13 +89,20 @@ foreach(src IN LISTS PDM3_TEST_SOURCES)
   set_tests_properties(${name} PROPERTIES TIMEOUT 1200 LABELS "unit")
 endforeach()
 
-# End-to-end checks of the command-line tool (OpenFOAM parts are skipped without checkMesh).
-if(TARGET polydual_mesh)
+# End-to-end checks of the command-line tool, built with its assertions on
+# (polydual_mesh_checked); the OpenFOAM parts are skipped without checkMesh, but for CI=true.
+if(TARGET polydual_mesh_checked)
   add_test(NAME tool_cavityClipped_checkMesh
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tool_checks.sh"
-                   $<TARGET_FILE:polydual_mesh> "${PDM3_SHARED_DIR}"
+                   $<TARGET_FILE:polydual_mesh_checked> "${PDM3_SHARED_DIR}"
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(tool_cavityClipped_checkMesh PROPERTIES TIMEOUT 1200 LABELS "tool")
+  # killed while writing, over a file-size limit: the old case or the new one, never a mixture
+  add_test(NAME tool_faults
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tool_faults.sh"
+                   $<TARGET_FILE:polydual_mesh> "${PDM3_SHARED_DIR}" 50
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(tool_faults PROPERTIES TIMEOUT 1200 LABELS "tool")
 else()
-  message(STATUS "NOTICE: target polydual_mesh does not exist; tool_cavityClipped_checkMesh is not registered")
+  message(STATUS "NOTICE: target polydual_mesh_checked does not exist; tool_cavityClipped_checkMesh is not registered")
 endif()

@@ -233,6 +233,25 @@ void transform(PDM::Triangle_surface_3& s, double a, double b, double c, double 
   }
 }
 
+/// A box [0,a]x[0,b]x[0,c] whose top is a fan of four triangles around `apex` (on or
+/// near the top): nearly coplanar triangles, or a needle when the apex is near an edge.
+PDM::Triangle_surface_3 box_with_top_apex(double a, double b, double c, const Vec& apex)
+{
+  Surface_builder sb;
+  const Vec p000{{0, 0, 0}}, p100{{a, 0, 0}}, p110{{a, b, 0}}, p010{{0, b, 0}};
+  const Vec p001{{0, 0, c}}, p101{{a, 0, c}}, p111{{a, b, c}}, p011{{0, b, c}};
+  sb.quad(p000, p010, p110, p100, "walls");
+  sb.quad(p000, p100, p101, p001, "walls");
+  sb.quad(p100, p110, p111, p101, "walls");
+  sb.quad(p110, p010, p011, p111, "walls");
+  sb.quad(p010, p000, p001, p011, "walls");
+  sb.triangle(p001, p101, apex, "top");
+  sb.triangle(p101, p111, apex, "top");
+  sb.triangle(p111, p011, apex, "top");
+  sb.triangle(p011, p001, apex, "top");
+  return sb.s;
+}
+
 /// Prism of height `height` over the counterclockwise polygon `poly`; the caps are fans
 /// from vertex `apex` (which must see the whole polygon). Patches "walls" (sides and
 /// bottom) and "top".
@@ -559,10 +578,21 @@ void check_two_l_blocks(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_sur
 
 bool have_check_mesh() { return fs::exists("/usr/bin/checkMesh"); }
 
+/// In CI (CI=true) nothing may be skipped: a missing checkMesh or model fails.
+bool in_ci()
+{
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
+}
+
 /// Writes `m` as an OpenFOAM case, runs checkMesh on it and requires "Mesh OK".
 void check_with_openfoam(const PDM::Polyhedral_mesh_3& m, const std::string& name)
 {
-  if(!have_check_mesh()) { std::cout << "    (checkMesh not installed: OpenFOAM check of " << name << " skipped)\n"; return; }
+  if(!have_check_mesh()) {
+    PDM3_CHECK_MSG(!in_ci(), "checkMesh is not installed (CI=true: the OpenFOAM check of " + name + " may not be skipped)");
+    std::cout << "    (checkMesh not installed: OpenFOAM check of " << name << " skipped)\n";
+    return;
+  }
   const fs::path dir = fs::temp_directory_path() / ("pdm3_test_dual_mesh_" + std::to_string(getpid()) + "_" + name);
   std::error_code ec;
   fs::remove_all(dir, ec);
@@ -613,6 +643,12 @@ void run_case(const std::string& name, const std::function<std::string()>& body)
 
 void skip_case(const std::string& name, const std::string& why)
 {
+  if(in_ci()) {
+    ++failed;
+    failures.push_back(name);
+    std::cout << "FAIL " << name << ": " << why << " (CI=true: no case may be skipped)" << std::endl;
+    return;
+  }
   ++skipped;
   std::cout << "SKIP " << name << ": " << why << std::endl;
 }
@@ -728,6 +764,12 @@ int main(int argc, char** argv)
 {
   const std::string geometry = argc > 1 ? argv[1] : "";
   const bool have_geometry = !geometry.empty() && fs::is_directory(geometry);
+  // a model case whose file is missing is skipped, or failed in CI: it never vanishes
+  auto have_model = [&](const std::string& file) {
+    if(have_geometry && fs::exists(geometry + "/" + file)) return true;
+    skip_case(file, "no " + geometry + "/" + file);
+    return false;
+  };
   const auto t_start = std::chrono::steady_clock::now();
 
   auto read = [&geometry](const std::string& model) {
@@ -753,7 +795,7 @@ int main(int argc, char** argv)
   };
 
   // (1) box
-  if(have_geometry && fs::exists(geometry + "/box/box.stl"))
+  if(have_model("box/box.stl"))
   {
     const PDM::Triangle_surface_3 box = read("box");
     for(double size : {0.1, 0.2})
@@ -848,11 +890,9 @@ int main(int argc, char** argv)
       return require(st, describe(st) + "; " + std::to_string(kept) + " of the 1000 points kept");
     });
   }
-  else
-    skip_case("box", "no " + geometry + "/box/box.stl");
 
   // (2) cavityClipped: CUT convex, NONE concave, same volume; OpenFOAM at 0.1
-  if(have_geometry && fs::exists(geometry + "/cavityClipped/cavityClipped.stl"))
+  if(have_model("cavityClipped/cavityClipped.stl"))
   {
     const PDM::Triangle_surface_3 cavity = read("cavityClipped");
     for(double size : {0.1, 0.08})
@@ -880,21 +920,19 @@ int main(int argc, char** argv)
     }
     size_meaning("cavityClipped", cavity);
   }
-  else
-    skip_case("cavityClipped", "no " + geometry + "/cavityClipped/cavityClipped.stl");
 
   // (2a) far from the origin, scaled: the same mesh
-  if(have_geometry && fs::exists(geometry + "/box/box.stl")) {
+  if(have_model("box/box.stl")) {
     far_lattice_case(read("box"));
     moved_model_cases("box", read("box"), 0.1, true);
   }
-  if(have_geometry && fs::exists(geometry + "/cavityClipped/cavityClipped.stl"))
+  if(have_model("cavityClipped/cavityClipped.stl"))
     moved_model_cases("cavityClipped", read("cavityClipped"), 0.1, true);
-  if(have_geometry && fs::exists(geometry + "/mergedPipes/mergedPipes.stl"))
+  if(have_model("mergedPipes/mergedPipes.stl"))
     moved_model_cases("mergedPipes", read("mergedPipes"), 0.2, false);
 
   // (2b) the general pipeline (TetGen pieces): exact on planar models, valid on curved ones
-  if(have_geometry && fs::exists(geometry + "/cavityClipped/cavityClipped.stl"))
+  if(have_model("cavityClipped/cavityClipped.stl"))
   {
     const PDM::Triangle_surface_3 cavity = read("cavityClipped");
     run_case("cavityClipped size 0.1 general pipeline", [&]() {
@@ -906,7 +944,7 @@ int main(int argc, char** argv)
       return require(st, describe(st) + ", " + std::to_string(r.cut_sites) + " sites cut at the concave edge");
     });
   }
-  if(have_geometry && fs::exists(geometry + "/octantCutSphere/octantCutSphere.stl"))
+  if(have_model("octantCutSphere/octantCutSphere.stl"))
   {
     const PDM::Triangle_surface_3 sphere = read("octantCutSphere");
     run_case("octantCutSphere default size (curved)", [&]() {
@@ -919,7 +957,7 @@ int main(int argc, char** argv)
       return require(st, describe(st));
     });
   }
-  if(have_geometry && fs::exists(geometry + "/mergedChecks/mergedChecks.stl"))
+  if(have_model("mergedChecks/mergedChecks.stl"))
   {
     PDM::Triangle_surface_3 checks = read("mergedChecks");
     checks.region_seeds = {{"check1", {{0.5, 0.5, 0.5}}}, {"check2", {{2.5, 1.5, 0.5}}}};   // as --region does
@@ -946,7 +984,7 @@ int main(int argc, char** argv)
     });
   }
 
-  if(have_geometry && fs::exists(geometry + "/octantCutSphereBlockMerge/octantCutSphereBlockMerge.stl"))
+  if(have_model("octantCutSphereBlockMerge/octantCutSphereBlockMerge.stl"))
   {
     const PDM::Triangle_surface_3 merge = read("octantCutSphereBlockMerge");
     run_case("octantCutSphereBlockMerge size 0.087 (curved, two regions)", [&]() {
@@ -966,7 +1004,7 @@ int main(int argc, char** argv)
       return os.str();
     });
   }
-  if(have_geometry && fs::exists(geometry + "/mergedPipes/mergedPipes.stl"))
+  if(have_model("mergedPipes/mergedPipes.stl"))
   {
     const PDM::Triangle_surface_3 pipes = read("mergedPipes");
     run_case("mergedPipes size 0.1 (fillet saddle, fluid-concave walls)", [&]() {
@@ -1012,7 +1050,7 @@ int main(int argc, char** argv)
     }
   }
 
-  if(have_geometry && fs::exists(geometry + "/external/decimated-knight.off"))
+  if(have_model("external/decimated-knight.off"))
   {
     PDM::Triangle_surface_3 knight;
     std::string error;
@@ -1080,6 +1118,22 @@ int main(int argc, char** argv)
       });
     }
   }
+
+  // (3a) degenerate but valid input geometry: the right mesh (convex cells, the volume)
+  struct Degenerate_case { std::string name; PDM::Triangle_surface_3 surface; double size; };
+  const std::vector<Degenerate_case> degenerate = {
+    {"top bent by 1e-12 (nearly coplanar triangles)", box_with_top_apex(1, 1, 1, {{0.5, 0.5, 1 + 1e-12}}), 0.1},
+    {"needle triangle (apex 1e-9 from an edge)", box_with_top_apex(1, 1, 1, {{0.5, 1e-9, 1}}), 0.1},
+    {"wall thinner than H (1 x 1 x 0.01 at H = 0.1)", box_with_top_apex(1, 1, 0.01, {{0.5, 0.5, 0.01}}), 0.1},
+  };
+  for(const Degenerate_case& d : degenerate)
+    run_case("degenerate input: " + d.name, [&d]() {
+      validate_surface(d.surface, "degenerate");
+      const PDM::Polyhedral_mesh_3 m = mesh(d.surface, d.size);
+      Mesh_stats st = check_mesh(m, d.surface, true);
+      also(st, [&]() { check_with_openfoam(m, "degenerate"); });
+      return require(st, describe(st));
+    });
 
   // (3) surfaces built here
   const PDM::Triangle_surface_3 octant =

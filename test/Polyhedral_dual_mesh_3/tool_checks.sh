@@ -18,7 +18,11 @@
 #   * the open surface external/halftunnel.off is refused (non-zero exit, a message
 #     containing "open", no output directory left behind);
 #   * a non-existent input file and an empty input file are refused (non-zero exit).
-# The OpenFOAM parts print SKIP when checkMesh is not on PATH.
+#   * every shared model, meshed with --threads 1, 2 and 4 --binary: byte-identical cases;
+#   * --points (a lattice: its boxes), --region (the cellZone's name), --pipeline general,
+#     --concave none (concave cells), --min-size and --feature-angle each change what
+#     they should; exit codes 1 (bad input), 2 (bad usage), 3 (meshing failed) told apart.
+# The OpenFOAM parts print SKIP when checkMesh is not on PATH (FAIL with CI=true).
 # Prints "N passed, M failed" last; exits non-zero if any check failed.
 # Set KEEP=1 to keep the temporary directory.
 set -euo pipefail
@@ -34,7 +38,8 @@ passed=0
 failed=0
 pass() { passed=$((passed + 1)); echo "PASS: $*"; }
 fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
-skip() { echo "SKIP: $*"; }
+# In CI (CI=true) nothing may be skipped: a missing checkMesh or model fails the run.
+skip() { if [ "${CI:-}" = true ]; then fail "$* (CI=true: nothing may be skipped)"; else echo "SKIP: $*"; fi; }
 
 # Show the end of a log after a failure.
 show() { sed -e 's/^/    | /' "$1" | tail -n 20; }
@@ -212,6 +217,114 @@ if [ $rc -eq 0 ] && [ -f "$out/constant/polyMesh/faces" ] && grep -q 'nothing to
     pass "box --baffles: written unchanged ($(grep -m 1 'nothing to baffle' "$log"))"
 else
     fail "box --baffles: exit $rc, or no case, or no note"; show "$log"
+fi
+
+# ---------------------------------------------------------------------------
+# Determinism: the same bytes for 1, 2 and 4 threads, on every shared model
+# ---------------------------------------------------------------------------
+for spec in box:0.1 cavityClipped:0.1 octantCutSphere:0.2 octantCutSphereBlockMerge:0.2 \
+            mergedChecks:0.25 mergedPipes:0.2; do
+    m="${spec%%:*}"; size="${spec#*:}"
+    in="$SHARED/geometry/$m/$m.stl"
+    if [ ! -f "$in" ]; then fail "$m: input $in does not exist"; continue; fi
+    ok=1
+    for n in 1 2 4; do
+        rc=0
+        "$TOOL" "$in" -o "$tmp/det_${m}_$n" --size "$size" --threads $n --binary --quiet \
+            >"$tmp/det_${m}_$n.log" 2>&1 || rc=$?
+        if [ $rc -ne 0 ]; then ok=0; fail "$m --threads $n: exit $rc"; show "$tmp/det_${m}_$n.log"; fi
+    done
+    [ $ok = 1 ] || continue
+    if diff -r "$tmp/det_${m}_1" "$tmp/det_${m}_2" >/dev/null && diff -r "$tmp/det_${m}_1" "$tmp/det_${m}_4" >/dev/null; then
+        pass "$m --size $size: the same bytes on 1, 2 and 4 threads ($(tool_cells "$tmp/det_${m}_1.log") cells)"
+    else
+        fail "$m --size $size: the cases differ between 1, 2 and 4 threads: $(diff -rq "$tmp/det_${m}_1" "$tmp/det_${m}_4" | head -n 3 | tr '\n' ' ')"
+    fi
+done
+
+# ---------------------------------------------------------------------------
+# Options: each one changes what it should
+# ---------------------------------------------------------------------------
+# run NAME ARGS...: the tool's exit code in $rc, its output in $tmp/NAME.log
+run() { local name="$1"; shift; rc=0; "$TOOL" "$@" >"$tmp/$name.log" 2>&1 || rc=$?; }
+summary() { sed -n 's/^polydual_mesh: .*: .*\b'"$2"'=\([0-9.e+-]*\).*/\1/p' "$tmp/$1.log"; }
+
+# --points: a 5^3 lattice with its boundary points gives its 125 boxes
+pts="$tmp/lattice.xyz"
+awk 'BEGIN { for(i = 0; i <= 4; i++) for(j = 0; j <= 4; j++) for(k = 0; k <= 4; k++) print i / 4, j / 4, k / 4 }' >"$pts"
+run points "$SHARED/geometry/box/box.stl" -o "$tmp/points" --points "$pts" --size 0.25 --quiet
+if [ $rc -eq 0 ] && [ "$(summary points cells)" = 125 ]; then
+    pass "--points: a 5^3 lattice with its boundary gives its 125 cells"
+else
+    fail "--points: exit $rc, $(summary points cells) cells instead of 125"; show "$tmp/points.log"
+fi
+
+# --region: the cellZone takes the name of the region holding the point
+run region "$SHARED/geometry/mergedChecks/mergedChecks.stl" -o "$tmp/region" --size 0.25 \
+    --region inner=0.5,0.5,0.5 --region outer=2.5,1.5,0.5 --quiet
+if [ $rc -eq 0 ] && grep -q '^inner$' "$tmp/region/constant/polyMesh/cellZones" \
+   && grep -q '^outer$' "$tmp/region/constant/polyMesh/cellZones"; then
+    pass "--region: cellZones inner and outer"
+else
+    fail "--region: exit $rc, cellZones: $(grep -E '^[a-z]' "$tmp/region/constant/polyMesh/cellZones" 2>/dev/null | tr '\n' ' ')"
+    show "$tmp/region.log"
+fi
+
+# --pipeline general: TetGen pieces, a valid mesh of the same volume
+run general "$SHARED/geometry/cavityClipped/cavityClipped.stl" -o "$tmp/general" --size 0.2 --pipeline general --quiet
+if [ $rc -eq 0 ] && [ -n "$(summary general cells)" ] && [ "$(summary general concaveCells)" = 0 ]; then
+    pass "--pipeline general: $(summary general cells) cells, none concave"
+else
+    fail "--pipeline general: exit $rc"; show "$tmp/general.log"
+fi
+
+# --concave none: the cells at the concave edges stay concave
+run concave "$SHARED/geometry/cavityClipped/cavityClipped.stl" -o "$tmp/concave" --size 0.1 --concave none --quiet
+if [ $rc -eq 0 ] && [ "$(summary concave concaveCells)" -gt 0 ]; then
+    pass "--concave none: $(summary concave concaveCells) concave cells (0 with the cut)"
+else
+    fail "--concave none: exit $rc, concave cells '$(summary concave concaveCells)'"; show "$tmp/concave.log"
+fi
+
+# --min-size: uniform spacing (--min-size H) gives fewer cells than the graded default
+pipes="$SHARED/geometry/mergedPipes/mergedPipes.stl"
+run graded "$pipes" -o "$tmp/graded" --size 0.2 --quiet
+run uniform "$pipes" -o "$tmp/uniform" --size 0.2 --min-size 0.2 --quiet
+g="$(summary graded cells)"; u="$(summary uniform cells)"
+if [ -n "$g" ] && [ -n "$u" ] && [ "$u" -lt "$g" ]; then
+    pass "--min-size: mergedPipes --size 0.2 graded $g cells, --min-size 0.2 $u cells"
+else
+    fail "--min-size: graded '$g' cells, uniform '$u' cells"; show "$tmp/uniform.log"
+fi
+
+# --feature-angle: a smaller angle finds more model edges on the faceted sphere
+sphere="$SHARED/geometry/octantCutSphere/octantCutSphere.stl"
+edges() { sed -n 's/.* \([0-9]*\) model edges.*/\1/p' "$tmp/$1.log" | head -n 1; }
+run angle30 "$sphere" -o "$tmp/angle30" --size 0.2
+run angle5 "$sphere" -o "$tmp/angle5" --size 0.2 --feature-angle 5
+a="$(edges angle30)"; b="$(edges angle5)"
+if [ -n "$a" ] && [ -n "$b" ] && [ "$b" -gt "$a" ]; then
+    pass "--feature-angle: 30 degrees $a model edges, 5 degrees $b"
+else
+    fail "--feature-angle: 30 degrees '$a' model edges, 5 degrees '$b'"; show "$tmp/angle5.log"
+fi
+
+# exit codes: 2 bad usage, 1 bad input, 3 meshing failed; nothing left behind
+run usage "$SHARED/geometry/box/box.stl" -o "$tmp/usage" --no-such-option
+r2=$rc
+run badsize "$SHARED/geometry/box/box.stl" -o "$tmp/badsize" --size -1
+r2b=$rc
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$tmp/open.off"
+run badinput "$tmp/open.off" -o "$tmp/badinput"
+r1=$rc
+printf '0.5 0.5 0.5\n0 0 0.5\n' >"$tmp/few.xyz"
+run failed "$SHARED/geometry/box/box.stl" -o "$tmp/failed" --points "$tmp/few.xyz" --size 0.25
+r3=$rc
+left="$(ls -d "$tmp/usage" "$tmp/badsize" "$tmp/badinput" "$tmp/failed" 2>/dev/null | tr '\n' ' ' || true)"
+if [ $r2 = 2 ] && [ $r2b = 2 ] && [ $r1 = 1 ] && [ $r3 = 3 ] && [ -z "$left" ]; then
+    pass "exit codes: unknown option 2, --size -1 2, open surface 1, non-conforming points 3; nothing left behind"
+else
+    fail "exit codes: unknown option $r2, --size -1 $r2b (expected 2), open surface $r1 (1), non-conforming points $r3 (3); left: ${left:-nothing}"
 fi
 
 # ---------------------------------------------------------------------------

@@ -155,8 +155,8 @@ private:
     }
     if(flat > 0)
       throw Needs_general_pipeline(std::to_string(flat) + " model edges bend by less than the feature angle (" +
-                                  std::to_string(feature_angle) + " deg): the surface is curved, and only "
-                                  "planar model faces are supported in this version");
+                                  std::to_string(feature_angle) + " deg): the surface is curved, and the planar "
+                                  "pipeline takes planar model faces only (the crust pipeline, the default, takes it)");
   }
 
   void build_vertex_triangles()
@@ -175,7 +175,7 @@ private:
         auto it = edge_triangles_.emplace(key, std::array<std::size_t, 2>{{std::size_t(-1), std::size_t(-1)}}).first;
         if(it->second[a < b ? 0 : 1] != std::size_t(-1))
           throw Needs_general_pipeline("the surface has internal surfaces (edges shared by more than two triangles): "
-                                      "several regions are not supported yet");
+                                      "the planar pipeline takes one region only (the crust pipeline, the default, takes several)");
         it->second[a < b ? 0 : 1] = t;
       }
     for(const auto& e : edge_triangles_)

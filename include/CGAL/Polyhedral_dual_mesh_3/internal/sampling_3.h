@@ -369,7 +369,7 @@ private:
         for(int i = i0; i <= i1; ++i) {
           const double x = (i + sx) * h_, y = (j + 0.25) * dy;
           if(!in_triangle(X, Y, x, y)) continue;
-          const std::int64_t key = (std::int64_t(i) << 32) ^ std::int64_t(std::uint32_t(j));
+          const std::int64_t key = std::int64_t((std::uint64_t(std::uint32_t(i)) << 32) ^ std::uint32_t(j));
           if(!seen.insert(key).second) continue;
           const Vec p{{o[0] + x * u[0] + y * w[0], o[1] + x * u[1] + y * w[1], o[2] + x * u[2] + y * w[2]}};
           if(q_.distance_to_edges(Surface_queries::Point_3(p[0], p[1], p[2])) >= face_margin * h_)

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# sanitize.sh -- build the unit tests with AddressSanitizer and UndefinedBehaviorSanitizer
+# (-DPDM3_SANITIZE=ON, in build-sanitize/) and run them; any report fails the run.
+# Run by .ci/run after scripts/test.sh. Needs the packages of scripts/install-deps.sh.
+# The tests run at their normal sizes (about 10 times slower than in Release).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPDM3_SANITIZE=ON \
+      -DPDM3_SHARED_DIR="$(pwd)/../shared" >/dev/null
+cmake --build build-sanitize -j2 --target unit_tests
+# ASan stops at its first report; UBSan reports every one and goes on: both fail the run
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=0"
+geometry="$(pwd)/../shared/geometry"
+status=0
+for t in test_io_and_quality test_dual_mesh; do
+    log="build-sanitize/$t.log"
+    rc=0
+    build-sanitize/bin/$t "$geometry" >"$log" 2>&1 || rc=$?
+    reports=$(grep -c "runtime error:" "$log" || true)
+    if [ $rc -ne 0 ] || [ "$reports" -gt 0 ]; then
+        status=1
+        echo "sanitize.sh: $t: exit $rc, $reports UBSan reports (log: $log)"
+        grep -E "runtime error:|ERROR: (Address|Leak)Sanitizer|^FAIL" "$log" | sort | uniq -c | head -n 20
+    else
+        echo "sanitize.sh: $t: clean ($(tail -n 1 "$log"))"
+    fi
+done
+exit $status
