@@ -2,7 +2,7 @@
 # sanitize.sh -- build the unit tests with AddressSanitizer and UndefinedBehaviorSanitizer
 # (-DPDM3_SANITIZE=ON, in build-sanitize/) and run them; any report fails the run.
 # Run by .ci/run after scripts/test.sh. Needs the packages of scripts/install-deps.sh.
-# The tests run at their normal sizes (about 10 times slower than in Release).
+# The tests run at their normal sizes: about 10 minutes for test_dual_mesh on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

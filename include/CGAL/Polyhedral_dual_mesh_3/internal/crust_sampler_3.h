@@ -119,19 +119,34 @@ public:
   {
     struct Corner { Vec q; std::array<int, 3> on; };
     std::vector<Corner> corners;
+    // Ball i's triples (i, a, b), i < a < b, all three overlapping: the b of each a are
+    // found among a's own neighbours (marked if they are i's), not among all of i's: a
+    // large ball among many small ones (fine features, noisy scans) has thousands of
+    // neighbours, of which a small one overlaps a few. The triples come in the same
+    // order as from the pairs of i's sorted neighbours.
     collect_in_order(threads, balls_.size(), 256, [&](std::size_t i, std::vector<Corner>& out) {
-      std::vector<int> near;
+      thread_local std::vector<char> is_near;
+      thread_local std::vector<int> near, with_a;
+      if(is_near.size() < balls_.size()) is_near.assign(balls_.size(), 0);
+      near.clear();
       grid_.for_each_near(balls_[i].c, balls_[i].r, [&](int j) { if(std::size_t(j) > i && overlaps(int(i), j)) near.push_back(j); });
       std::sort(near.begin(), near.end());
-      for(std::size_t a = 0; a < near.size(); ++a)
-        for(std::size_t b = a + 1; b < near.size(); ++b) {
-          if(!overlaps(near[a], near[b])) continue;
+      for(int j : near) is_near[std::size_t(j)] = 1;
+      for(int a : near) {
+        with_a.clear();
+        grid_.for_each_near(balls_[std::size_t(a)].c, balls_[std::size_t(a)].r, [&](int b) {
+          if(b > a && is_near[std::size_t(b)] && overlaps(a, b)) with_a.push_back(b);
+        });
+        std::sort(with_a.begin(), with_a.end());
+        for(int b : with_a) {
           Vec p[2];
-          if(!sphere_triple(balls_[i], balls_[std::size_t(near[a])], balls_[std::size_t(near[b])], p)) continue;
-          const std::array<int, 3> on{{int(i), near[a], near[b]}};
+          if(!sphere_triple(balls_[i], balls_[std::size_t(a)], balls_[std::size_t(b)], p)) continue;
+          const std::array<int, 3> on{{int(i), a, b}};
           for(const Vec& q : p)
             if(!covered(q, on)) out.push_back({q, on});
         }
+      }
+      for(int j : near) is_near[std::size_t(j)] = 0;
     }, corners);
     Seed_set set(seed_merge * size_.finest());
     for(const Corner& c : corners) set.insert(c.q, c.on);

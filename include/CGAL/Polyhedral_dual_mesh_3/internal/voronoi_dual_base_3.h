@@ -907,9 +907,13 @@ protected:
     if(merge_mode == Merge::EDGES) return collapse_short_edges(rep, tol);
     if(merge_mode == Merge::EQUAL) return merge_equal_points(rep);
     std::unordered_map<std::uint64_t, std::vector<int> > grid;
+    auto cell = [&](double v) {     // a tolerance of 0 (exact merging) gives inf or 0/0: clamped
+      const double c = std::floor(v / tol);
+      if(!(c == c)) return std::int64_t(0);
+      return c >= 0x1p62 ? std::int64_t(1) << 62 : c <= -0x1p62 ? -(std::int64_t(1) << 62) : std::int64_t(c);
+    };
     auto key = [&](const std::array<double, 3>& p, int dx, int dy, int dz) {
-      const std::int64_t x = std::int64_t(std::floor(p[0] / tol)) + dx, y = std::int64_t(std::floor(p[1] / tol)) + dy,
-                         z = std::int64_t(std::floor(p[2] / tol)) + dz;
+      const std::int64_t x = cell(p[0]) + dx, y = cell(p[1]) + dy, z = cell(p[2]) + dz;
       return std::uint64_t(x) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(z) * 0x165667B19E3779F9ull;
     };
     // Only points with another point within tol can merge, and only with such a
