@@ -680,8 +680,7 @@ PDM::Polyhedral_mesh_3 mesh(const PDM::Triangle_surface_3& s, double size,
 
 PDM::Triangle_surface_3 moved(PDM::Triangle_surface_3 s, double offset, double scale)
 {
-  for(Vec& p : s.points)
-    for(double& x : p) x = x * scale + offset;
+  transform(s, 0, 0, 0, scale, {{offset, offset, offset}});
   return s;
 }
 

@@ -606,19 +606,27 @@ inline std::size_t weld_nearly_equal_points(const Triangle_surface_3& s, std::ve
   const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1])
                                     + (hi[2] - lo[2]) * (hi[2] - lo[2]));
   const double tol = std::max(1e-12 * diagonal, 4 * std::numeric_limits<double>::epsilon() * magnitude);
-  std::vector<std::size_t> order;     // the distinct points, by x
+  // the distinct points swept along a generic direction (the points of a model plane
+  // share x, not this height): points within tol on every axis are within 2.33 tol of
+  // height, plus its rounding
+  std::vector<std::pair<double, std::size_t> > by_height;
   for(std::size_t i = 0; i < n; ++i)
-    if(representative[i] == i) order.push_back(i);
-  std::sort(order.begin(), order.end(), [&s](std::size_t a, std::size_t b) { return s.points[a][0] < s.points[b][0]; });
+    if(representative[i] == i) {
+      const Point_array& p = s.points[i];
+      by_height.emplace_back(p[0] + 0.7548776662466927 * p[1] + 0.5698402909980532 * p[2], i);
+    }
+  std::sort(by_height.begin(), by_height.end());
+  const double window = 2.33 * tol + 8 * std::numeric_limits<double>::epsilon() * 2.33 * magnitude;
   Union_find groups(n);
-  for(std::size_t i = 0; i < order.size(); ++i)
-    for(std::size_t j = i + 1; j < order.size() && s.points[order[j]][0] - s.points[order[i]][0] <= tol; ++j) {
-      const Point_array &p = s.points[order[i]], &q = s.points[order[j]];
-      if(std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol) groups.unite(order[i], order[j]);
+  for(std::size_t i = 0; i < by_height.size(); ++i)
+    for(std::size_t j = i + 1; j < by_height.size() && by_height[j].first - by_height[i].first <= window; ++j) {
+      const Point_array &p = s.points[by_height[i].second], &q = s.points[by_height[j].second];
+      if(std::abs(p[0] - q[0]) <= tol && std::abs(p[1] - q[1]) <= tol && std::abs(p[2] - q[2]) <= tol)
+        groups.unite(by_height[i].second, by_height[j].second);
     }
   std::size_t welded = 0;
-  for(std::size_t i : order)
-    if(groups.find(i) != i) ++welded;
+  for(const auto& h : by_height)
+    if(groups.find(h.second) != h.second) ++welded;
   for(std::size_t i = 0; i < n; ++i) representative[i] = groups.find(representative[i]);
   return welded;
 }
