@@ -336,8 +336,21 @@ inline std::filesystem::path unused_sibling(const std::filesystem::path& base, c
   }
 }
 
+/// Whether `dir` holds the VTK output of an earlier run: `VTK/mesh.vtu`, or
+/// `VTK/R/mesh.vtu` for regions R.
+inline bool holds_vtk_output(const std::filesystem::path& dir)
+{
+  std::error_code ec;
+  const std::filesystem::path vtk = dir / "VTK";
+  if(std::filesystem::exists(vtk / "mesh.vtu", ec)) return true;
+  if(!std::filesystem::is_directory(vtk, ec)) return false;
+  for(const auto& entry : std::filesystem::directory_iterator(vtk, ec))
+    if(std::filesystem::exists(entry.path() / "mesh.vtu", ec)) return true;
+  return false;
+}
+
 /// Whether `dir` may be replaced: absent, empty, or holding an OpenFOAM case (or the
-/// VTK/ files of an earlier run).
+/// VTK output of an earlier run).
 inline bool is_replaceable_case(const std::filesystem::path& dir)
 {
   std::error_code ec;
@@ -346,7 +359,7 @@ inline bool is_replaceable_case(const std::filesystem::path& dir)
   if(std::filesystem::is_empty(dir, ec)) return true;
   return std::filesystem::exists(dir / "constant" / "polyMesh", ec)
       || std::filesystem::exists(dir / "system" / "controlDict", ec)
-      || std::filesystem::exists(dir / "VTK", ec);
+      || holds_vtk_output(dir);
 }
 
 /// Swaps the directories `a` and `b` in one step (Linux renameat2 RENAME_EXCHANGE);
