@@ -18,7 +18,8 @@
 #   * the open surface external/halftunnel.off is refused (non-zero exit, a message
 #     containing "open", no output directory left behind);
 #   * a non-existent input file and an empty input file are refused (non-zero exit).
-#   * every shared model, meshed with --threads 1, 2 and 4 --binary: byte-identical cases;
+#   * every shared model, meshed with --threads 1, 2 and 4 --binary: byte-identical cases
+#     (box and cavityClipped also with more than 20,000 sites: a parallel Delaunay);
 #   * --points (a lattice: its boxes), --region (the cellZone's name), --pipeline general,
 #     --concave none (concave cells), --min-size and --feature-angle each change what
 #     they should; exit codes 1 (bad input), 2 (bad usage), 3 (meshing failed) told apart.
@@ -220,10 +221,11 @@ else
 fi
 
 # ---------------------------------------------------------------------------
-# Determinism: the same bytes for 1, 2 and 4 threads, on every shared model
+# Determinism: the same bytes for 1, 2 and 4 threads, on every shared model; the
+# planar ones also above 20,000 sites, where the sites are inserted on threads
 # ---------------------------------------------------------------------------
 for spec in box:0.1 cavityClipped:0.1 octantCutSphere:0.2 octantCutSphereBlockMerge:0.2 \
-            mergedChecks:0.25 mergedPipes:0.2; do
+            mergedChecks:0.25 mergedPipes:0.2 box:0.03 cavityClipped:0.03; do
     m="${spec%%:*}"; size="${spec#*:}"
     in="$SHARED/geometry/$m/$m.stl"
     if [ ! -f "$in" ]; then fail "$m: input $in does not exist"; continue; fi

@@ -44,10 +44,16 @@ namespace internal {
 /// faces: each site's Voronoi cell (from CGAL's Delaunay triangulation, exact
 /// predicates) cut by exact planes to the convex pieces of the domain's local
 /// cone at the site.
+#ifdef CGAL_LINKED_WITH_TBB
+typedef Parallel_tag Dual_builder_concurrency_tag;
+#else
+typedef Sequential_tag Dual_builder_concurrency_tag;
+#endif
+
 template <class EK>
-class Dual_builder_3 : public Voronoi_dual_base_3<EK>
+class Dual_builder_3 : public Voronoi_dual_base_3<EK, Dual_builder_concurrency_tag>
 {
-  typedef Voronoi_dual_base_3<EK> Base;
+  typedef Voronoi_dual_base_3<EK, Dual_builder_concurrency_tag> Base;
 public:
   typedef typename Base::DT DT;
   typedef typename Base::Vertex_handle Vertex_handle;
@@ -60,7 +66,11 @@ public:
 
   Dual_builder_3(const Domain_3<EK>& d, const std::vector<Site>& sites,
                  const std::vector<std::vector<Cone<EK> > >& pieces)
-    : Base(sites), d_(d), pieces_(pieces) {}
+    : Base(sites), d_(d), pieces_(pieces)
+  {
+    // the storage order of a parallel insertion varies from run to run
+    this->canonical_cell_order = this->canonical_stars = Base::parallel_insertion;
+  }
 
   bool merge_pieces = false;     // one cell per site: concave cells are kept (--concave none)
 
@@ -186,7 +196,8 @@ private:
       thread_local Star st;     // reused: its vectors keep their room
       star(handle_[s], st);
       if(is_fast(s, st)) build_voronoi_cell(s, st, out);
-      else for(std::size_t p = 0; p < pieces_[s].size(); ++p) build_cell(s, p, box, st, out);
+      else if(!(is_face_site(s, st) && build_face_site_cell(s, st, out)))
+        for(std::size_t p = 0; p < pieces_[s].size(); ++p) build_cell(s, p, box, st, out);
     } catch(...) {
       out.error = std::current_exception();
     }
@@ -265,7 +276,17 @@ private:
     }
     for(Cell_handle c : st.cells)
       if(c->has_vertex(nb[0]) && c->has_vertex(nb[1]) && c->has_vertex(nb[2])) return c;
+    // Cospherical sites: v is a vertex of the Voronoi face of edge (site, nb[0]), so
+    // the circumcentre of a cell around that edge; it is the cell whose sphere passes
+    // through nb[1] and nb[2] too (four affinely independent sites: one sphere).
     for(Cell_handle c : st.cells) {
+      if(!vx.by_planes || dt_.is_infinite(c) || !c->has_vertex(nb[0])) continue;
+      bool through = true;
+      for(int k = 1; k < 3 && through; ++k)
+        through = c->has_vertex(nb[k]) || dt_.side_of_sphere(c, nb[k]->point()) == ON_BOUNDARY;
+      if(through) return c;
+    }
+    for(Cell_handle c : st.cells) {     // not reached (kept as the exact definition)
       if(dt_.is_infinite(c)) continue;
       const EPoint cc = EK().construct_circumcenter_3_object()(this->epoint(c->vertex(0)->info()), this->epoint(c->vertex(1)->info()),
                                                               this->epoint(c->vertex(2)->info()), this->epoint(c->vertex(3)->info()));
@@ -338,6 +359,149 @@ private:
       const typename DT::Edge e(first, first->index(v), first->index(w));
       if(this->voronoi_polygon(e, v, w, number, cells, ids)) out.flat.add(ids.data(), ids.size(), c1, u.first);
     }
+  }
+
+  // ---- sites on one model plane ----------------------------------------------
+  // A site whose cone is one model plane and none of whose neighbours is split:
+  // its cell is its Voronoi cell clipped by the plane, read off the triangulation.
+  // Each Voronoi face (the ring of Delaunay cells around an edge, an infinite cell
+  // standing for the point at infinity of its ray) is clipped by the plane; the
+  // edges the clipped faces have on the plane close the cap. The polytope would
+  // give the same cell, at many more exact constructions.
+  bool is_face_site(std::size_t s, const Star& st) const
+  {
+    if(!this->canonical_stars || pieces_[s].size() != 1 || pieces_[s][0].size() != 1 ||
+       pieces_[s][0][0].label.kind != Plane_label::MODEL)
+      return false;
+    for(const auto& a : st.adj)
+      if(!dt_.is_infinite(a.first) && pieces_[a.first->info()].size() != 1) return false;
+    return true;
+  }
+
+  // Where a Delaunay cell's dual lies against the plane: its circumcentre's side, or
+  // for an infinite cell the side its ray goes to (0: parallel).
+  int side_of_dual(Cell_handle c, const typename EK::Plane_3& h) const
+  {
+    const int inf = dt_.is_infinite(c) ? c->index(dt_.infinite_vertex()) : -1;
+    if(inf < 0) {
+      const EPoint cc = EK().construct_circumcenter_3_object()(this->epoint(c->vertex(0)->info()), this->epoint(c->vertex(1)->info()),
+                                                              this->epoint(c->vertex(2)->info()), this->epoint(c->vertex(3)->info()));
+      return int(h.oriented_side(cc));
+    }
+    const Vertex_handle a = c->vertex((inf + 1) & 3), b = c->vertex((inf + 2) & 3), d = c->vertex((inf + 3) & 3);
+    const Cell_handle in = c->neighbor(inf);
+    const Vertex_handle q = in->vertex(in->index(c));
+    const int o = int(CGAL::orientation(a->point(), b->point(), d->point(), q->point()));     // q inside the hull
+    const EPoint pa = this->epoint(a->info()), pb = this->epoint(b->info()), pd = this->epoint(d->info());
+    const auto n = CGAL::cross_product(pb - pa, pd - pa);
+    return -o * int(CGAL::sign(n * h.orthogonal_vector()));
+  }
+
+  bool build_face_site_cell(std::size_t s, const Star& st, Site_out& out) const
+  {
+    const Constraint<EK>& h = pieces_[s][0][0];
+    const Vertex_handle v = handle_[s];
+    const std::size_t c1 = cell_id(s, 0);
+    thread_local std::vector<signed char> side;     // of st.cells, by position (sorted by index)
+    side.resize(st.cells.size());
+    for(std::size_t i = 0; i < st.cells.size(); ++i) {
+      side[i] = static_cast<signed char>(side_of_dual(st.cells[i], h.plane));
+      if(side[i] <= 0 && dt_.is_infinite(st.cells[i])) return false;     // unbounded: the polytope says so
+    }
+    auto side_of = [&](Cell_handle c) {
+      const auto it = std::lower_bound(st.cells.begin(), st.cells.end(), c,
+                                       [](Cell_handle x, Cell_handle y) { return x->info() < y->info(); });
+      return int(side[std::size_t(it - st.cells.begin())]);
+    };
+    const std::size_t verts0 = out.verts.size(), points0 = out.points.size(), faces0 = out.faces.size();
+    auto undo = [&] {
+      out.verts.resize(verts0);
+      out.points.resize(points0);
+      out.faces.resize(faces0);
+      return false;
+    };
+    thread_local std::vector<std::pair<std::pair<std::size_t, std::size_t>, int> > crossings;   // by the other two sites
+    thread_local std::vector<std::pair<int, int> > cap;     // the faces' edges on the plane, reversed
+    thread_local std::vector<Cell_handle> ring;
+    thread_local std::vector<std::pair<int, bool> > poly;   // vertex, on the plane
+    crossings.clear();
+    cap.clear();
+    auto crossing = [&](Vertex_handle w, Vertex_handle x) {
+      const std::pair<std::size_t, std::size_t> k = std::minmax(w->info(), x->info());
+      for(const auto& c : crossings) if(c.first == k) return c.second;
+      const typename EK::Plane_3 bw = EK().construct_bisector_3_object()(this->epoint(w->info()), this->epoint(s));
+      const typename EK::Plane_3 bx = EK().construct_bisector_3_object()(this->epoint(x->info()), this->epoint(s));
+      const auto r = CGAL::intersection(h.plane, bw, bx);
+      const EPoint* p = r ? boost::get<EPoint>(&*r) : nullptr;
+      if(p == nullptr) return -1;
+      Vertex_key key;
+      key.add_site(s);
+      key.add_site(w->info());
+      key.add_site(x->info());
+      key.add_plane(std::uint64_t(h.label.id), 1);
+      const int id = add_point_vref(out, Vref::PLANES, *p, false, key.key());
+      crossings.emplace_back(k, id);
+      return id;
+    };
+    for(const auto& a : st.adj) {
+      const Vertex_handle w = a.first;
+      if(dt_.is_infinite(w)) continue;
+      ring.clear();
+      auto cc = dt_.incident_cells(typename DT::Edge(a.second, a.second->index(v), a.second->index(w))), done = cc;
+      do { ring.push_back(cc); } while(++cc != done);
+      const std::size_t m = ring.size();
+      std::size_t f = 0;
+      while(f < m && dt_.is_infinite(ring[f])) ++f;
+      if(f == m) return undo();
+      if(!this->turns_positively(ring[f], ring[(f + 1) % m], v, w)) std::reverse(ring.begin(), ring.end());
+      poly.clear();
+      auto push = [&](int id, bool on) { if(poly.empty() || poly.back().first != id) poly.emplace_back(id, on); };
+      for(std::size_t i = 0; i < m; ++i) {
+        const Cell_handle c = ring[i], n = ring[(i + 1) % m];
+        const int sc = side_of(c), sn = side_of(n);
+        if(sc <= 0) push(-int(cell_class_[c->info()]) - 1, sc == 0);
+        if(sc * sn < 0) {
+          Vertex_handle x;      // the third site of the facet c and n share
+          for(int j = 0; j < 4; ++j) {
+            const Vertex_handle y = c->vertex(j);
+            if(y != v && y != w && n->has_vertex(y)) x = y;
+          }
+          if(x == Vertex_handle() || dt_.is_infinite(x)) return undo();
+          const int id = crossing(w, x);
+          if(id < 0) return undo();
+          push(id, true);
+        }
+      }
+      while(poly.size() > 1 && poly.front().first == poly.back().first) poly.pop_back();
+      if(poly.size() < 3) continue;
+      std::size_t on = 0, at = 0;
+      for(std::size_t i = 0; i < poly.size(); ++i) if(poly[i].second) { ++on; at = i; }
+      if(on > 2) return undo();
+      if(on == 2) {     // adjacent on a convex face: the edge (A, B) in face order
+        const std::size_t b = poly[(at + 1) % poly.size()].second ? (at + 1) % poly.size() : at;
+        const std::size_t a0 = (b + poly.size() - 1) % poly.size();
+        if(!poly[a0].second) return undo();
+        cap.emplace_back(poly[b].first, poly[a0].first);
+      }
+      const std::size_t c2 = cell_id(w->info(), 0);
+      if(c2 > c1) {
+        Raw_face rf{{}, c1, std::ptrdiff_t(c2), 0};
+        for(const auto& p : poly) rf.vertices.push_back(p.first);
+        out.faces.push_back(std::move(rf));
+      }
+    }
+    if(cap.size() < 3) return undo();
+    Raw_face rf{{}, c1, -1, d_.faces[std::size_t(h.label.id)].patch};
+    int at = cap[0].first;
+    for(std::size_t k = 0; k < cap.size(); ++k) {     // one cycle through every edge
+      const auto next = std::find_if(cap.begin(), cap.end(), [at](const std::pair<int, int>& e) { return e.first == at; });
+      if(next == cap.end() || std::find(rf.vertices.begin(), rf.vertices.end(), at) != rf.vertices.end()) return undo();
+      rf.vertices.push_back(at);
+      at = next->second;
+    }
+    if(at != cap[0].first) return undo();
+    out.faces.push_back(std::move(rf));
+    return true;
   }
 
   [[noreturn]] void throw_unbounded(std::size_t s) const

@@ -34,6 +34,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -87,15 +88,23 @@ struct Flat_faces
 /// Voronoi vertices named by their class of cospherical Delaunay cells, the
 /// Voronoi polygon of a Delaunay edge, T-vertex insertion and the assembly of
 /// the raw faces into an OpenFOAM-ordered `Polyhedral_mesh_3`.
-template <class EK>
+///
+/// With `ConcurrencyTag` = `Parallel_tag` the sites are inserted on `threads` threads
+/// (CGAL's parallel triangulation, a grid of locks). The triangulation is the same
+/// as the sequential one (CGAL's symbolic perturbation makes it unique even where
+/// sites are cospherical), but it is stored in another order: the cells are then
+/// numbered by their sites and stars are read in that order (`canonical_cell_order`,
+/// `canonical_stars`), so that the mesh does not depend on the number of threads.
+template <class EK, class ConcurrencyTag = Sequential_tag>
 class Voronoi_dual_base_3
 {
 public:
   typedef Exact_predicates_inexact_constructions_kernel IK;
   typedef Triangulation_vertex_base_with_info_3<std::size_t, IK> Vb;
   typedef Triangulation_cell_base_with_info_3<std::size_t, IK, Delaunay_triangulation_cell_base_3<IK> > Cb;
-  typedef Triangulation_data_structure_3<Vb, Cb> Tds;
+  typedef Triangulation_data_structure_3<Vb, Cb, ConcurrencyTag> Tds;
   typedef Delaunay_triangulation_3<IK, Tds> DT;
+  static constexpr bool parallel_insertion = std::is_same<ConcurrencyTag, Parallel_tag>::value;
   typedef typename DT::Vertex_handle Vertex_handle;
   typedef typename DT::Cell_handle Cell_handle;
   typedef typename EK::Point_3 EPoint;
@@ -120,12 +129,39 @@ public:
     std::vector<std::pair<IK::Point_3, std::size_t> > pts;
     for(std::size_t i = 0; i < sites_.size(); ++i)
       pts.emplace_back(IK::Point_3(sites_[i].point[0], sites_[i].point[1], sites_[i].point[2]), i);
-    dt_.insert(pts.begin(), pts.end());
+    insert_sites(pts);
     handle_.assign(sites_.size(), Vertex_handle());
     for(auto v : dt_.finite_vertex_handles()) handle_[v->info()] = v;
     for(std::size_t i = 0; i < sites_.size(); ++i)
       if(handle_[i] == Vertex_handle()) throw std::logic_error("duplicate site");
     spacing_ = site_spacing();
+  }
+
+  /// Below this many sites the parallel insertion is not worth its locks.
+  std::size_t min_sites_for_parallel_insertion = 20000;
+
+  template <class Points>
+  void insert_sites(Points& pts)
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if constexpr(parallel_insertion) {
+      if(threads != 1 && pts.size() >= min_sites_for_parallel_insertion) {
+        Bbox_3 box;
+        for(const auto& p : pts) box += p.first.bbox();
+        typename DT::Lock_data_structure locks(box, 50);
+        dt_.set_lock_data_structure(&locks);
+        try {
+          internal::in_arena(threads, [&] { dt_.insert(pts.begin(), pts.end()); });
+        } catch(...) {
+          dt_.set_lock_data_structure(nullptr);
+          throw;
+        }
+        dt_.set_lock_data_structure(nullptr);
+        return;
+      }
+    }
+#endif
+    dt_.insert(pts.begin(), pts.end());
   }
 
   /// Cells sharing a circumsphere are one Voronoi vertex (exact in-sphere test).
@@ -191,19 +227,60 @@ public:
 
   void sort_cells_by_sites()
   {
-    typedef std::array<std::size_t, 4> Key;
-    std::vector<std::pair<Key, Cell_handle> > keyed;
+    if(parallel_insertion && dt_.dimension() == 3) sort_cells_by_stars();
+    else sort_cells_globally();
+  }
+
+  /// The four sites of a cell, sorted (the infinite vertex last).
+  std::array<std::size_t, 4> sorted_sites(Cell_handle c) const
+  {
+    std::array<std::size_t, 4> k;
+    for(int i = 0; i < 4; ++i)
+      k[std::size_t(i)] = dt_.is_infinite(c->vertex(i)) ? std::numeric_limits<std::size_t>::max() : c->vertex(i)->info();
+    std::sort(k.begin(), k.end());
+    return k;
+  }
+
+  void sort_cells_globally()
+  {
+    std::vector<std::pair<std::array<std::size_t, 4>, Cell_handle> > keyed;
     keyed.reserve(cell_by_index_.size());
-    for(Cell_handle c : cell_by_index_) {
-      Key k;
-      for(int i = 0; i < 4; ++i)
-        k[std::size_t(i)] = dt_.is_infinite(c->vertex(i)) ? std::numeric_limits<std::size_t>::max() : c->vertex(i)->info();
-      std::sort(k.begin(), k.end());
-      keyed.emplace_back(k, c);
-    }
+    for(Cell_handle c : cell_by_index_) keyed.emplace_back(sorted_sites(c), c);
     std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for(std::size_t i = 0; i < keyed.size(); ++i) cell_by_index_[i] = keyed[i].second;
   }
+
+  /// The same order, on threads and without a global sort: the cells bucketed by
+  /// their smallest site (a counting sort), each bucket sorted by the other sites.
+  void sort_cells_by_stars()
+  {
+    const std::size_t m = cell_by_index_.size(), n = sites_.size();
+    Big_vector<std::size_t> smallest(m);
+    for_each_index(m, [&](std::size_t i) { smallest[i] = sorted_sites(cell_by_index_[i])[0]; }, 4096);
+    Big_vector<std::size_t> begin(n + 1, 0);
+    for(std::size_t i = 0; i < m; ++i) {
+      if(smallest[i] >= n) throw std::logic_error("a Delaunay cell has no finite vertex");
+      ++begin[smallest[i] + 1];
+    }
+    for(std::size_t s = 0; s < n; ++s) begin[s + 1] += begin[s];
+    Big_vector<Cell_handle> bucketed(m);
+    {
+      Big_vector<std::size_t> next(begin.begin(), begin.end() - 1);
+      for(std::size_t i = 0; i < m; ++i) bucketed[next[smallest[i]]++] = cell_by_index_[i];
+    }
+    Big_vector<std::size_t>().swap(smallest);
+    for_each_index(n, [&](std::size_t s) {
+      thread_local std::vector<std::pair<std::array<std::size_t, 4>, Cell_handle> > keyed;
+      keyed.clear();
+      for(std::size_t k = begin[s]; k < begin[s + 1]; ++k) keyed.emplace_back(sorted_sites(bucketed[k]), bucketed[k]);
+      std::sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      for(std::size_t k = begin[s]; k < begin[s + 1]; ++k) bucketed[k] = keyed[k - begin[s]].second;
+    }, 1024);
+    cell_by_index_.swap(bucketed);
+  }
+
+  /// Read stars in the order of the cell numbers and sites, not of the storage.
+  bool canonical_stars = false;
 
   /// Numbers the Voronoi vertex of every finite class up front, in the order of
   /// the classes, its circumcentre computed on `threads` threads: cells built in
@@ -633,6 +710,8 @@ protected:
         st.cells.push_back(next);
       }
     } while(!stack.empty());
+    if(canonical_stars)
+      std::sort(st.cells.begin(), st.cells.end(), [](Cell_handle a, Cell_handle b) { return a->info() < b->info(); });
     char infinite_seen = 0;
     for(Cell_handle c : st.cells) {
       cell_seen[c->info()] = 0;
@@ -646,6 +725,11 @@ protected:
       }
     }
     for(const auto& a : st.adj) if(!dt_.is_infinite(a.first)) site_seen[a.first->info()] = 0;
+    if(canonical_stars)
+      std::sort(st.adj.begin(), st.adj.end(), [this](const auto& a, const auto& b) {
+        const bool ia = dt_.is_infinite(a.first), ib = dt_.is_infinite(b.first);
+        return ia != ib ? ib : (!ia && a.first->info() < b.first->info());
+      });
   }
 
   EPoint epoint(std::size_t s) const
@@ -724,13 +808,16 @@ protected:
   /// its exact circumcentre, rounded, which lies where the Delaunay property says.
   IK::Point_3 circumcenter(Cell_handle c) const
   {
-    const IK::Point_3 &p = c->vertex(0)->point(), &q = c->vertex(1)->point(), &r = c->vertex(2)->point(),
-                      &t = c->vertex(3)->point();
+    int o[4] = {0, 1, 2, 3};     // canonical stars: the vertices by site, as rounding depends on their order
+    if(canonical_stars) std::sort(o, o + 4, [c](int i, int j) { return c->vertex(i)->info() < c->vertex(j)->info(); });
+    const IK::Point_3 &p = c->vertex(o[0])->point(), &q = c->vertex(o[1])->point(), &r = c->vertex(o[2])->point(),
+                      &t = c->vertex(o[3])->point();
     const double den = CGAL::determinant(q.x() - p.x(), q.y() - p.y(), q.z() - p.z(), r.x() - p.x(), r.y() - p.y(),
                                          r.z() - p.z(), t.x() - p.x(), t.y() - p.y(), t.z() - p.z());
     const double l2 = std::max({CGAL::squared_distance(p, q), CGAL::squared_distance(p, r), CGAL::squared_distance(p, t),
                                 CGAL::squared_distance(q, r), CGAL::squared_distance(q, t), CGAL::squared_distance(r, t)});
-    if(std::isfinite(den) && std::abs(den) > 1e-4 * l2 * std::sqrt(l2)) return dt_.dual(c);
+    if(std::isfinite(den) && std::abs(den) > 1e-4 * l2 * std::sqrt(l2))
+      return canonical_stars ? IK().construct_circumcenter_3_object()(p, q, r, t) : dt_.dual(c);
     const EPoint e = EK().construct_circumcenter_3_object()(epoint(c->vertex(0)->info()), epoint(c->vertex(1)->info()),
                                                            epoint(c->vertex(2)->info()), epoint(c->vertex(3)->info()));
     // rounded from the exact value (a lazy number's to_double may stop at a wide interval)
