@@ -22,6 +22,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/scalable_allocator.h>
+#endif
 
 
 #include <algorithm>
@@ -657,6 +660,11 @@ public:
   void release_triangulation()
   {
     dt_.clear();
+#ifdef CGAL_LINKED_WITH_TBB
+    // the parallel triangulation's memory comes from TBB's allocator, which keeps
+    // it for itself: give it back, for the assembly's own vectors
+    if constexpr(parallel_insertion) scalable_allocation_command(TBBMALLOC_CLEAN_ALL_BUFFERS, nullptr);
+#endif
     std::vector<Vertex_handle>().swap(handle_);
     Big_vector<std::size_t>().swap(cell_class_);
     Big_vector<Cell_handle>().swap(cell_by_index_);
