@@ -1251,6 +1251,27 @@ int main(int argc, char** argv)
       return require(st, describe(st) + ", concave model edges " + std::to_string(r.concave_edges));
     });
 
+  // (5b) above 20,000 sites the sites are inserted on threads (CGAL's parallel
+  // triangulation, stored in another order run after run): the same mesh as on one
+  // thread, and a right one (cut pieces at three concave edges, sites on model planes)
+  run_case("parallel insertion: octantRemovedCube size 0.03 on 1 and 2 threads", [&octant]() {
+    PDM::Options o;
+    o.size = 0.03;
+    PDM::Report r;
+    const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(octant, o, &r);
+    Mesh_stats st = check_mesh(m, octant, true);
+    also(st, [&]() { PDM3_CHECK_MSG(r.sites > 20000, std::to_string(r.sites) + " sites: not a parallel insertion"); });
+    for(int run = 0; run < 2; ++run)
+      also(st, [&]() {
+        o.threads = 2;
+        const PDM::Polyhedral_mesh_3 m2 = PDM::polyhedral_dual_mesh_3(octant, o);
+        PDM3_CHECK_MSG(m2.points == m.points && m2.faces == m.faces && m2.owner == m.owner && m2.neighbour == m.neighbour,
+                       "another mesh on two threads");
+      });
+    also(st, [&]() { check_with_openfoam(m, "octantRemovedCube_0.03"); });
+    return require(st, describe(st) + ", " + std::to_string(r.sites) + " sites, the same on two threads twice");
+  });
+
   // (6) bad sizes
   for(double size : {-1.0, std::numeric_limits<double>::quiet_NaN()})
     run_case("bad size " + str(size), [&octant, size]() {
