@@ -83,7 +83,7 @@ const char* usage =
   "                          site order), e.g. to time a triangulation of them\n"
   "  --threads N             threads sampling (crust pipeline), building the cells, their\n"
   "                          cospherical classes and the mesh (planar and crust pipelines;\n"
-  "                          0: all cores; default 1). The mesh is the same for any N\n"
+  "                          0: all cores, the default). The mesh is the same for any N\n"
   "  --quiet                 no progress, only errors and the one-line summary\n"
   "  -h, --help              this text\n"
   "\n"
@@ -133,6 +133,7 @@ PDM::Triangle_surface_3::Region_seed region_seed(const std::string& text)
 Arguments parse(int argc, char** argv)
 {
   Arguments a;
+  a.options.threads = 0;     // all cores: the mesh is the same for any number
   for(int i = 1; i < argc; ++i) {
     const std::string s = argv[i];
     auto value = [&]() -> const char* { if(i + 1 >= argc) usage_error(s + " needs a value"); return argv[++i]; };

@@ -294,7 +294,7 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   report_site_points(builder.triangulation(), options, r);
   builder.release_triangulation();
   std::vector<std::vector<Cone<EK> > >().swap(pieces);
-  Polyhedral_mesh_3 mesh = builder.assemble(surface.patch_names);
+  Polyhedral_mesh_3 mesh = builder.assemble_once(surface.patch_names);
   mesh.region_names = {"region0"};
   for(const auto& seed : surface.region_seeds) {      // one region: the seeds name it
     if(!queries.is_inside(Surface_queries::Point_3(seed.point[0], seed.point[1], seed.point[2])))

@@ -337,6 +337,24 @@ public:
   Polyhedral_mesh_3 assemble(const std::vector<std::string>& patch_names,
                              const std::vector<std::string>& zone_names = {}) const
   {
+    return assemble(patch_names, zone_names, [] {});
+  }
+
+  /// The same, once: the raw faces are released as soon as they have become output
+  /// faces, before the mesh's own lists are made (a lower peak).
+  Polyhedral_mesh_3 assemble_once(const std::vector<std::string>& patch_names,
+                                  const std::vector<std::string>& zone_names = {})
+  {
+    return assemble(patch_names, zone_names, [this] {
+      std::vector<Raw_face>().swap(faces_);
+      flat_ = Flat_faces();
+    });
+  }
+
+  template <class Release>
+  Polyhedral_mesh_3 assemble(const std::vector<std::string>& patch_names, const std::vector<std::string>& zone_names,
+                             const Release& release_raw_faces) const
+  {
     const std::vector<std::size_t> cell_map = dense_cells();
     if(n_cells_ >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
       throw std::length_error("too many cells for this build (assembly holds cell indices in 32 bits)");
@@ -369,6 +387,9 @@ public:
         group.clear();
       }
     });
+    Big_vector<int>().swap(rep);
+    Big_vector<std::size_t>().swap(out.order);
+    release_raw_faces();
     return collect(chunks, out, patch_names, zone_names);
   }
 
