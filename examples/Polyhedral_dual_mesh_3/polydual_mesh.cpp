@@ -303,7 +303,23 @@ int run(int argc, char** argv)
   }
   clock.reset();
   std::string problem;
-  if(!PDM::check_mesh_topology(mesh, problem, a.options.threads)) {
+  bool valid = PDM::check_mesh_topology(mesh, problem, a.options.threads);
+  if(!valid && report.planar_pipeline && a.options.pipeline == PDM::Pipeline::AUTOMATIC) {
+    // a known defect of the planar pipeline (nearly coplanar vertices of a non-convex
+    // model face): the crust pipeline takes any surface, and its mesh is checked the same
+    std::cerr << "polydual_mesh: warning: the planar pipeline made a mesh that is not valid (" << problem
+              << "); meshing again with --pipeline crust\n";
+    try {
+      a.options.pipeline = PDM::Pipeline::CRUST;
+      mesh = PDM::polyhedral_dual_mesh_3(surface, a.options, &report);
+    } catch(const std::exception& e) {
+      std::cerr << "\npolydual_mesh: meshing failed: " << e.what() << "\n";
+      return 3;
+    }
+    clock.reset();
+    valid = PDM::check_mesh_topology(mesh, problem, a.options.threads);
+  }
+  if(!valid) {
     std::cerr << "polydual_mesh: internal error, the mesh is not valid: " << problem << "\n";
     return 3;
   }
@@ -330,10 +346,10 @@ int run(int argc, char** argv)
     mesh = PDM::make_baffles(mesh);
   }
   if(a.baffles || a.split_regions) {
-    bool valid = PDM::check_mesh_topology(mesh, problem, a.options.threads);
-    for(std::size_t r = 0; valid && r < regions.size(); ++r)
-      valid = PDM::check_mesh_topology(regions[r], problem, a.options.threads);
-    if(!valid) {
+    bool split_valid = PDM::check_mesh_topology(mesh, problem, a.options.threads);
+    for(std::size_t r = 0; split_valid && r < regions.size(); ++r)
+      split_valid = PDM::check_mesh_topology(regions[r], problem, a.options.threads);
+    if(!split_valid) {
       std::cerr << "polydual_mesh: internal error, a baffled or region mesh is not valid: " << problem << "\n";
       return 3;
     }

@@ -104,6 +104,7 @@ struct Report
   bool unmerged_assembly = false;   ///< crust pipeline: merging the vertices within rounding of each other broke a cell, so only equal ones were
   double domain_volume = 0;         ///< the volume of the meshed regions, from the input triangles
   bool general_pipeline = false;
+  bool planar_pipeline = false;     ///< the cells were cut from the local cones at the sites (planar faces)
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
   double time_mending = 0;          ///< crust pipeline: removing the sites of rejected faces (the rounds' cells and assembly are in theirs)
   double time_release = 0;          ///< freeing the triangulation and the other data of the meshing, once the mesh is made
@@ -306,6 +307,7 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   phase(r.time_assemble);
 
   r.domain_volume = enclosed_volume(surface);
+  r.planar_pipeline = true;
   r.model_faces = domain.faces.size();
   r.model_edges = domain.edges.size();
   r.concave_edges = std::size_t(domain.number_of_concave_edges());
