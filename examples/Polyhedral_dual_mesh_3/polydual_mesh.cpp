@@ -2,6 +2,7 @@
 #include <CGAL/polyhedral_dual_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_points.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_tetrahedral_mesh.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
@@ -173,6 +174,9 @@ Arguments parse(int argc, char** argv)
     else a.inputs.push_back(s);
   }
   if(a.inputs.empty()) usage_error("no input surface");
+  if(a.inputs.size() > 1)
+    for(const std::string& in : a.inputs)
+      if(PDM::IO::is_tetrahedral_mesh_file(in)) usage_error("a tetrahedral mesh (" + in + ") is meshed alone, not with other inputs");
   if(a.output.empty()) usage_error("no output case directory (-o CASE_DIR)");
   if(a.format != "openfoam" && a.format != "vtu" && a.format != "openfoam,vtu" && a.format != "vtu,openfoam")
     usage_error("--format takes openfoam, vtu or openfoam,vtu");
@@ -258,16 +262,21 @@ void print_regions(std::ostream& os, const std::vector<PDM::Polyhedral_mesh_3>& 
   }
 }
 
-int run(int argc, char** argv)
+void show_progress(Arguments& a)
 {
-  Arguments a = parse(argc, argv);
-  CGAL::Real_timer clock;     // the tool's own steps, beside the meshing phases
+  if(a.quiet) return;
+  a.options.progress = [](const std::string& phase, double f) {
+    std::cerr << "\r" << phase << " " << std::setw(3) << int(100 * f) << "%" << (f >= 1 ? "\n" : "") << std::flush;
+  };
+}
+
+// Reads the surface(s) and meshes them; 0, or the exit status.
+int mesh_surface(Arguments& a, PDM::Triangle_surface_3& surface, PDM::Polyhedral_mesh_3& mesh, PDM::Report& report,
+                 double& time_read)
+{
+  CGAL::Real_timer clock;
   clock.start();
-  CGAL::Real_timer total;     // the whole command, from the start of main()
-  total.start();
-  double time_read = 0, time_check = 0, time_write = 0, time_quality = 0;
   std::string error;
-  PDM::Triangle_surface_3 surface;
   bool flipped = false;
   std::size_t welded = 0;
   if(!PDM::IO::read_triangle_surfaces(a.inputs, surface, error, &flipped, &welded)) {
@@ -279,18 +288,13 @@ int run(int argc, char** argv)
     std::cerr << "polydual_mesh: " << error << "\n";
     return 1;
   }
-  if(!a.quiet) {
+  if(!a.quiet)
     std::cerr << "read " << surface.triangles.size() << " triangles, " << surface.patch_names.size() << " patches"
               << (flipped ? " (orientation flipped to outward)" : "")
               << (welded ? " (" + std::to_string(welded) + " vertices welded to a neighbour differing in the last digits)"
                          : std::string()) << "\n";
-    a.options.progress = [](const std::string& phase, double f) {
-      std::cerr << "\r" << phase << " " << std::setw(3) << int(100 * f) << "%" << (f >= 1 ? "\n" : "") << std::flush;
-    };
-  }
+  show_progress(a);
   time_read = clock.time();
-  PDM::Polyhedral_mesh_3 mesh;
-  PDM::Report report;
   try {
     check_size(surface, a.options.size);
     mesh = PDM::polyhedral_dual_mesh_3(surface, a.options, &report);
@@ -301,10 +305,60 @@ int run(int argc, char** argv)
     std::cerr << "\npolydual_mesh: meshing failed: " << e.what() << "\n";
     return 3;
   }
+  return 0;
+}
+
+// Reads a tetrahedral mesh file and takes its dual (Algorithm I); 0, or the exit status.
+int dual_of_tetrahedral_mesh(Arguments& a, PDM::Polyhedral_mesh_3& mesh, PDM::Report& report, double& time_read)
+{
+  CGAL::Real_timer clock;
+  clock.start();
+  std::string error;
+  PDM::Tetrahedral_mesh_3 tets;
+  if(!PDM::IO::read_tetrahedral_mesh(a.inputs[0], tets, error)) {
+    std::cerr << "polydual_mesh: " << error << "\n";
+    return 1;
+  }
+  if(!a.quiet)
+    std::cerr << "read " << tets.points.size() << " points, " << tets.tetrahedra.size() << " tetrahedra, "
+              << tets.triangles.size() << " classified triangles, " << tets.region_names.size() << " regions\n";
+  if(a.options.size > 0 || !a.points.empty() || !a.regions.empty() || a.options.pipeline != PDM::Pipeline::AUTOMATIC)
+    std::cerr << "note: the dual of a tetrahedral mesh has one cell per vertex; --size, --points, --region and "
+                 "--pipeline are not used\n";
+  show_progress(a);
+  time_read = clock.time();
+  try {
+    mesh = PDM::polyhedral_dual_mesh_3(tets, a.options, &report);
+  } catch(const std::invalid_argument& e) {
+    std::cerr << "polydual_mesh: " << a.inputs[0] << ": " << e.what() << "\n";
+    return 1;
+  } catch(const std::exception& e) {
+    std::cerr << "\npolydual_mesh: meshing failed: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+int run(int argc, char** argv)
+{
+  Arguments a = parse(argc, argv);
+  CGAL::Real_timer clock;     // the tool's own steps, beside the meshing phases
+  clock.start();
+  CGAL::Real_timer total;     // the whole command, from the start of main()
+  total.start();
+  double time_read = 0, time_check = 0, time_write = 0, time_quality = 0;
+  std::string error;
+  PDM::Triangle_surface_3 surface;
+  PDM::Polyhedral_mesh_3 mesh;
+  PDM::Report report;
+  const bool tet_input = a.inputs.size() == 1 && PDM::IO::is_tetrahedral_mesh_file(a.inputs[0]);
+  const int status = tet_input ? dual_of_tetrahedral_mesh(a, mesh, report, time_read)
+                               : mesh_surface(a, surface, mesh, report, time_read);
+  if(status != 0) return status;
   clock.reset();
   std::string problem;
   bool valid = PDM::check_mesh_topology(mesh, problem, a.options.threads);
-  if(!valid && report.planar_pipeline && a.options.pipeline == PDM::Pipeline::AUTOMATIC) {
+  if(!valid && !tet_input && report.planar_pipeline && a.options.pipeline == PDM::Pipeline::AUTOMATIC) {
     // a known defect of the planar pipeline (nearly coplanar vertices of a non-convex
     // model face): the crust pipeline takes any surface, and its mesh is checked the same
     std::cerr << "polydual_mesh: warning: the planar pipeline made a mesh that is not valid (" << problem
@@ -376,6 +430,11 @@ int run(int argc, char** argv)
   for(const std::string& n : notes) std::cerr << "note: " << n << "\n";
   const double v = report.domain_volume;
   if(!a.quiet) {
+    if(tet_input)
+      std::cerr << report.model_faces << " patches and zones, " << report.model_edges << " model edges, "
+                << report.model_vertices << " model vertices; " << report.tetrahedra << " tetrahedra, "
+                << report.face_centroids << " dual edges bent through a face centroid\n";
+    else
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
               << report.concave_edges << " concave), " << report.model_vertices << " model vertices; "
               << report.sites << " sites, " << report.tetrahedra << " Delaunay tetrahedra"
@@ -385,8 +444,8 @@ int run(int argc, char** argv)
                                         + " surface points uncovered, " + std::to_string(report.removed_sites) + " sites removed"
                                         + (report.unmerged_assembly ? " (vertices within rounding kept apart: merging them broke a cell)" : "")
                                     : std::to_string(report.flattened_faces) + " rejected faces flattened"))
-              << "\n"
-              << "time: read " << time_read << " s, classify " << report.time_classify << " s, sample " << report.time_sample
+              << "\n";
+    std::cerr << "time: read " << time_read << " s, classify " << report.time_classify << " s, sample " << report.time_sample
               << " s, delaunay " << report.time_delaunay << " s, cospherical " << report.time_cospherical << " s, cells "
               << report.time_cells << " s, assemble " << report.time_assemble << " s"
               << (report.balls ? ", mending " + std::to_string(report.time_mending) + " s" : std::string())

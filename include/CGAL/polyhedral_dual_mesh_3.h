@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/Tetrahedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/collapse_skewed_faces_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/corner_decomposition_3.h>
@@ -26,6 +27,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_sampler_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/tetrahedral_dual_3.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Real_timer.h>
@@ -109,6 +111,9 @@ struct Report
   double time_mending = 0;          ///< crust pipeline: removing the sites of rejected faces (the rounds' cells and assembly are in theirs)
   double time_release = 0;          ///< freeing the triangulation and the other data of the meshing, once the mesh is made
   std::vector<std::array<double, 3> > site_points;   ///< the Delaunay sites, if `Options::report_sites`
+  /// dual of a tetrahedral mesh: faces between two tetrahedra whose centroid became a dual
+  /// vertex, where the dual face of an edge would otherwise turn backwards
+  std::size_t face_centroids = 0;
 };
 
 namespace internal {
@@ -712,6 +717,67 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
     options.points.push_back({{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()),
                                CGAL::to_double(v->point().z())}});
   return polyhedral_dual_mesh_3<EK>(surface, options, report);
+}
+
+
+/*!
+\ingroup PkgPolyhedralDualMesh3Functions
+\brief The dual of the classified tetrahedral mesh `tets`: the paper's Algorithm I, as
+OpenFOAM's `polyDualMesh` and tet-to-poly converters compute it, one or more cells per
+vertex of `tets`.
+
+- Dual vertices: the centroid of every tetrahedron and of every surface triangle, the
+  midpoint of every surface edge, and the vertices where model edges meet or bend.
+  Where the dual face of an edge would turn backwards between the centroids of two
+  tetrahedra, the centroid of their common face goes in between (in the dual faces of
+  all three of its edges).
+- Surface: the triangles `tets` lists, its boundary faces and the faces between two
+  regions. Model edges: surface edges where the surface is not a 2-manifold, changes
+  patch or bends by more than `options.feature_angle`.
+- Cells: one per vertex and connected set of its tetrahedra (joined across faces not on
+  the surface): cells never cross an interface or listed triangle, whose faces become
+  faceZones. Dual faces: one per sector of the tetrahedra around each edge, and on the
+  surface one per cell and fan of triangles between model edges, or one per triangle
+  where the fan is not planar. Boundary faces lie on the input triangles, so the cells'
+  volume is the tetrahedra's and each patch's area the input's.
+
+Faces through centroids are in general not planar, and cells need not be convex: at
+concave model edges they wrap around the edge (`options.concave` is not applied here
+yet), where OpenFOAM may find a face pyramid of negative volume, as it does in
+`polyDualMesh`'s dual of the same mesh. Only `options.feature_angle` is read.
+
+\throws std::invalid_argument for a mesh that is not valid: a flat tetrahedron, a face of
+three tetrahedra, a listed triangle that is no face, a surface that is not a 2-manifold
+around a vertex.
+*/
+inline Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Tetrahedral_mesh_3& tets, const Options& options,
+                                                Report* report = nullptr)
+{
+  Report r;
+  Real_timer timer;
+  timer.start();
+  auto progress = options.progress ? options.progress : [](const std::string&, double) {};
+  progress("classify", 0);
+  const internal::Tetrahedral_mesh_topology_3 topology(tets, options.feature_angle);
+  progress("classify", 1);
+  r.time_classify = timer.time();
+  timer.reset();
+  progress("cells", 0);
+  internal::Tetrahedral_dual_3 dual(topology);
+  Polyhedral_mesh_3 mesh = dual.build();
+  progress("cells", 1);
+  r.time_cells = timer.time();
+  r.model_faces = mesh.patches.size() + mesh.face_zones.size();
+  r.model_edges = topology.model_edges;
+  r.model_vertices = topology.model_vertices;
+  r.sites = tets.points.size();
+  r.tetrahedra = tets.tetrahedra.size();
+  r.regions = tets.region_names.size();
+  r.domain_volume = topology.volume;
+  r.cells = mesh.number_of_cells;
+  r.face_centroids = dual.face_centroids;
+  if(report) *report = r;
+  return mesh;
 }
 
 } // namespace Polyhedral_dual_meshes_3

@@ -1,0 +1,362 @@
+// Copyright (c) 2026 Polyhedral_dual_mesh_3 contributors.
+// This file is part of CGAL (www.cgal.org)
+//
+// $URL$
+// $Id$
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s)     : Polyhedral_dual_mesh_3 contributors
+
+#ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_TETRAHEDRAL_DUAL_3_H
+#define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_TETRAHEDRAL_DUAL_3_H
+
+// The paper's Algorithm I: the dual of a classified tetrahedral mesh.
+//
+// Dual vertices: the centroid of every tetrahedron and surface triangle, the midpoint of
+// every surface edge, and the surface vertices where model edges meet or bend; where a
+// dual face would turn backwards about its edge between two tetrahedra's centroids, the
+// centroid of the face between them (the dual edge is then bent through it, in the dual
+// faces of all three edges of that face). Circumcentres where they lie in their
+// tetrahedron's neighbourhood, centroids elsewhere (as the paper's Algorithm I allows)
+// were tried: mixed, they gave max non-orthogonality 55-75 degrees against 45-47 with
+// centroids alone on the shared gmsh meshes, and 80 against 76 on a TetGen Delaunay mesh.
+// where model edges meet or bend. Dual faces: one per sector of the tetrahedra around
+// an edge (between two surface faces, or all of them), and on the surface, per cell
+// and vertex, one per fan of surface triangles between model edges (one per triangle
+// where the fan is not planar, so that the boundary faces lie on the input triangles
+// and the cells' volume is the tetrahedra's).
+
+#include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/assemble_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/tetrahedral_mesh_topology_3.h>
+
+#include <array>
+#include <cstddef>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Polyhedral_dual_meshes_3 {
+namespace internal {
+
+class Tetrahedral_dual_3
+{
+  typedef Tetrahedral_mesh_topology_3 Topology;
+  typedef Topology::K K;
+  typedef Topology::Point Point;
+  static constexpr std::size_t none = Topology::none;
+
+public:
+  explicit Tetrahedral_dual_3(const Topology& topology) : m_(topology) {}
+
+  std::size_t face_centroids = 0;   ///< centroids of faces between tetrahedra put in to unfold a dual face
+
+  Polyhedral_mesh_3 build()
+  {
+    place_dual_points();
+    std::vector<Mesh_face_record> records;
+    add_edge_faces(records);
+    std::vector<Point>().swap(centroid_);
+    std::vector<std::size_t>().swap(interior_face_point_);
+    add_surface_faces(records);
+    std::vector<Polyhedral_mesh_3::Patch> patches;
+    for(const std::string& name : m_.patch_names) add_patch(patches, name, "");
+    return assemble_mesh(points_, std::move(records), patches, m_.patch_names, m_.cell_region.size(), m_.cell_region,
+                         m_.region_names, true);
+  }
+
+private:
+  const Topology& m_;
+  std::vector<std::array<double, 3> > points_;
+  std::size_t face_point0_ = 0, edge_point0_ = 0, vertex_point0_ = 0;
+
+  static std::array<double, 3> coordinates(const Point& p) { return {{p.x(), p.y(), p.z()}}; }
+
+  // --- dual vertices ------------------------------------------------------
+
+  std::vector<Point> centroid_;
+
+  const Point& tet_point(std::size_t t) const { return centroid_[t]; }
+
+  // points_: tetrahedra, surface faces, surface edges, then every vertex (unused ones
+  // are dropped by the assembly)
+  void place_dual_points()
+  {
+    const std::size_t T = m_.tets.size();
+    centroid_.resize(T);
+    for(std::size_t t = 0; t < T; ++t) {
+      const std::array<std::size_t, 4>& v = m_.tets[t];
+      centroid_[t] = CGAL::centroid(m_.points[v[0]], m_.points[v[1]], m_.points[v[2]], m_.points[v[3]]);
+    }
+    points_.reserve(T + m_.surface.size() + m_.surface_edges + m_.points.size());
+    for(std::size_t t = 0; t < T; ++t) points_.push_back(coordinates(centroid_[t]));
+    face_point0_ = points_.size();
+    for(const Tet_surface_face& s : m_.surface) {
+      const std::array<std::size_t, 3> f = m_.outward_face(s.side[0]);
+      points_.push_back(coordinates(CGAL::centroid(m_.points[f[0]], m_.points[f[1]], m_.points[f[2]])));
+    }
+    edge_point0_ = points_.size();
+    points_.resize(points_.size() + m_.surface_edges);
+    for(std::size_t e = 0; e < m_.edges.size(); ++e)
+      if(m_.surface_edge_index[e] != none)
+        points_[edge_point0_ + m_.surface_edge_index[e]] =
+          coordinates(CGAL::midpoint(m_.points[m_.edges[e][0]], m_.points[m_.edges[e][1]]));
+    vertex_point0_ = points_.size();
+    for(const Point& p : m_.points) points_.push_back(coordinates(p));
+  }
+
+  std::size_t edge_point(std::size_t a, std::size_t b) const
+  {
+    return edge_point0_ + m_.surface_edge_index[m_.edge_id(a, b)];
+  }
+
+  // --- faces of the edges ------------------------------------------------
+
+  // Around edge (a, b) in tet t: the local faces to the next tet (counterclockwise about
+  // b - a) and to the previous one.
+  std::pair<std::size_t, std::size_t> turn_faces(std::size_t t, std::size_t a, std::size_t b) const
+  {
+    const std::size_t la = m_.local_index(t, a), lb = m_.local_index(t, b);
+    std::size_t k = 0;
+    while(k == la || k == lb) ++k;
+    std::size_t l = 6 - la - lb - k;
+    // parity of the permutation (la, lb, k, l)
+    const std::array<std::size_t, 4> p = {{la, lb, k, l}};
+    int inversions = 0;
+    for(int i = 0; i < 4; ++i) for(int j = i + 1; j < 4; ++j) if(p[std::size_t(i)] > p[std::size_t(j)]) ++inversions;
+    if(inversions % 2 == 1) std::swap(k, l);
+    // (a, b, v[k], v[l]) is positive: turning from v[k] to v[l] is counterclockwise, so
+    // the next tet is across the face a b v[l], opposite k
+    return {4 * t + k, 4 * t + l};
+  }
+
+  std::size_t across(std::size_t tf) const { return m_.surface_of[tf] == none ? m_.neighbour[tf] / 4 : none; }
+
+  // A sector of the tetrahedra around an edge (a, b): `ring` counterclockwise about
+  // b - a, `between[i]` the tet face from ring[i] to the next one; between the surface
+  // faces `before` and `after`, or none for a whole ring.
+  struct Sector
+  {
+    std::size_t a = 0, b = 0, before = none, after = none;
+    std::vector<std::size_t> ring, between;
+  };
+
+  // Calls f(sector) for each sector around edge e.
+  template <class F>
+  void for_each_sector(std::size_t e, Sector& sector, std::vector<std::size_t>& visited, F f) const
+  {
+    const std::size_t a = m_.edges[e][0], b = m_.edges[e][1];
+    sector.a = a;
+    sector.b = b;
+    visited.clear();
+    for(std::size_t k = m_.edge_tet_begin[e]; k < m_.edge_tet_begin[e + 1]; ++k) {
+      const std::size_t t0 = m_.edge_tets[k];
+      if(std::find(visited.begin(), visited.end(), t0) != visited.end()) continue;
+      std::size_t start = t0;   // walk back to the sector's first tet
+      for(;;) {
+        const std::size_t prev = across(turn_faces(start, a, b).second);
+        if(prev == none || prev == t0) break;
+        start = prev;
+      }
+      sector.before = m_.surface_of[turn_faces(start, a, b).second];
+      sector.ring.clear();
+      sector.between.clear();
+      for(std::size_t t = start;;) {
+        visited.push_back(t);
+        sector.ring.push_back(t);
+        const std::size_t next_face = turn_faces(t, a, b).first;
+        sector.after = m_.surface_of[next_face];
+        if(sector.after != none) break;
+        sector.between.push_back(next_face);
+        t = m_.neighbour[next_face] / 4;
+        if(t == start) break;
+      }
+      f(sector);
+    }
+  }
+
+  // Whether the turn about edge (a, b) from x to y is not counterclockwise.
+  bool folds(const Sector& s, const Point& x, const Point& y) const
+  {
+    return CGAL::orientation(m_.points[s.a], m_.points[s.b], x, y) != POSITIVE;
+  }
+
+  // The faces between two tetrahedra (by their lower tet face) at which the turn from
+  // one centroid to the other folds about one of the face's edges get their centroid as
+  // a dual vertex, in the dual faces of all three edges (they share the dual edge).
+  void split_folded_faces()
+  {
+    interior_face_point_.assign(m_.neighbour.size(), none);
+    Sector sector;
+    std::vector<std::size_t> visited;
+    for(std::size_t e = 0; e < m_.edges.size(); ++e)
+      for_each_sector(e, sector, visited, [&](const Sector& s) {
+        for(std::size_t i = 0; i < s.between.size(); ++i) {
+          const std::size_t tf = s.between[i], key = std::min(tf, m_.neighbour[tf]);
+          if(interior_face_point_[key] != none || !folds(s, tet_point(s.ring[i]), tet_point(s.ring[(i + 1) % s.ring.size()])))
+            continue;
+          const std::array<std::size_t, 3> f = m_.outward_face(tf);
+          interior_face_point_[key] = points_.size();
+          points_.push_back(coordinates(CGAL::centroid(m_.points[f[0]], m_.points[f[1]], m_.points[f[2]])));
+          ++face_centroids;
+        }
+      });
+  }
+  std::vector<std::size_t> interior_face_point_;
+
+  // The dual faces of the edges. Where a turn from one tet's centroid to the next one's
+  // is not counterclockwise, the centroid of the face between them goes in between: it
+  // lies between the two tets' wedges about the edge, so the turn through it is.
+  void add_edge_faces(std::vector<Mesh_face_record>& records)
+  {
+    split_folded_faces();
+    Sector sector;
+    std::vector<std::size_t> visited;
+    for(std::size_t e = 0; e < m_.edges.size(); ++e)
+      for_each_sector(e, sector, visited, [&](const Sector& s) {
+        Mesh_face_record r;
+        if(s.before != none) r.points.push_back(face_point0_ + s.before);
+        for(std::size_t i = 0; i < s.ring.size(); ++i) {
+          r.points.push_back(s.ring[i]);
+          if(i < s.between.size()) {
+            const std::size_t tf = s.between[i], split = interior_face_point_[std::min(tf, m_.neighbour[tf])];
+            if(split != none) r.points.push_back(split);
+          }
+        }
+        if(s.before != none) {
+          r.points.push_back(face_point0_ + s.after);
+          r.points.push_back(edge_point(s.a, s.b));
+        }
+        r.owner = m_.cell_of_corner[4 * s.ring[0] + m_.local_index(s.ring[0], s.a)];
+        r.neighbour = m_.cell_of_corner[4 * s.ring[0] + m_.local_index(s.ring[0], s.b)];
+        records.push_back(std::move(r));
+      });
+  }
+
+  // --- faces on the surface -----------------------------------------------
+
+  // A surface triangle at vertex v seen from one cell: (v, p, q), oriented out of the cell.
+  struct Incidence
+  {
+    std::size_t cell, surface, side, p, q;
+  };
+
+  struct Fan
+  {
+    std::vector<std::size_t> items;   // incidences in counterclockwise order about the outward normal
+    bool open = false, planar = true;
+  };
+
+  std::vector<Incidence> incidences() const
+  {
+    std::vector<Incidence> all;
+    for(std::size_t s = 0; s < m_.surface.size(); ++s)
+      for(std::size_t side = 0; side < 2; ++side) {
+        const std::size_t tf = m_.surface[s].side[side];
+        if(tf == none) continue;
+        const std::array<std::size_t, 3> f = m_.outward_face(tf);
+        for(std::size_t i = 0; i < 3; ++i) {
+          const std::size_t v = f[i];
+          all.push_back({m_.cell_of_corner[4 * (tf / 4) + m_.local_index(tf / 4, v)], s, side, f[(i + 1) % 3], f[(i + 2) % 3]});
+        }
+      }
+    std::stable_sort(all.begin(), all.end(), [](const Incidence& x, const Incidence& y) { return x.cell < y.cell; });
+    return all;
+  }
+
+  bool model(std::size_t v, std::size_t w) const { return m_.model_edge[m_.edge_id(v, w)] != 0; }
+
+  // The fans of one cell's surface triangles [first, last) at its vertex v.
+  void cell_fans(const std::vector<Incidence>& in, std::size_t first, std::size_t last, std::size_t v,
+                 std::vector<Fan>& fans) const
+  {
+    std::vector<char> used(last - first, 0);
+    // the triangle after i about v (through the edge (v, q), not a model edge: on the
+    // cell's side it has exactly one other triangle)
+    auto successor = [&](std::size_t i) {
+      for(std::size_t j = first; j < last; ++j) if(in[j].p == in[i].q) return j;
+      throw std::invalid_argument("the surface is not a 2-manifold at point " + std::to_string(v + 1)
+                                  + " (a triangle fan around it does not close)");
+    };
+    auto walk = [&](std::size_t i, bool open) {
+      Fan fan;
+      fan.open = open;
+      for(;;) {
+        used[i - first] = 1;
+        fan.items.push_back(i);
+        if(model(v, in[i].q)) break;
+        const std::size_t j = successor(i);
+        if(j == fan.items.front()) break;
+        if(used[j - first])
+          throw std::invalid_argument("the surface is not a 2-manifold at point " + std::to_string(v + 1));
+        i = j;
+      }
+      if(open && in[fan.items.back()].q == in[fan.items.front()].p) fan.open = false;   // one model edge at v
+      const Point& o = m_.points[v], &p0 = m_.points[in[fan.items[0]].p], &q0 = m_.points[in[fan.items[0]].q];
+      for(std::size_t k : fan.items)
+        if(CGAL::orientation(o, p0, q0, m_.points[in[k].p]) != COPLANAR
+           || CGAL::orientation(o, p0, q0, m_.points[in[k].q]) != COPLANAR) { fan.planar = false; break; }
+      fans.push_back(std::move(fan));
+    };
+    for(std::size_t i = first; i < last; ++i) if(model(v, in[i].p)) walk(i, true);
+    for(std::size_t i = first; i < last; ++i) if(!used[i - first]) walk(i, false);
+  }
+
+  void add_surface_faces(std::vector<Mesh_face_record>& records) const
+  {
+    const std::vector<Incidence> in = incidences();
+    std::vector<Fan> fans;
+    std::vector<char> with_vertex(m_.vertex_on_model_edge_bend.begin(), m_.vertex_on_model_edge_bend.end());
+    for(std::size_t i = 0; i < in.size();) {
+      std::size_t j = i;
+      while(j < in.size() && in[j].cell == in[i].cell) ++j;
+      const std::size_t v = m_.cell_vertex[in[i].cell], before = fans.size();
+      cell_fans(in, i, j, v, fans);
+      for(std::size_t f = before; f < fans.size(); ++f) if(fans[f].open && !fans[f].planar) with_vertex[v] = 1;
+      i = j;
+    }
+    for(const Fan& fan : fans) add_fan_faces(in, fan, with_vertex, records);
+  }
+
+  void add_fan_faces(const std::vector<Incidence>& in, const Fan& fan, const std::vector<char>& with_vertex,
+                     std::vector<Mesh_face_record>& records) const
+  {
+    const Incidence& first = in[fan.items.front()];
+    const Tet_surface_face& s = m_.surface[first.surface];
+    const std::size_t v = m_.cell_vertex[first.cell], other_tf = s.side[1 - first.side];
+    Mesh_face_record r;
+    r.owner = first.cell;
+    if(other_tf != none) {
+      r.neighbour = m_.cell_of_corner[4 * (other_tf / 4) + m_.local_index(other_tf / 4, v)];
+      if(r.neighbour < r.owner) return;   // the neighbour's fan gives this face
+      r.zone = s.patch;
+      const std::array<std::size_t, 3> f = m_.outward_face(s.side[first.side]), g = s.input;
+      const bool same = (f[0] == g[0] && f[1] == g[1]) || (f[0] == g[1] && f[1] == g[2]) || (f[0] == g[2] && f[1] == g[0]);
+      r.flip = char(same ? 0 : 1);
+    }
+    else r.patch = s.patch;
+    if(!fan.planar) {
+      for(std::size_t k : fan.items) {
+        Mesh_face_record quad = r;
+        quad.points = {vertex_point0_ + v, edge_point(v, in[k].p), face_point0_ + in[k].surface, edge_point(v, in[k].q)};
+        records.push_back(std::move(quad));
+      }
+      return;
+    }
+    for(std::size_t k : fan.items) {
+      r.points.push_back(edge_point(v, in[k].p));
+      r.points.push_back(face_point0_ + in[k].surface);
+    }
+    if(fan.open) {
+      r.points.push_back(edge_point(v, in[fan.items.back()].q));
+      if(with_vertex[v]) r.points.push_back(vertex_point0_ + v);
+    }
+    records.push_back(std::move(r));
+  }
+};
+
+} // namespace internal
+} // namespace Polyhedral_dual_meshes_3
+} // namespace CGAL
+
+#endif // CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_TETRAHEDRAL_DUAL_3_H

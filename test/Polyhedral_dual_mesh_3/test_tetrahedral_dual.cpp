@@ -1,0 +1,314 @@
+// Tests of the dual of a classified tetrahedral mesh (Algorithm I) and of its readers:
+// Medit .mesh, gmsh .msh 2.2, TetGen .ele/.node/.face.
+// Usage: test_tetrahedral_dual [path/to/shared/geometry]
+
+#include <CGAL/polyhedral_dual_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_tetrahedral_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#define PDM3_CHECK(c) do { if(!(c)) { std::cerr << "check failed: " #c " at line " << __LINE__ << "\n"; std::exit(EXIT_FAILURE); } } while(0)
+
+namespace PDM = CGAL::Polyhedral_dual_meshes_3;
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& p)
+{
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+/// key=value lines of NAME.stats
+std::map<std::string, std::string> read_stats(const fs::path& p)
+{
+  std::map<std::string, std::string> stats;
+  std::istringstream in(read_text(p));
+  std::string line;
+  while(std::getline(in, line)) {
+    const std::size_t eq = line.find('=');
+    if(eq != std::string::npos) stats[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return stats;
+}
+
+/// The area of each named patch of the input triangles.
+std::map<std::string, double> input_patch_areas(const PDM::Tetrahedral_mesh_3& t)
+{
+  std::map<std::string, double> area;
+  for(std::size_t i = 0; i < t.triangles.size(); ++i) {
+    const auto& a = t.points[t.triangles[i][0]], &b = t.points[t.triangles[i][1]], &c = t.points[t.triangles[i][2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    area[t.patch_names[t.triangle_patch[i]]] += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+  return area;
+}
+
+void run_check_mesh(const fs::path& case_dir, std::size_t cells)
+{
+  if(!fs::exists("/usr/bin/checkMesh")) {
+    std::cout << "checkMesh not found: skipped\n";
+    PDM3_CHECK(std::getenv("CI") == nullptr || std::string(std::getenv("CI")) != "true");
+    return;
+  }
+  const fs::path log = case_dir.string() + ".log";
+  const std::string command = "WM_PROJECT_DIR=/usr/share/openfoam /usr/bin/checkMesh -case '" + case_dir.string()
+                              + "' > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  const std::string output = read_text(log);
+  if(output.find("Mesh OK") == std::string::npos) std::cout << output << "\n";
+  PDM3_CHECK(status == 0);
+  PDM3_CHECK(output.find("Mesh OK") != std::string::npos);
+  PDM3_CHECK(output.find("cells:            " + std::to_string(cells) + "\n") != std::string::npos);
+}
+
+/// The dual of `t`: closed and conforming cells, the tetrahedra's volume, the input's
+/// patch areas, one cell per vertex and region side.
+PDM::Polyhedral_mesh_3 check_dual(const PDM::Tetrahedral_mesh_3& t, double volume, PDM::Report& report)
+{
+  PDM::Options options;
+  const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(t, options, &report);
+  std::string problem;
+  const bool valid = PDM::check_mesh_topology(m, problem);
+  if(!valid) std::cerr << problem << "\n";
+  PDM3_CHECK(valid);
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  PDM3_CHECK(q.non_closed_cells == 0 && q.negative_volume_cells == 0);
+  PDM3_CHECK(std::abs(q.total_volume - report.domain_volume) <= 1e-12 * volume);   // the tetrahedra's
+  PDM3_CHECK(std::abs(report.domain_volume - volume) <= 1e-9 * volume);             // .stats: 10 digits
+  PDM3_CHECK(m.number_of_cells >= t.points.size() && m.number_of_cells == report.cells);
+  const std::map<std::string, double> input = input_patch_areas(t);
+  for(std::size_t p = 0; p < m.patches.size(); ++p) {
+    auto it = input.find(m.patches[p].name);
+    if(it == input.end()) continue;   // faces the input does not list
+    PDM3_CHECK(std::abs(q.patch_area[p] - it->second) <= 1e-12 * it->second);
+  }
+  return m;
+}
+
+// The shared models' .mesh and .msh: the same dual, named as the files name it;
+// checkMesh on those whose concave corners do not turn a face pyramid (the two
+// octant models, whose vertex where three concave edges meet needs convexify()).
+void test_shared_meshes(const fs::path& geometry, const fs::path& dir)
+{
+  const char* models[] = {"box", "cavityClipped", "mergedChecks", "mergedPipes", "octantCutSphere", "octantCutSphereBlockMerge"};
+  for(const char* name : models) {
+    const fs::path model = geometry / name;
+    std::map<std::string, std::string> stats = read_stats(model / (std::string(name) + ".stats"));
+    const double volume = std::stod(stats["volume"]);
+    PDM::Tetrahedral_mesh_3 medit, gmsh;
+    std::string error;
+    PDM3_CHECK(PDM::IO::read_tetrahedral_mesh((model / (std::string(name) + ".mesh")).string(), medit, error));
+    PDM3_CHECK(PDM::IO::read_tetrahedral_mesh((model / (std::string(name) + ".msh")).string(), gmsh, error));
+    PDM3_CHECK(medit.tetrahedra.size() == std::stoul(stats["tets"]) && gmsh.tetrahedra.size() == medit.tetrahedra.size());
+    PDM3_CHECK(gmsh.points.size() == std::stoul(stats["nodes"]));
+    for(const std::string& region : gmsh.region_names) PDM3_CHECK(stats.count("region_" + region));
+    for(const std::string& patch : gmsh.patch_names) PDM3_CHECK(stats.count("patch_" + patch));
+    PDM::Report r1, r2;
+    const PDM::Polyhedral_mesh_3 a = check_dual(medit, volume, r1), b = check_dual(gmsh, volume, r2);
+    PDM3_CHECK(a.number_of_cells == b.number_of_cells && a.faces.size() == b.faces.size() && a.points.size() == b.points.size());
+    PDM3_CHECK(b.region_names == gmsh.region_names);
+    if(gmsh.region_names.size() == 1) PDM3_CHECK(b.number_of_cells == gmsh.points.size());
+    else PDM3_CHECK(b.number_of_cells > gmsh.points.size() && !b.face_zones.empty());   // interface vertices: a cell per side
+    std::cout << name << ": " << b.number_of_cells << " cells, " << r2.model_edges << " model edges, "
+              << r2.face_centroids << " dual edges bent\n";
+    if(std::string(name).find("octant") == 0) continue;
+    std::string problem;
+    const fs::path case_dir = dir / name;
+    PDM3_CHECK(PDM::IO::write_openfoam(case_dir.string(), b, true, problem));
+    run_check_mesh(case_dir, b.number_of_cells);
+  }
+}
+
+// A Delaunay mesh of the box's points, no triangle listed: one patch, defaultFaces, of
+// the box's area; no face turned backwards.
+void test_delaunay_mesh(const fs::path& geometry)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  typedef CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K> Vb;
+  typedef CGAL::Delaunay_triangulation_3<K, CGAL::Triangulation_data_structure_3<Vb> > DT;
+  PDM::Tetrahedral_mesh_3 box;
+  std::string error;
+  PDM3_CHECK(PDM::IO::read_tetrahedral_mesh((geometry / "box" / "box.mesh").string(), box, error));
+  std::vector<std::pair<K::Point_3, std::size_t> > points;
+  for(std::size_t i = 0; i < box.points.size(); ++i)
+    points.push_back({K::Point_3(box.points[i][0], box.points[i][1], box.points[i][2]), i});
+  const DT dt(points.begin(), points.end());
+  PDM::Tetrahedral_mesh_3 t;
+  t.points = box.points;
+  t.region_names = {"fluid"};
+  for(auto c : dt.finite_cell_handles()) {
+    t.tetrahedra.push_back({{c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()}});
+    t.tetrahedron_region.push_back(0);
+  }
+  PDM::Report report;
+  const PDM::Polyhedral_mesh_3 m = check_dual(t, 1.0, report);
+  PDM3_CHECK(m.patches.size() == 1 && m.patches[0].name == "defaultFaces");   // no triangle listed
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  PDM3_CHECK(q.wrongly_oriented_faces == 0);
+  PDM3_CHECK(std::abs(q.patch_area[0] - 6.0) <= 1e-12);
+}
+
+// The box as TetGen writes it (.node, .ele with region attributes, .face with markers,
+// marker 0 not classified) and named by a .names file: the same dual as from .mesh.
+void test_tetgen_files(const fs::path& geometry, const fs::path& dir)
+{
+  PDM::Tetrahedral_mesh_3 box;
+  std::string error;
+  PDM3_CHECK(PDM::IO::read_tetrahedral_mesh((geometry / "box" / "box.mesh").string(), box, error));
+  std::ostringstream node, ele, face;
+  node.precision(17);
+  node << box.points.size() << " 3 0 0\n";
+  for(std::size_t i = 0; i < box.points.size(); ++i)
+    node << i + 1 << " " << box.points[i][0] << " " << box.points[i][1] << " " << box.points[i][2] << "\n";
+  ele << box.tetrahedra.size() << " 4 1\n";
+  for(std::size_t i = 0; i < box.tetrahedra.size(); ++i) {
+    const auto& v = box.tetrahedra[i];
+    ele << i + 1 << " " << v[0] + 1 << " " << v[1] + 1 << " " << v[2] + 1 << " " << v[3] + 1 << " 7\n";
+  }
+  face << box.triangles.size() + 1 << " 1\n";
+  for(std::size_t i = 0; i < box.triangles.size(); ++i) {
+    const auto& v = box.triangles[i];
+    face << i + 1 << " " << v[0] + 1 << " " << v[1] + 1 << " " << v[2] + 1 << " " << box.triangle_patch[i] + 1 << "\n";
+  }
+  const auto& t0 = box.tetrahedra[0];
+  face << box.triangles.size() + 1 << " " << t0[0] + 1 << " " << t0[1] + 1 << " " << t0[2] + 1 << " 0\n";   // not classified
+  write_text(dir / "box.node", node.str());
+  write_text(dir / "box.ele", ele.str());
+  write_text(dir / "box.face", face.str());
+  write_text(dir / "box.names", "1 lid\n2 walls\nregion 7 fluid\n");
+  PDM::Tetrahedral_mesh_3 t;
+  PDM3_CHECK(PDM::IO::read_tetrahedral_mesh((dir / "box.ele").string(), t, error));
+  PDM3_CHECK(t.tetrahedra.size() == box.tetrahedra.size() && t.triangles.size() == box.triangles.size());
+  PDM3_CHECK(t.region_names == std::vector<std::string>({"fluid"}));
+  PDM3_CHECK((t.patch_names == std::vector<std::string>({"lid", "walls"})));
+  PDM::Report r1, r2;
+  const PDM::Polyhedral_mesh_3 a = check_dual(t, 1.0, r1), b = check_dual(box, 1.0, r2);
+  PDM3_CHECK(a.number_of_cells == b.number_of_cells && a.faces == b.faces && a.owner == b.owner);
+}
+
+void expect_failure(const fs::path& path, const std::string& expected)
+{
+  PDM::Tetrahedral_mesh_3 t;
+  std::string error;
+  const bool ok = PDM::IO::read_tetrahedral_mesh(path.string(), t, error);
+  if(ok || error.find(expected) == std::string::npos)
+    std::cerr << path << ": expected an error with '" << expected << "', got " << (ok ? "success" : error) << "\n";
+  PDM3_CHECK(!ok && error.find(expected) != std::string::npos);
+  PDM3_CHECK(t.points.empty() && t.tetrahedra.empty());
+}
+
+void expect_dual_failure(const PDM::Tetrahedral_mesh_3& t, const std::string& expected)
+{
+  try {
+    PDM::polyhedral_dual_mesh_3(t, PDM::Options());
+  } catch(const std::invalid_argument& e) {
+    if(std::string(e.what()).find(expected) == std::string::npos) std::cerr << "got: " << e.what() << "\n";
+    PDM3_CHECK(std::string(e.what()).find(expected) != std::string::npos);
+    return;
+  }
+  std::cerr << "expected a failure with '" << expected << "'\n";
+  PDM3_CHECK(false);
+}
+
+const char* one_tet_medit =
+  "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n"
+  "Triangles\n1\n1 3 2 4\n";
+
+// Broken files and meshes: a message naming the problem, nothing half read.
+void test_bad_input(const fs::path& dir)
+{
+  write_text(dir / "empty.mesh", "");
+  expect_failure(dir / "empty.mesh", "file is empty");
+  write_text(dir / "empty.msh", "");
+  expect_failure(dir / "empty.msh", "file is empty");
+  write_text(dir / "points.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 1\nEnd\n");
+  expect_failure(dir / "points.mesh", "no tetrahedra");
+  write_text(dir / "text.msh", "hello\n");
+  expect_failure(dir / "text.msh", "not a gmsh mesh");
+  expect_failure(dir / "missing.mesh", "cannot open");
+  expect_failure(dir / "box.vtk", "unknown tetrahedral mesh extension");
+  write_text(dir / "range.mesh", std::string(one_tet_medit) + "Tetrahedra\n1\n1 2 3 5 1\nEnd\n");
+  expect_failure(dir / "range.mesh", "refers to vertex 5");
+  write_text(dir / "nan.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\nnan 0 0 1\nEnd\n");
+  expect_failure(dir / "nan.mesh", "non-finite");
+  write_text(dir / "hex.mesh", std::string(one_tet_medit) + "Hexahedra\n0\nEnd\n");
+  expect_failure(dir / "hex.mesh", "only tetrahedral meshes");
+  write_text(dir / "huge.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n99999999999\n");
+  expect_failure(dir / "huge.mesh", "cannot hold them");
+  write_text(dir / "word.mesh", std::string(one_tet_medit) + "Spheres\n1\n");
+  expect_failure(dir / "word.mesh", "unknown section 'Spheres'");
+  write_text(dir / "bin.msh", "$MeshFormat\n2.2 1 8\n$EndMeshFormat\n");
+  expect_failure(dir / "bin.msh", "binary gmsh");
+  write_text(dir / "v4.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+  expect_failure(dir / "v4.msh", "only 2.2");
+  write_text(dir / "hexa.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n"
+                               "1 5 2 1 1 1 1 1 1 1 1 1 1\n$EndElements\n");
+  expect_failure(dir / "hexa.msh", "element type 5");
+  write_text(dir / "unknown.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n"
+                                  "1 4 2 1 1 1 1 1 9\n$EndElements\n");
+  expect_failure(dir / "unknown.msh", "unknown node");
+  write_text(dir / "lonely.ele", "1 4 0\n1 1 2 3 4\n");
+  expect_failure(dir / "lonely.ele", "lonely.node");
+
+  PDM::Tetrahedral_mesh_3 t;
+  t.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}, {{1, 1, 0}}, {{1, 1, 1}}};
+  t.region_names = {"fluid"};
+  expect_dual_failure(t, "no tetrahedra");
+  t.tetrahedra = {{{0, 1, 2, 4}}};   // all four in z = 0
+  t.tetrahedron_region = {0};
+  expect_dual_failure(t, "flat");
+  t.tetrahedra = {{{0, 1, 2, 3}}, {{0, 2, 1, 3}}};
+  t.tetrahedron_region = {0, 0};
+  expect_dual_failure(t, "are the same");
+  t.points.push_back({{0.1, 0.1, 0.5}});
+  t.points.push_back({{0, 0, -1}});
+  t.tetrahedra = {{{0, 1, 2, 3}}, {{0, 1, 2, 6}}, {{0, 1, 2, 7}}};
+  t.tetrahedron_region = {0, 0, 0};
+  expect_dual_failure(t, "more than two tetrahedra");
+  t.tetrahedra = {{{0, 1, 2, 3}}};
+  t.tetrahedron_region = {0};
+  t.triangles = {{{1, 2, 5}}};
+  t.triangle_patch = {0};
+  t.patch_names = {"wall"};
+  expect_dual_failure(t, "is not a face of any tetrahedron");
+  t.triangles.clear();
+  t.triangle_patch.clear();
+  t.points[5][0] = std::nan("");
+  expect_dual_failure(t, "not a finite number");
+}
+
+int main(int argc, char** argv)
+{
+  std::random_device device;
+  const fs::path dir = fs::temp_directory_path() / ("pdm3_test_tets_" + std::to_string(device()));
+  fs::create_directories(dir);
+  test_bad_input(dir);
+  if(argc > 1) {
+    test_shared_meshes(argv[1], dir);
+    test_delaunay_mesh(argv[1]);
+    test_tetgen_files(argv[1], dir);
+  }
+  else std::cout << "no geometry directory given: shared geometry tests skipped\n";
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  std::cout << "test_tetrahedral_dual: all checks passed\n";
+  return EXIT_SUCCESS;
+}
