@@ -40,6 +40,12 @@ const char* usage =
   "(internal surfaces -> faceZones, regions -> cellZones) take the crust pipeline (whole\n"
   "Voronoi cells of seeds in pairs across the surface: every cell convex, faces planar).\n"
   "\n"
+  "A tetrahedral mesh INPUT (Medit .mesh, gmsh .msh 2.2 ASCII, TetGen .ele with .node and\n"
+  ".face) is dualized instead (the paper's Algorithm I, as polyDualMesh): one cell per\n"
+  "vertex and side of an interface, cut along concave model edges; triangle references\n"
+  "name the patches, tetrahedron references the regions (--size, --points, --region and\n"
+  "--pipeline do not apply).\n"
+  "\n"
   "  -o, --output CASE_DIR   output OpenFOAM case directory (written atomically)\n"
   "  --size H                target cell size (default: bounding-box diagonal / 20)\n"
   "  --min-size HMIN         crust and general pipelines: where the surface or a feature\n"
@@ -433,7 +439,8 @@ int run(int argc, char** argv)
     if(tet_input)
       std::cerr << report.model_faces << " patches and zones, " << report.model_edges << " model edges, "
                 << report.model_vertices << " model vertices; " << report.tetrahedra << " tetrahedra, "
-                << report.face_centroids << " dual edges bent through a face centroid\n";
+                << report.cut_sites << " vertices cut along concave edges, " << report.face_centroids
+                << " dual edges bent through a face centroid\n";
     else
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
               << report.concave_edges << " concave), " << report.model_vertices << " model vertices; "

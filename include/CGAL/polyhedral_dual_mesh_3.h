@@ -741,10 +741,20 @@ vertex of `tets`.
   where the fan is not planar. Boundary faces lie on the input triangles, so the cells'
   volume is the tetrahedra's and each patch's area the input's.
 
-Faces through centroids are in general not planar, and cells need not be convex: at
-concave model edges they wrap around the edge (`options.concave` is not applied here
-yet), where OpenFOAM may find a face pyramid of negative volume, as it does in
-`polyDualMesh`'s dual of the same mesh. Only `options.feature_angle` is read.
+With `options.concave == Concave_method::CUT` (the default), the paper's cut along
+concave edges is made on the tetrahedra: at a boundary vertex where only concave model
+edges meet, or one concave edge ends among convex ones, each tetrahedron goes to the
+piece of its centroid, the piece of the model face i whose n_i.(p - v) is the smallest
+(n_i its unit outward normal: for two faces, the side of the plane bisecting the
+edge's fluid angle; for three, pieces meeting along meeting lines); the faces between
+tetrahedra of two pieces separate the vertex's cells, and only its cells (the cells of
+the faces' other vertices stay whole: the paper's healing). `Report::cut_sites` counts
+the vertices cut. Concave edges on an interface between regions are not cut yet.
+
+Faces through centroids are in general not planar, and cells need not be convex (on the
+shared models OpenFOAM's `checkMesh -allGeometry` calls 10-60% of the cells concave, as
+it does for `polyDualMesh`'s dual of the same meshes). Only `options.feature_angle` and
+`options.concave` are read.
 
 \throws std::invalid_argument for a mesh that is not valid: a flat tetrahedron, a face of
 three tetrahedra, a listed triangle that is no face, a surface that is not a 2-manifold
@@ -758,7 +768,7 @@ inline Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Tetrahedral_mesh_3& tets, 
   timer.start();
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
   progress("classify", 0);
-  const internal::Tetrahedral_mesh_topology_3 topology(tets, options.feature_angle);
+  const internal::Tetrahedral_mesh_topology_3 topology(tets, options.feature_angle, options.concave == Concave_method::CUT);
   progress("classify", 1);
   r.time_classify = timer.time();
   timer.reset();
@@ -776,6 +786,7 @@ inline Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Tetrahedral_mesh_3& tets, 
   r.domain_volume = topology.volume;
   r.cells = mesh.number_of_cells;
   r.face_centroids = dual.face_centroids;
+  r.cut_sites = topology.cut_vertices;
   if(report) *report = r;
   return mesh;
 }

@@ -103,9 +103,9 @@ PDM::Polyhedral_mesh_3 check_dual(const PDM::Tetrahedral_mesh_3& t, double volum
   return m;
 }
 
-// The shared models' .mesh and .msh: the same dual, named as the files name it;
-// checkMesh on those whose concave corners do not turn a face pyramid (the two
-// octant models, whose vertex where three concave edges meet needs convexify()).
+// The shared models' .mesh and .msh: the same dual, named as the files name it, cut
+// along the concave edges; checkMesh says Mesh OK on all but octantCutSphereBlockMerge
+// (its concave edges along the interface of its two regions are not cut yet).
 void test_shared_meshes(const fs::path& geometry, const fs::path& dir)
 {
   const char* models[] = {"box", "cavityClipped", "mergedChecks", "mergedPipes", "octantCutSphere", "octantCutSphereBlockMerge"};
@@ -125,11 +125,23 @@ void test_shared_meshes(const fs::path& geometry, const fs::path& dir)
     const PDM::Polyhedral_mesh_3 a = check_dual(medit, volume, r1), b = check_dual(gmsh, volume, r2);
     PDM3_CHECK(a.number_of_cells == b.number_of_cells && a.faces.size() == b.faces.size() && a.points.size() == b.points.size());
     PDM3_CHECK(b.region_names == gmsh.region_names);
-    if(gmsh.region_names.size() == 1) PDM3_CHECK(b.number_of_cells == gmsh.points.size());
-    else PDM3_CHECK(b.number_of_cells > gmsh.points.size() && !b.face_zones.empty());   // interface vertices: a cell per side
+    // a cell per vertex, one more per piece at a vertex cut along concave edges, one per
+    // side of an interface
+    if(gmsh.region_names.size() > 1) PDM3_CHECK(b.number_of_cells > gmsh.points.size() && !b.face_zones.empty());
+    else PDM3_CHECK((b.number_of_cells > gmsh.points.size()) == (r2.cut_sites > 0));
+    const bool concave_edges = std::string(name) != "box" && std::string(name) != "mergedPipes";
+    PDM3_CHECK((r2.cut_sites > 0) == concave_edges);
     std::cout << name << ": " << b.number_of_cells << " cells, " << r2.model_edges << " model edges, "
-              << r2.face_centroids << " dual edges bent\n";
-    if(std::string(name).find("octant") == 0) continue;
+              << r2.cut_sites << " vertices cut along concave edges, " << r2.face_centroids << " dual edges bent\n";
+    // the same mesh without the cuts: one cell per vertex and region side
+    PDM::Options no_cut;
+    no_cut.concave = PDM::Concave_method::NONE;
+    const PDM::Polyhedral_mesh_3 uncut = PDM::polyhedral_dual_mesh_3(gmsh, no_cut);
+    std::string why;
+    PDM3_CHECK(PDM::check_mesh_topology(uncut, why));
+    if(gmsh.region_names.size() == 1) PDM3_CHECK(uncut.number_of_cells == gmsh.points.size());
+    PDM3_CHECK(!concave_edges || uncut.number_of_cells < b.number_of_cells);
+    if(std::string(name) == "octantCutSphereBlockMerge") continue;   // concave edges on the interface are not cut yet
     std::string problem;
     const fs::path case_dir = dir / name;
     PDM3_CHECK(PDM::IO::write_openfoam(case_dir.string(), b, true, problem));

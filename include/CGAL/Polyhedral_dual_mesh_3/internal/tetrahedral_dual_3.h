@@ -91,10 +91,12 @@ private:
     points_.reserve(T + m_.surface.size() + m_.surface_edges + m_.points.size());
     for(std::size_t t = 0; t < T; ++t) points_.push_back(coordinates(centroid_[t]));
     face_point0_ = points_.size();
-    for(const Tet_surface_face& s : m_.surface) {
-      const std::array<std::size_t, 3> f = m_.outward_face(s.side[0]);
+    auto add_face_centroid = [&](std::size_t tf) {
+      const std::array<std::size_t, 3> f = m_.outward_face(tf);
       points_.push_back(coordinates(CGAL::centroid(m_.points[f[0]], m_.points[f[1]], m_.points[f[2]])));
-    }
+    };
+    for(const Tet_surface_face& s : m_.surface) add_face_centroid(s.side[0]);
+    for(std::size_t tf : m_.cut_faces) add_face_centroid(tf);
     edge_point0_ = points_.size();
     points_.resize(points_.size() + m_.surface_edges);
     for(std::size_t e = 0; e < m_.edges.size(); ++e)
@@ -130,7 +132,19 @@ private:
     return {4 * t + k, 4 * t + l};
   }
 
-  std::size_t across(std::size_t tf) const { return m_.surface_of[tf] == none ? m_.neighbour[tf] / 4 : none; }
+  // The point of face tf if it separates the cells of a or of b (a surface face, then a
+  // cut face), or none.
+  std::size_t separating_face(std::size_t tf, std::size_t a, std::size_t b) const
+  {
+    if(m_.surface_of[tf] != none) return m_.surface_of[tf];
+    if(m_.cut_mask[tf] != 0 && (m_.blocks(tf, a) || m_.blocks(tf, b))) return m_.surface.size() + m_.cut_of[tf];
+    return none;
+  }
+
+  std::size_t across(std::size_t tf, std::size_t a, std::size_t b) const
+  {
+    return separating_face(tf, a, b) == none ? m_.neighbour[tf] / 4 : none;
+  }
 
   // A sector of the tetrahedra around an edge (a, b): `ring` counterclockwise about
   // b - a, `between[i]` the tet face from ring[i] to the next one; between the surface
@@ -154,18 +168,18 @@ private:
       if(std::find(visited.begin(), visited.end(), t0) != visited.end()) continue;
       std::size_t start = t0;   // walk back to the sector's first tet
       for(;;) {
-        const std::size_t prev = across(turn_faces(start, a, b).second);
+        const std::size_t prev = across(turn_faces(start, a, b).second, a, b);
         if(prev == none || prev == t0) break;
         start = prev;
       }
-      sector.before = m_.surface_of[turn_faces(start, a, b).second];
+      sector.before = separating_face(turn_faces(start, a, b).second, a, b);
       sector.ring.clear();
       sector.between.clear();
       for(std::size_t t = start;;) {
         visited.push_back(t);
         sector.ring.push_back(t);
         const std::size_t next_face = turn_faces(t, a, b).first;
-        sector.after = m_.surface_of[next_face];
+        sector.after = separating_face(next_face, a, b);
         if(sector.after != none) break;
         sector.between.push_back(next_face);
         t = m_.neighbour[next_face] / 4;
@@ -193,6 +207,7 @@ private:
       for_each_sector(e, sector, visited, [&](const Sector& s) {
         for(std::size_t i = 0; i < s.between.size(); ++i) {
           const std::size_t tf = s.between[i], key = std::min(tf, m_.neighbour[tf]);
+          if(m_.cut_mask[tf] != 0) continue;   // has its point (the same centroid) anyway
           if(interior_face_point_[key] != none || !folds(s, tet_point(s.ring[i]), tet_point(s.ring[(i + 1) % s.ring.size()])))
             continue;
           const std::array<std::size_t, 3> f = m_.outward_face(tf);
@@ -219,7 +234,10 @@ private:
         for(std::size_t i = 0; i < s.ring.size(); ++i) {
           r.points.push_back(s.ring[i]);
           if(i < s.between.size()) {
-            const std::size_t tf = s.between[i], split = interior_face_point_[std::min(tf, m_.neighbour[tf])];
+            // a face cut for another vertex: its point is on the dual edge through it
+            const std::size_t tf = s.between[i];
+            const std::size_t split = m_.cut_mask[tf] != 0 ? face_point0_ + m_.surface.size() + m_.cut_of[tf]
+                                                           : interior_face_point_[std::min(tf, m_.neighbour[tf])];
             if(split != none) r.points.push_back(split);
           }
         }
@@ -236,9 +254,11 @@ private:
   // --- faces on the surface -----------------------------------------------
 
   // A surface triangle at vertex v seen from one cell: (v, p, q), oriented out of the cell.
+  // A surface or cut triangle at vertex v seen from one of v's cells: (v, p, q), oriented
+  // out of the cell; `point` its face point, `other` the tet face on its other side.
   struct Incidence
   {
-    std::size_t cell, surface, side, p, q;
+    std::size_t cell, point, tf, other, p, q;
   };
 
   struct Fan
@@ -247,36 +267,64 @@ private:
     bool open = false, planar = true;
   };
 
+  void add_incidences(std::size_t tf, std::size_t other, std::size_t point, std::size_t only_vertex,
+                      std::vector<Incidence>& all) const
+  {
+    const std::array<std::size_t, 3> f = m_.outward_face(tf);
+    for(std::size_t i = 0; i < 3; ++i) {
+      const std::size_t v = f[i];
+      if(only_vertex != none && v != only_vertex) continue;
+      all.push_back({m_.cell_of_corner[4 * (tf / 4) + m_.local_index(tf / 4, v)], point, tf, other, f[(i + 1) % 3], f[(i + 2) % 3]});
+    }
+  }
+
   std::vector<Incidence> incidences() const
   {
     std::vector<Incidence> all;
     for(std::size_t s = 0; s < m_.surface.size(); ++s)
-      for(std::size_t side = 0; side < 2; ++side) {
-        const std::size_t tf = m_.surface[s].side[side];
-        if(tf == none) continue;
-        const std::array<std::size_t, 3> f = m_.outward_face(tf);
-        for(std::size_t i = 0; i < 3; ++i) {
-          const std::size_t v = f[i];
-          all.push_back({m_.cell_of_corner[4 * (tf / 4) + m_.local_index(tf / 4, v)], s, side, f[(i + 1) % 3], f[(i + 2) % 3]});
+      for(std::size_t side = 0; side < 2; ++side)
+        if(m_.surface[s].side[side] != none) add_incidences(m_.surface[s].side[side], m_.surface[s].side[1 - side], s, none, all);
+    for(std::size_t c = 0; c < m_.cut_faces.size(); ++c) {
+      const std::size_t tf = m_.cut_faces[c], other = m_.neighbour[tf];
+      for(std::size_t j = 0; j < 4; ++j)
+        if((m_.cut_mask[tf] >> j) & 1) {
+          const std::size_t v = m_.tets[tf / 4][j], point = m_.surface.size() + c;
+          add_incidences(tf, other, point, v, all);
+          add_incidences(other, tf, point, v, all);
         }
-      }
+    }
     std::stable_sort(all.begin(), all.end(), [](const Incidence& x, const Incidence& y) { return x.cell < y.cell; });
     return all;
   }
 
   bool model(std::size_t v, std::size_t w) const { return m_.model_edge[m_.edge_id(v, w)] != 0; }
 
-  // The fans of one cell's surface triangles [first, last) at its vertex v.
+  // What is on the other side of an incidence: the patch of a boundary face, or the cell.
+  std::pair<bool, std::size_t> other_side(const Incidence& x, std::size_t v) const
+  {
+    if(x.other == none) return {false, m_.surface[x.point].patch};
+    return {true, m_.cell_of_corner[4 * (x.other / 4) + m_.local_index(x.other / 4, v)]};
+  }
+
+  // The fans of one cell's surface and cut triangles [first, last) at its vertex v: runs
+  // of triangles through edges that are no model edges, with the same other side (cut
+  // faces between three cells of v meet along a meeting line, no model edge).
   void cell_fans(const std::vector<Incidence>& in, std::size_t first, std::size_t last, std::size_t v,
                  std::vector<Fan>& fans) const
   {
     std::vector<char> used(last - first, 0);
-    // the triangle after i about v (through the edge (v, q), not a model edge: on the
-    // cell's side it has exactly one other triangle)
+    // the triangle after i about v through the edge (v, q), or none where the fan ends
     auto successor = [&](std::size_t i) {
-      for(std::size_t j = first; j < last; ++j) if(in[j].p == in[i].q) return j;
-      throw std::invalid_argument("the surface is not a 2-manifold at point " + std::to_string(v + 1)
-                                  + " (a triangle fan around it does not close)");
+      if(model(v, in[i].q)) return none;
+      for(std::size_t j = first; j < last; ++j)
+        if(in[j].p == in[i].q && other_side(in[j], v) == other_side(in[i], v)) return j;
+      return none;
+    };
+    auto predecessor_exists = [&](std::size_t i) {
+      if(model(v, in[i].p)) return false;
+      for(std::size_t j = first; j < last; ++j)
+        if(in[j].q == in[i].p && other_side(in[j], v) == other_side(in[i], v)) return true;
+      return false;
     };
     auto walk = [&](std::size_t i, bool open) {
       Fan fan;
@@ -284,21 +332,26 @@ private:
       for(;;) {
         used[i - first] = 1;
         fan.items.push_back(i);
-        if(model(v, in[i].q)) break;
         const std::size_t j = successor(i);
-        if(j == fan.items.front()) break;
+        if(j == none && !open)
+          throw std::invalid_argument("the surface is not a 2-manifold at point " + std::to_string(v + 1)
+                                      + " (a triangle fan around it does not close)");
+        if(j == none || j == fan.items.front()) break;
         if(used[j - first])
           throw std::invalid_argument("the surface is not a 2-manifold at point " + std::to_string(v + 1));
         i = j;
       }
       if(open && in[fan.items.back()].q == in[fan.items.front()].p) fan.open = false;   // one model edge at v
+      // a fan on the surface that is not planar goes by triangle, so that the boundary
+      // stays on the input; a cut (inside the fluid) stays one face
       const Point& o = m_.points[v], &p0 = m_.points[in[fan.items[0]].p], &q0 = m_.points[in[fan.items[0]].q];
-      for(std::size_t k : fan.items)
-        if(CGAL::orientation(o, p0, q0, m_.points[in[k].p]) != COPLANAR
-           || CGAL::orientation(o, p0, q0, m_.points[in[k].q]) != COPLANAR) { fan.planar = false; break; }
+      if(in[fan.items[0]].point < m_.surface.size())
+        for(std::size_t k : fan.items)
+          if(CGAL::orientation(o, p0, q0, m_.points[in[k].p]) != COPLANAR
+             || CGAL::orientation(o, p0, q0, m_.points[in[k].q]) != COPLANAR) { fan.planar = false; break; }
       fans.push_back(std::move(fan));
     };
-    for(std::size_t i = first; i < last; ++i) if(model(v, in[i].p)) walk(i, true);
+    for(std::size_t i = first; i < last; ++i) if(!predecessor_exists(i)) walk(i, true);
     for(std::size_t i = first; i < last; ++i) if(!used[i - first]) walk(i, false);
   }
 
@@ -312,7 +365,8 @@ private:
       while(j < in.size() && in[j].cell == in[i].cell) ++j;
       const std::size_t v = m_.cell_vertex[in[i].cell], before = fans.size();
       cell_fans(in, i, j, v, fans);
-      for(std::size_t f = before; f < fans.size(); ++f) if(fans[f].open && !fans[f].planar) with_vertex[v] = 1;
+      for(std::size_t f = before; f < fans.size(); ++f)
+        if(fans[f].open && (!fans[f].planar || !model(v, in[fans[f].items.front()].p))) with_vertex[v] = 1;
       i = j;
     }
     for(const Fan& fan : fans) add_fan_faces(in, fan, with_vertex, records);
@@ -322,30 +376,32 @@ private:
                      std::vector<Mesh_face_record>& records) const
   {
     const Incidence& first = in[fan.items.front()];
-    const Tet_surface_face& s = m_.surface[first.surface];
-    const std::size_t v = m_.cell_vertex[first.cell], other_tf = s.side[1 - first.side];
+    const std::size_t v = m_.cell_vertex[first.cell];
     Mesh_face_record r;
     r.owner = first.cell;
-    if(other_tf != none) {
-      r.neighbour = m_.cell_of_corner[4 * (other_tf / 4) + m_.local_index(other_tf / 4, v)];
+    if(first.point < m_.surface.size() && first.other == none) r.patch = m_.surface[first.point].patch;
+    else {
+      r.neighbour = m_.cell_of_corner[4 * (first.other / 4) + m_.local_index(first.other / 4, v)];
       if(r.neighbour < r.owner) return;   // the neighbour's fan gives this face
-      r.zone = s.patch;
-      const std::array<std::size_t, 3> f = m_.outward_face(s.side[first.side]), g = s.input;
-      const bool same = (f[0] == g[0] && f[1] == g[1]) || (f[0] == g[1] && f[1] == g[2]) || (f[0] == g[2] && f[1] == g[0]);
-      r.flip = char(same ? 0 : 1);
+      if(first.point < m_.surface.size()) {   // an interface: in the face zone of its patch
+        const Tet_surface_face& s = m_.surface[first.point];
+        r.zone = s.patch;
+        const std::array<std::size_t, 3> f = m_.outward_face(first.tf), g = s.input;
+        const bool same = (f[0] == g[0] && f[1] == g[1]) || (f[0] == g[1] && f[1] == g[2]) || (f[0] == g[2] && f[1] == g[0]);
+        r.flip = char(same ? 0 : 1);
+      }
     }
-    else r.patch = s.patch;
     if(!fan.planar) {
       for(std::size_t k : fan.items) {
         Mesh_face_record quad = r;
-        quad.points = {vertex_point0_ + v, edge_point(v, in[k].p), face_point0_ + in[k].surface, edge_point(v, in[k].q)};
+        quad.points = {vertex_point0_ + v, edge_point(v, in[k].p), face_point0_ + in[k].point, edge_point(v, in[k].q)};
         records.push_back(std::move(quad));
       }
       return;
     }
     for(std::size_t k : fan.items) {
       r.points.push_back(edge_point(v, in[k].p));
-      r.points.push_back(face_point0_ + in[k].surface);
+      r.points.push_back(face_point0_ + in[k].point);
     }
     if(fan.open) {
       r.points.push_back(edge_point(v, in[fan.items.back()].q));

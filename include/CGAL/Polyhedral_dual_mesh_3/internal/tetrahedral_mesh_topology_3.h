@@ -47,16 +47,21 @@ public:
   typedef K::Point_3 Point;
   static constexpr std::size_t none = std::size_t(-1);
 
-  Tetrahedral_mesh_topology_3(const Tetrahedral_mesh_3& mesh, double feature_angle_degrees)
+  /// With `cut_concave`, the cells of vertices where only concave model edges meet are
+  /// cut into one cell per model face there (see `cut_concave_vertices()`).
+  Tetrahedral_mesh_topology_3(const Tetrahedral_mesh_3& mesh, double feature_angle_degrees, bool cut_concave = false)
     : patch_names(mesh.patch_names), region_names(mesh.region_names), mesh_(mesh)
   {
     read_points();
     orient_tetrahedra();
     match_faces();
     classify_surface();
-    build_cells();
+    build_corners();
     build_edges();
     classify_edges(feature_angle_degrees);
+    cut_mask.assign(neighbour.size(), 0);
+    if(cut_concave) cut_concave_vertices();
+    build_cells();
   }
 
   // --- the mesh -----------------------------------------------------------
@@ -79,6 +84,18 @@ public:
   std::vector<char> vertex_on_model_edge_bend;     ///< a model vertex, or a bend of a model edge
   std::size_t model_vertices = 0;
   double volume = 0;
+  // --- cuts at concave vertices ----------------------------------------------
+  std::vector<unsigned char> cut_mask;             ///< tet face 4t+i: bit j if it separates cells of t's vertex j
+  std::vector<std::size_t> cut_faces;              ///< one tet face of each cut face
+  std::vector<std::size_t> cut_of;                 ///< tet face -> index into cut_faces, or none
+  std::size_t cut_vertices = 0;
+
+  /// Whether face tf separates the cells of its vertex v: on the surface, or cut there.
+  bool blocks(std::size_t tf, std::size_t v) const
+  {
+    if(surface_of[tf] != none) return true;
+    return (cut_mask[tf] >> local_index(tf / 4, v)) & 1;
+  }
 
   std::size_t edge_id(std::size_t a, std::size_t b) const
   {
@@ -229,7 +246,20 @@ private:
     return x;
   }
 
-  // Corners joined across faces that are not on the surface; cells numbered by vertex.
+  // corners 4t+i by vertex (CSR)
+  std::vector<std::size_t> corner_begin_, corners_;
+
+  void build_corners()
+  {
+    corner_begin_.assign(points.size() + 1, 0);
+    corners_.resize(4 * tets.size());
+    for(const auto& t : tets) for(std::size_t v : t) ++corner_begin_[v + 1];
+    for(std::size_t v = 0; v < points.size(); ++v) corner_begin_[v + 1] += corner_begin_[v];
+    std::vector<std::size_t> fill(corner_begin_.begin(), corner_begin_.end() - 1);
+    for(std::size_t c = 0; c < corners_.size(); ++c) corners_[fill[tets[c / 4][c % 4]]++] = c;
+  }
+
+  // Corners joined across faces that do not block them; cells numbered by vertex.
   void build_cells()
   {
     std::vector<std::size_t> parent(4 * tets.size());
@@ -239,21 +269,16 @@ private:
       if(other == none || other < tf || surface_of[tf] != none) continue;
       const std::size_t t = tf / 4, u = other / 4;
       for(std::size_t i = 0; i < 4; ++i) {
-        if(i == tf % 4) continue;
+        if(i == tf % 4 || ((cut_mask[tf] >> i) & 1)) continue;
         const std::size_t a = find(parent, 4 * t + i), b = find(parent, 4 * u + local_index(u, tets[t][i]));
         if(a != b) parent[std::max(a, b)] = std::min(a, b);
       }
     }
-    std::vector<std::size_t> corner_begin(points.size() + 1, 0), corners(4 * tets.size());
-    for(const auto& t : tets) for(std::size_t v : t) ++corner_begin[v + 1];
-    for(std::size_t v = 0; v < points.size(); ++v) corner_begin[v + 1] += corner_begin[v];
-    std::vector<std::size_t> fill(corner_begin.begin(), corner_begin.end() - 1);
-    for(std::size_t c = 0; c < corners.size(); ++c) corners[fill[tets[c / 4][c % 4]]++] = c;
     std::vector<std::size_t> cell_of_root(parent.size(), none);
     cell_of_corner.assign(parent.size(), none);
     for(std::size_t v = 0; v < points.size(); ++v)
-      for(std::size_t k = corner_begin[v]; k < corner_begin[v + 1]; ++k) {
-        const std::size_t c = corners[k], root = find(parent, c);
+      for(std::size_t k = corner_begin_[v]; k < corner_begin_[v + 1]; ++k) {
+        const std::size_t c = corners_[k], root = find(parent, c);
         if(cell_of_root[root] == none) {
           cell_of_root[root] = cell_region.size();
           cell_region.push_back(int(mesh_.tetrahedron_region[c / 4]));
@@ -303,7 +328,8 @@ private:
   // edges meet, or two meet at an angle.
   void classify_edges(double feature_angle)
   {
-    std::vector<std::vector<std::size_t> > faces_at(edges.size());
+    std::vector<std::vector<std::size_t> >& faces_at = edge_surface_faces_;
+    faces_at.assign(edges.size(), std::vector<std::size_t>());
     std::vector<std::size_t> touched;
     for(std::size_t s = 0; s < surface.size(); ++s) {
       const std::array<std::size_t, 3> f = outward_face(surface[s].side[0]);
@@ -339,6 +365,142 @@ private:
       vertex_on_model_edge_bend[v] = char(corner);
       if(model_count[v] >= 3 || model_count[v] == 1) ++model_vertices;
     }
+  }
+
+  std::vector<std::vector<std::size_t> > edge_surface_faces_;   // per edge: its surface faces
+
+  // A model edge of two boundary faces about which the fluid turns by more than 180 degrees.
+  bool concave_edge(std::size_t e) const
+  {
+    const std::vector<std::size_t>& fs = edge_surface_faces_[e];
+    if(fs.size() != 2 || surface[fs[0]].side[1] != none || surface[fs[1]].side[1] != none) return false;
+    const std::array<std::size_t, 3> f = outward_face(surface[fs[0]].side[0]);
+    return CGAL::orientation(points[f[0]], points[f[1]], points[f[2]], points[third(fs[1], e)]) == POSITIVE;
+  }
+
+  // The paper's cut along concave edges, on the tetrahedra: at a boundary vertex v where
+  // only concave model edges meet, the fluid is the union of the half-spaces below its
+  // model faces (unit outward normals n_i), cut into the convex pieces where n_i.(p - v)
+  // is the smallest (for two faces: by the plane bisecting the edge's fluid angle; for
+  // three, with meeting lines). Each tetrahedron at v goes to the piece of its centroid;
+  // the faces between tetrahedra of two pieces separate v's cells (only v's: the cells of
+  // their other vertices stay whole, the paper's healing). Where a cut meets the surface
+  // (the end of a concave edge on a convex face), it splits v's fan of that face. A
+  // vertex is left uncut when a piece's tetrahedra are not connected.
+  void cut_concave_vertices()
+  {
+    std::vector<std::vector<std::size_t> > at(points.size());
+    for(std::size_t k = 0; k < surface.size(); ++k)
+      for(std::size_t v : outward_face(surface[k].side[0])) at[v].push_back(k);
+    for(std::size_t v = 0; v < points.size(); ++v)
+      if(!at[v].empty() && cut_vertex(v, at[v])) ++cut_vertices;
+    cut_of.assign(neighbour.size(), none);
+    for(std::size_t tf = 0; tf < neighbour.size(); ++tf) {
+      if(cut_mask[tf] == 0 || neighbour[tf] < tf) continue;
+      cut_of[tf] = cut_of[neighbour[tf]] = cut_faces.size();
+      cut_faces.push_back(tf);
+      const std::array<std::size_t, 4>& t = tets[tf / 4];
+      for(std::size_t j = 0; j < 4; ++j) {
+        if(!((cut_mask[tf] >> j) & 1)) continue;
+        for(std::size_t x : outward_face(tf)) {
+          if(x == t[j]) continue;
+          const std::size_t e = edge_id(t[j], x);
+          if(surface_edge_index[e] == none) surface_edge_index[e] = surface_edges++;   // a midpoint for the cut
+        }
+      }
+    }
+  }
+
+  // The unit normals of the model faces whose pieces v's cells are cut into: of all
+  // fans of surface faces at v between model edges if every model edge at v is concave,
+  // of the two fans at the concave edge if only one is (the cut along it ends there, in
+  // the convex part of the cone); nothing otherwise, or at an interface.
+  std::vector<K::Vector_3> concave_fan_normals(std::size_t v, const std::vector<std::size_t>& faces) const
+  {
+    std::vector<std::size_t> group(faces.size());
+    for(std::size_t i = 0; i < faces.size(); ++i) group[i] = i;
+    std::vector<std::size_t> concave;   // the concave model edges at v
+    std::size_t convex = 0;
+    for(std::size_t i = 0; i < faces.size(); ++i) {
+      if(surface[faces[i]].side[1] != none) return {};
+      for(std::size_t x : outward_face(surface[faces[i]].side[0])) {
+        if(x == v) continue;
+        const std::size_t e = edge_id(v, x);
+        if(model_edge[e]) {
+          if(!concave_edge(e)) ++convex;
+          else if(std::find(concave.begin(), concave.end(), e) == concave.end()) concave.push_back(e);
+          continue;
+        }
+        for(std::size_t j = 0; j < faces.size(); ++j)
+          if(j != i && edge_surface_faces_[e].size() == 2
+             && (edge_surface_faces_[e][0] == faces[j] || edge_surface_faces_[e][1] == faces[j])) {
+            std::size_t a = find(group, i), b = find(group, j);
+            if(a != b) group[std::max(a, b)] = std::min(a, b);
+          }
+      }
+    }
+    if(concave.empty() || (convex > 0 && concave.size() != 1)) return {};
+    std::map<std::size_t, K::Vector_3> sum;
+    for(std::size_t i = 0; i < faces.size(); ++i) {
+      const std::array<std::size_t, 3> f = outward_face(surface[faces[i]].side[0]);
+      const K::Vector_3 n = CGAL::cross_product(points[f[1]] - points[f[0]], points[f[2]] - points[f[0]]);
+      auto it = sum.emplace(find(group, i), K::Vector_3(0, 0, 0)).first;
+      it->second = it->second + n;
+    }
+    std::vector<std::size_t> roots;   // the fans to cut between
+    if(convex == 0) for(const auto& g : sum) roots.push_back(g.first);
+    else
+      for(std::size_t s : edge_surface_faces_[concave[0]])
+        roots.push_back(find(group, std::size_t(std::find(faces.begin(), faces.end(), s) - faces.begin())));
+    std::vector<K::Vector_3> normals;
+    for(std::size_t r : roots) normals.push_back(sum[r] / std::sqrt(sum[r] * sum[r]));
+    if(normals.size() < 2 || (normals.size() == 2 && roots[0] == roots[1])) normals.clear();
+    return normals;
+  }
+
+  bool cut_vertex(std::size_t v, const std::vector<std::size_t>& faces)
+  {
+    const std::vector<K::Vector_3> normals = concave_fan_normals(v, faces);
+    if(normals.empty()) return false;
+    // the piece of each tetrahedron at v, by its centroid
+    std::vector<std::pair<std::size_t, std::size_t> > piece;   // (tet, piece), by tet
+    for(std::size_t k = corner_begin_[v]; k < corner_begin_[v + 1]; ++k) {
+      const std::array<std::size_t, 4>& t = tets[corners_[k] / 4];
+      const K::Vector_3 g = CGAL::centroid(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) - points[v];
+      std::size_t best = 0;
+      for(std::size_t i = 1; i < normals.size(); ++i) if(normals[i] * g < normals[best] * g) best = i;
+      piece.emplace_back(corners_[k] / 4, best);
+    }
+    std::sort(piece.begin(), piece.end());
+    auto index_of = [&](std::size_t t) {
+      return std::size_t(std::lower_bound(piece.begin(), piece.end(), std::make_pair(t, std::size_t(0))) - piece.begin());
+    };
+    auto piece_of = [&](std::size_t t) { return piece[index_of(t)].second; };
+    std::vector<std::size_t> cuts, group(piece.size());
+    for(std::size_t i = 0; i < group.size(); ++i) group[i] = i;
+    for(std::size_t i = 0; i < piece.size(); ++i) {
+      const std::size_t t = piece[i].first, lv = local_index(t, v);
+      for(std::size_t f = 0; f < 4; ++f) {
+        const std::size_t tf = 4 * t + f, other = neighbour[tf];
+        if(f == lv || other == none || surface_of[tf] != none) continue;
+        if(piece_of(other / 4) != piece[i].second) { if(tf < other) cuts.push_back(tf); continue; }
+        const std::size_t j = std::size_t(std::lower_bound(piece.begin(), piece.end(), std::make_pair(other / 4, std::size_t(0))) - piece.begin());
+        std::size_t a = find(group, i), b = find(group, j);
+        if(a != b) group[std::max(a, b)] = std::min(a, b);
+      }
+    }
+    // one connected set of tetrahedra per piece
+    std::map<std::size_t, std::size_t> root_of_piece;
+    for(std::size_t i = 0; i < piece.size(); ++i) {
+      auto it = root_of_piece.emplace(piece[i].second, find(group, i)).first;
+      if(it->second != find(group, i)) return false;
+    }
+    if(cuts.empty() || root_of_piece.size() < 2) return false;
+    for(std::size_t tf : cuts) {
+      cut_mask[tf] |= (unsigned char)(1u << local_index(tf / 4, v));
+      cut_mask[neighbour[tf]] |= (unsigned char)(1u << local_index(neighbour[tf] / 4, v));
+    }
+    return true;
   }
 
   std::size_t third(std::size_t s, std::size_t e) const
