@@ -336,7 +336,7 @@ int dual_of_tetrahedral_mesh(Arguments& a, PDM::Polyhedral_mesh_3& mesh, PDM::Re
   try {
     mesh = PDM::polyhedral_dual_mesh_3(tets, a.options, &report);
   } catch(const std::invalid_argument& e) {
-    std::cerr << "polydual_mesh: " << a.inputs[0] << ": " << e.what() << "\n";
+    std::cerr << (a.quiet ? "" : "\n") << "polydual_mesh: " << a.inputs[0] << ": " << e.what() << "\n";
     return 1;
   } catch(const std::exception& e) {
     std::cerr << "\npolydual_mesh: meshing failed: " << e.what() << "\n";

@@ -394,5 +394,55 @@ else
     fail "empty input accepted (exit 0)"; show "$log"
 fi
 
+# ---------------------------------------------------------------------------
+# Tetrahedral meshes: the dual of the shared .msh and .mesh files (Algorithm I)
+# ---------------------------------------------------------------------------
+for name in cavityClipped mergedChecks octantCutSphere; do
+    for ext in msh mesh; do
+        in="$SHARED/geometry/$name/$name.$ext"
+        [ -f "$in" ] || { fail "$name.$ext: input $in does not exist"; continue; }
+        run "tets-$name-$ext" "$in" -o "$tmp/tets-$name-$ext" --binary
+        cells=$(summary "tets-$name-$ext" cells)
+        if [ $rc -ne 0 ] || [ -z "$cells" ]; then
+            fail "$name.$ext: the tool exited with $rc"; show "$tmp/tets-$name-$ext.log"; continue
+        fi
+        # the tetrahedra's volume, one cell per vertex and one more per cut piece
+        vol=$(summary "tets-$name-$ext" volumeError)
+        cut=$(sed -n 's/.* \([0-9]*\) vertices cut along concave edges.*/\1/p' "$tmp/tets-$name-$ext.log")
+        if ! awk -v v="$vol" 'BEGIN { exit !(v < 1e-12) }' || [ "${cut:-0}" -eq 0 ]; then
+            fail "$name.$ext: volume error $vol, $cut vertices cut"; show "$tmp/tets-$name-$ext.log"; continue
+        fi
+        if [ "$have_foam" = 1 ]; then
+            c=$("$SHARED/tools/foam-check.sh" "$tmp/tets-$name-$ext" 2>&1 | tail -n 1)
+            case "$c" in
+                *"=> Mesh OK"*) pass "$name.$ext: $cells cells ($cut vertices cut along concave edges), Mesh OK" ;;
+                *) fail "$name.$ext: checkMesh: $c" ;;
+            esac
+        else
+            skip "$name.$ext: checkMesh not found"
+        fi
+    done
+done
+# --concave none: one cell per vertex (the tetrahedra's nodes)
+run tets-none "$SHARED/geometry/cavityClipped/cavityClipped.msh" -o "$tmp/tets-none" --concave none --quiet
+nodes=$(sed -n 's/^nodes=//p' "$SHARED/geometry/cavityClipped/cavityClipped.stats")
+if [ $rc -eq 0 ] && [ "$(summary tets-none cells)" = "$nodes" ]; then
+    pass "cavityClipped.msh --concave none: $nodes cells, one per node"
+else
+    fail "cavityClipped.msh --concave none: exit $rc, $(summary tets-none cells) cells instead of $nodes"; show "$tmp/tets-none.log"
+fi
+# bad tetrahedral meshes: exit 1 with the problem named, nothing written
+printf 'MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 1\n1 0 0 1\n0 1 0 1\n1 1 0 1\nTetrahedra\n1\n1 2 3 4 1\nEnd\n' >"$tmp/flat.mesh"
+printf '$MeshFormat\n2.2 1 8\n$EndMeshFormat\n' >"$tmp/binary.msh"
+for bad in "flat.mesh:flat" "binary.msh:binary gmsh"; do
+    file="${bad%%:*}" words="${bad#*:}"
+    run "bad-$file" "$tmp/$file" -o "$tmp/bad-$file"
+    if [ $rc -eq 1 ] && grep -q "$words" "$tmp/bad-$file.log" && [ ! -e "$tmp/bad-$file" ]; then
+        pass "$file refused (exit 1): $(grep -m 1 "$words" "$tmp/bad-$file.log")"
+    else
+        fail "$file: exit $rc, output left: $([ -e "$tmp/bad-$file" ] && echo yes || echo no)"; show "$tmp/bad-$file.log"
+    fi
+done
+
 echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]
