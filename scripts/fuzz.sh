@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # fuzz.sh [SECONDS] -- fuzz every reader with libFuzzer (clang -fsanitize=fuzzer,address,
-# undefined): STL (ASCII and binary), OFF, OBJ, TetGen .smesh and .poly, and .xyz points,
+# undefined): STL (ASCII and binary), OFF, OBJ, TetGen .smesh and .poly, .xyz points, and
+# the tetrahedral meshes .mesh and .msh (read, then dualized),
 # SECONDS each (default 30; env FUZZ_SECONDS too). Seeds: the small cubes in
 # test/Polyhedral_dual_mesh_3/fuzz/seeds and the shared models. Inputs up to 1 MB; a crash,
 # a hang (10 s) or an allocation over 2 GB fails the run, and the input that did it is kept
@@ -17,7 +18,7 @@ clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-reco
         -I include test/Polyhedral_dual_mesh_3/fuzz/fuzz_readers.cpp -o "$out/fuzz_readers" -lgmp -lmpfr
 
 failed=0
-for format in stl off obj smesh poly xyz; do
+for format in ${FUZZ_FORMATS:-stl off obj smesh poly xyz mesh msh}; do
     seeds="$out/seeds/$format" corpus="$out/corpus/$format" crashes="$out/crashes/$format"
     rm -rf "$seeds" "$crashes"
     mkdir -p "$seeds" "$corpus" "$crashes"

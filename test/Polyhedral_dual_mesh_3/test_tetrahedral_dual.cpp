@@ -295,12 +295,31 @@ void test_bad_input(const fs::path& dir)
   t.tetrahedra = {{{0, 1, 2, 3}}, {{0, 1, 2, 6}}, {{0, 1, 2, 7}}};
   t.tetrahedron_region = {0, 0, 0};
   expect_dual_failure(t, "more than two tetrahedra");
+  t.points.push_back({{-1, 0, 0}});
+  t.points.push_back({{0, -1, 0}});
+  t.points.push_back({{0, 0, -1}});
+  t.tetrahedra = {{{0, 1, 2, 3}}, {{0, 8, 9, 10}}};   // touching at point 0 only
+  t.tetrahedron_region = {0, 0};
+  expect_dual_failure(t, "not a manifold");
+  t.tetrahedra = {{{0, 1, 2, 3}}, {{0, 1, 2, 6}}};   // 3 and 6 on the same side of 0 1 2
+  t.tetrahedron_region = {0, 0};
+  expect_dual_failure(t, "overlap");
   t.tetrahedra = {{{0, 1, 2, 3}}};
   t.tetrahedron_region = {0};
   t.triangles = {{{1, 2, 5}}};
   t.triangle_patch = {0};
   t.patch_names = {"wall"};
   expect_dual_failure(t, "is not a face of any tetrahedron");
+  // a listed triangle inside the region with a free edge: the cut of the cube seed
+  PDM::Tetrahedral_mesh_3 cube;
+  std::string error;
+  PDM3_CHECK(PDM::IO::read_tetrahedral_mesh((fs::path(__FILE__).parent_path() / "fuzz" / "seeds" / "cube.msh").string(), cube, error));
+  PDM::Report report;
+  check_dual(cube, 1.0, report);
+  PDM3_CHECK(report.cells == 8);
+  cube.triangles.push_back({{0, 1, 7}});   // the diagonal face (0,0,0) (1,0,0) (1,1,1)
+  cube.triangle_patch.push_back(0);
+  expect_dual_failure(cube, "does not separate it");
   t.triangles.clear();
   t.triangle_patch.clear();
   t.points[5][0] = std::nan("");

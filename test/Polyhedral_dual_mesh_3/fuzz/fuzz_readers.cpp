@@ -2,12 +2,19 @@
 // with clang -fsanitize=fuzzer,address,undefined and runs it on seeds from the shared models).
 //
 // PDM3_FUZZ_FORMAT names the reader: stl, off, obj, smesh, poly (IO::read_triangle_surface,
-// which tells ASCII from binary STL by content) or xyz (IO::read_points). Each input is
+// which tells ASCII from binary STL by content), xyz (IO::read_points), or mesh and msh
+// (IO::read_tetrahedral_mesh; a mesh it reads is then dualized, with the cuts along
+// concave edges: the dual refuses it with std::invalid_argument, or its mesh is valid). Each input is
 // written to a file with that extension, since the readers take paths, and read back: the
 // reader must return (true or false, with a message), never crash, hang or allocate without
 // bound.
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_points.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_tetrahedral_mesh.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
+#include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/tetrahedral_dual_3.h>
+
+#include <stdexcept>
 
 #include <cstddef>
 #include <cstdint>
@@ -49,7 +56,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if(size > 0 && std::fwrite(data, 1, size, f) != size) std::abort();
   std::fclose(f);
   std::string error;
-  if(format() == "xyz") {
+  if(format() == "mesh" || format() == "msh") {
+    PDM::Tetrahedral_mesh_3 t;
+    const bool ok = PDM::IO::read_tetrahedral_mesh(path, t, error);
+    if(!ok && error.empty()) std::abort();
+    if(ok) {
+      for(const auto& tet : t.tetrahedra) for(std::size_t v : tet) if(v >= t.points.size()) std::abort();
+      try {
+        const PDM::internal::Tetrahedral_mesh_topology_3 topology(t, 30, true);
+        PDM::internal::Tetrahedral_dual_3 dual(topology);
+        const PDM::Polyhedral_mesh_3 m = dual.build();
+        std::string problem;
+        if(!PDM::check_mesh_topology(m, problem)) { std::fprintf(stderr, "invalid dual: %s\n", problem.c_str()); std::abort(); }
+      } catch(const std::invalid_argument&) {
+      }
+    }
+  } else if(format() == "xyz") {
     std::vector<std::array<double, 3> > points;
     if(!PDM::IO::read_points(path, points, error) && error.empty()) std::abort();   // refused: says why
   } else {

@@ -166,10 +166,13 @@ private:
     for(std::size_t k = m_.edge_tet_begin[e]; k < m_.edge_tet_begin[e + 1]; ++k) {
       const std::size_t t0 = m_.edge_tets[k];
       if(std::find(visited.begin(), visited.end(), t0) != visited.end()) continue;
-      std::size_t start = t0;   // walk back to the sector's first tet
-      for(;;) {
+      // walk back to the sector's first tet (in a valid mesh, at most once around)
+      const std::size_t around = m_.edge_tet_begin[e + 1] - m_.edge_tet_begin[e];
+      std::size_t start = t0;
+      for(std::size_t steps = 0;; ++steps) {
         const std::size_t prev = across(turn_faces(start, a, b).second, a, b);
         if(prev == none || prev == t0) break;
+        if(steps > around) not_a_fan(a, b);
         start = prev;
       }
       sector.before = separating_face(turn_faces(start, a, b).second, a, b);
@@ -184,9 +187,16 @@ private:
         sector.between.push_back(next_face);
         t = m_.neighbour[next_face] / 4;
         if(t == start) break;
+        if(sector.ring.size() > around) not_a_fan(a, b);
       }
       f(sector);
     }
+  }
+
+  [[noreturn]] static void not_a_fan(std::size_t a, std::size_t b)
+  {
+    throw std::invalid_argument("the tetrahedra around the edge between points " + std::to_string(a + 1) + " and "
+                                + std::to_string(b + 1) + " do not turn around it once");
   }
 
   // Whether the turn about edge (a, b) from x to y is not counterclockwise.

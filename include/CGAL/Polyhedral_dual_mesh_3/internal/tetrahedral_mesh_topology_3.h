@@ -57,11 +57,13 @@ public:
     match_faces();
     classify_surface();
     build_corners();
+    check_vertex_stars();
     build_edges();
     classify_edges(feature_angle_degrees);
     cut_mask.assign(neighbour.size(), 0);
     if(cut_concave) cut_concave_vertices();
     build_cells();
+    check_surface_sides();
   }
 
   // --- the mesh -----------------------------------------------------------
@@ -184,7 +186,14 @@ private:
                         + tet_name(faces[i + 1].second / 4) + ", " + tet_name(faces[i + 2].second / 4) + ")");
       if(j - i == 2 && sorted4(tets[faces[i].second / 4]) == sorted4(tets[faces[i + 1].second / 4]))
         bad(tet_name(faces[i].second / 4) + " and " + tet_name(faces[i + 1].second / 4) + " are the same");
-      if(j - i == 2) { neighbour[faces[i].second] = faces[i + 1].second; neighbour[faces[i + 1].second] = faces[i].second; }
+      if(j - i == 2) {
+        const std::size_t tf = faces[i].second, uf = faces[i + 1].second;
+        const std::array<std::size_t, 3> f = outward_face(tf);
+        if(CGAL::orientation(points[f[0]], points[f[1]], points[f[2]], points[tets[uf / 4][uf % 4]]) != POSITIVE)
+          bad(tet_name(tf / 4) + " and " + tet_name(uf / 4) + " overlap: they lie on the same side of their common face");
+        neighbour[tf] = uf;
+        neighbour[uf] = tf;
+      }
       i = j;
     }
     face_keys_ = std::move(faces);
@@ -259,21 +268,42 @@ private:
     for(std::size_t c = 0; c < corners_.size(); ++c) corners_[fill[tets[c / 4][c % 4]]++] = c;
   }
 
-  // Corners joined across faces that do not block them; cells numbered by vertex.
-  void build_cells()
+  // Corners 4t+i joined across the faces of the mesh, except those blocked for the
+  // corner's vertex (faces on the surface, cuts) when `blocking`.
+  std::vector<std::size_t> join_corners(bool blocking) const
   {
     std::vector<std::size_t> parent(4 * tets.size());
     for(std::size_t c = 0; c < parent.size(); ++c) parent[c] = c;
     for(std::size_t tf = 0; tf < neighbour.size(); ++tf) {
       const std::size_t other = neighbour[tf];
-      if(other == none || other < tf || surface_of[tf] != none) continue;
+      if(other == none || other < tf || (blocking && surface_of[tf] != none)) continue;
       const std::size_t t = tf / 4, u = other / 4;
       for(std::size_t i = 0; i < 4; ++i) {
-        if(i == tf % 4 || ((cut_mask[tf] >> i) & 1)) continue;
+        if(i == tf % 4 || (blocking && ((cut_mask[tf] >> i) & 1))) continue;
         const std::size_t a = find(parent, 4 * t + i), b = find(parent, 4 * u + local_index(u, tets[t][i]));
         if(a != b) parent[std::max(a, b)] = std::min(a, b);
       }
     }
+    return parent;
+  }
+
+  // The tetrahedra at each vertex are connected through their faces: a mesh of a solid
+  // (else two parts touch at a point, or a tetrahedron is misplaced).
+  void check_vertex_stars() const
+  {
+    std::vector<std::size_t> parent = join_corners(false);
+    for(std::size_t v = 0; v < points.size(); ++v)
+      for(std::size_t k = corner_begin_[v] + 1; k < corner_begin_[v + 1]; ++k)
+        if(find(parent, corners_[k]) != find(parent, corners_[corner_begin_[v]]))
+          bad("the tetrahedra at point " + std::to_string(v + 1) + " are not connected through their faces ("
+              + tet_name(corners_[corner_begin_[v]] / 4) + " and " + tet_name(corners_[k] / 4)
+              + "): the mesh is not a manifold there");
+  }
+
+  // Corners joined across faces that do not block them; cells numbered by vertex.
+  void build_cells()
+  {
+    std::vector<std::size_t> parent = join_corners(true);
     std::vector<std::size_t> cell_of_root(parent.size(), none);
     cell_of_corner.assign(parent.size(), none);
     for(std::size_t v = 0; v < points.size(); ++v)
@@ -286,6 +316,23 @@ private:
         }
         cell_of_corner[c] = cell_of_root[root];
       }
+  }
+
+  // Each face between two tetrahedra on the surface separates two cells at each of its
+  // vertices: an internal surface that ends inside a region (a free edge) does not.
+  void check_surface_sides() const
+  {
+    for(const Tet_surface_face& s : surface) {
+      if(s.side[1] == none) continue;
+      for(std::size_t v : outward_face(s.side[0])) {
+        const std::size_t t = s.side[0] / 4, u = s.side[1] / 4;
+        if(cell_of_corner[4 * t + local_index(t, v)] == cell_of_corner[4 * u + local_index(u, v)])
+          bad("the triangle (points " + std::to_string(s.input[0] + 1) + " " + std::to_string(s.input[1] + 1) + " "
+              + std::to_string(s.input[2] + 1) + ") of patch " + patch_names[s.patch]
+              + " inside a region does not separate it at point " + std::to_string(v + 1)
+              + ": internal surfaces that end inside a region are not supported");
+      }
+    }
   }
 
   void build_edges()
