@@ -54,15 +54,15 @@ for mesh in $MESHES; do
   mkdir -p "$d"
   foam_ensure_system "$d"
   case "$mesh" in
-    *.msh) read -r w1 p1 < <(timed "$d.convert" gmshToFoam "$mesh" -case "$d") ;;
-    *.ele) read -r w1 p1 < <(timed "$d.convert" tetgenToFoam "${mesh%.ele}" -case "$d") ;;
+    *.msh) converter=gmshToFoam; read -r w1 p1 < <(timed "$d.convert" gmshToFoam "$mesh" -case "$d") ;;
+    *.ele) converter=tetgenToFoam; read -r w1 p1 < <(timed "$d.convert" tetgenToFoam "${mesh%.ele}" -case "$d") ;;
   esac
   read -r w2 p2 < <(timed "$d.dual" polyDualMesh 60 -overwrite -case "$d")
   if [ "$w1" = FAILED ] || [ "$w2" = FAILED ]; then wall=FAILED peak=FAILED
   else wall=$(python3 -c "print(round($w1 + $w2, 2))"); peak=$(( (p1 > p2 ? p1 : p2) / 1024 )); fi
   read -r v2 f2 o2 s2 < <(verdict "$d")
   [ "$v2" = "OK" ] && ok_foam=$((ok_foam + 1))
-  printf '| %s | %s | gmshToFoam + polyDualMesh 60 | %s (%s + %s) | %s | %s | %s | %s | %s | %s |\n' "$name" "$tets" "$wall" \
+  printf '| %s | %s | %s + polyDualMesh 60 | %s (%s + %s) | %s | %s | %s | %s | %s | %s |\n' "$name" "$tets" "$converter" "$wall" \
     "$w1" "$w2" "$peak" "$(cells_of "$d")" "$v2" "$f2" "$o2" "$s2"
 done
 echo

@@ -14,7 +14,7 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_retu
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=0"
 geometry="$(pwd)/../shared/geometry"
 status=0
-for t in test_io_and_quality test_dual_mesh; do
+for t in test_io_and_quality test_tetrahedral_dual test_dual_mesh; do
     log="build-sanitize/$t.log"
     rc=0
     build-sanitize/bin/$t "$geometry" >"$log" 2>&1 || rc=$?

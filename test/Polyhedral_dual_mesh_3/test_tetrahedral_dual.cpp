@@ -240,6 +240,13 @@ void expect_dual_failure(const PDM::Tetrahedral_mesh_3& t, const std::string& ex
   PDM3_CHECK(false);
 }
 
+/// `content` written to dir/name is refused with a message containing `expected`.
+void refused(const fs::path& dir, const std::string& name, const std::string& content, const std::string& expected)
+{
+  write_text(dir / name, content);
+  expect_failure(dir / name, expected);
+}
+
 const char* one_tet_medit =
   "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n"
   "Triangles\n1\n1 3 2 4\n";
@@ -247,38 +254,24 @@ const char* one_tet_medit =
 // Broken files and meshes: a message naming the problem, nothing half read.
 void test_bad_input(const fs::path& dir)
 {
-  write_text(dir / "empty.mesh", "");
-  expect_failure(dir / "empty.mesh", "file is empty");
-  write_text(dir / "empty.msh", "");
-  expect_failure(dir / "empty.msh", "file is empty");
-  write_text(dir / "points.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 1\nEnd\n");
-  expect_failure(dir / "points.mesh", "no tetrahedra");
-  write_text(dir / "text.msh", "hello\n");
-  expect_failure(dir / "text.msh", "not a gmsh mesh");
+  refused(dir, "empty.mesh", "", "file is empty");
+  refused(dir, "empty.msh", "", "file is empty");
+  refused(dir, "points.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 1\nEnd\n", "no tetrahedra");
+  refused(dir, "text.msh", "hello\n", "not a gmsh mesh");
   expect_failure(dir / "missing.mesh", "cannot open");
   expect_failure(dir / "box.vtk", "unknown tetrahedral mesh extension");
-  write_text(dir / "range.mesh", std::string(one_tet_medit) + "Tetrahedra\n1\n1 2 3 5 1\nEnd\n");
-  expect_failure(dir / "range.mesh", "refers to vertex 5");
-  write_text(dir / "nan.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\nnan 0 0 1\nEnd\n");
-  expect_failure(dir / "nan.mesh", "non-finite");
-  write_text(dir / "hex.mesh", std::string(one_tet_medit) + "Hexahedra\n0\nEnd\n");
-  expect_failure(dir / "hex.mesh", "only tetrahedral meshes");
-  write_text(dir / "huge.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n99999999999\n");
-  expect_failure(dir / "huge.mesh", "cannot hold them");
-  write_text(dir / "word.mesh", std::string(one_tet_medit) + "Spheres\n1\n");
-  expect_failure(dir / "word.mesh", "unknown section 'Spheres'");
-  write_text(dir / "bin.msh", "$MeshFormat\n2.2 1 8\n$EndMeshFormat\n");
-  expect_failure(dir / "bin.msh", "binary gmsh");
-  write_text(dir / "v4.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
-  expect_failure(dir / "v4.msh", "only 2.2");
-  write_text(dir / "hexa.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n"
-                               "1 5 2 1 1 1 1 1 1 1 1 1 1\n$EndElements\n");
-  expect_failure(dir / "hexa.msh", "element type 5");
-  write_text(dir / "unknown.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n"
-                                  "1 4 2 1 1 1 1 1 9\n$EndElements\n");
-  expect_failure(dir / "unknown.msh", "unknown node");
-  write_text(dir / "lonely.ele", "1 4 0\n1 1 2 3 4\n");
-  expect_failure(dir / "lonely.ele", "lonely.node");
+  refused(dir, "range.mesh", std::string(one_tet_medit) + "Tetrahedra\n1\n1 2 3 5 1\nEnd\n", "refers to vertex 5");
+  refused(dir, "nan.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\nnan 0 0 1\nEnd\n", "non-finite");
+  refused(dir, "hex.mesh", std::string(one_tet_medit) + "Hexahedra\n0\nEnd\n", "only tetrahedral meshes");
+  refused(dir, "huge.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n99999999999\n", "cannot hold them");
+  refused(dir, "word.mesh", std::string(one_tet_medit) + "Spheres\n1\n", "unknown section 'Spheres'");
+  refused(dir, "bin.msh", "$MeshFormat\n2.2 1 8\n$EndMeshFormat\n", "binary gmsh");
+  refused(dir, "v4.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n", "only 2.2");
+  refused(dir, "hexa.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n"
+                               "1 5 2 1 1 1 1 1 1 1 1 1 1\n$EndElements\n", "element type 5");
+  refused(dir, "unknown.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n"
+                                  "1 4 2 1 1 1 1 1 9\n$EndElements\n", "unknown node");
+  refused(dir, "lonely.ele", "1 4 0\n1 1 2 3 4\n", "lonely.node");
 
   PDM::Tetrahedral_mesh_3 t;
   t.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}, {{1, 1, 0}}, {{1, 1, 1}}};
