@@ -756,6 +756,8 @@ shared models OpenFOAM's `checkMesh -allGeometry` calls 10-60% of the cells conc
 it does for `polyDualMesh`'s dual of the same meshes). Only `options.feature_angle` and
 `options.concave` are read.
 
+\throws std::runtime_error where the dual would not be a valid mesh (a cell pinched along
+an edge, where a region or the boundary touches itself there; found by fuzzing).
 \throws std::invalid_argument for a mesh that is not valid: a flat tetrahedron, a face of
 three tetrahedra, a listed triangle that is no face, a surface that is not a 2-manifold
 around a vertex.
@@ -775,6 +777,12 @@ inline Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Tetrahedral_mesh_3& tets, 
   progress("cells", 0);
   internal::Tetrahedral_dual_3 dual(topology);
   Polyhedral_mesh_3 mesh = dual.build();
+  // what the checks of the input do not catch (a region or the boundary touching itself
+  // along an edge pinches a cell there): refused, never given out
+  std::string problem;
+  if(!check_mesh_topology(mesh, problem, options.threads))
+    throw std::runtime_error("the dual of this mesh is not valid (" + problem
+                             + "): a region or the boundary may touch itself along an edge");
   progress("cells", 1);
   r.time_cells = timer.time();
   r.model_faces = mesh.patches.size() + mesh.face_zones.size();

@@ -9,6 +9,7 @@
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -216,6 +217,84 @@ void test_tetgen_files(const fs::path& geometry, const fs::path& dir)
   PDM3_CHECK(a.number_of_cells == b.number_of_cells && a.faces == b.faces && a.owner == b.owner);
 }
 
+/// `t` as gmsh 4.1 writes it: a volume entity per region and a surface entity per
+/// patch, each with a physical group of its name; node tags 5, 7, 9, ... in one block.
+void write_gmsh41(const PDM::Tetrahedral_mesh_3& t, const fs::path& path)
+{
+  std::ofstream out(path);
+  out.precision(17);
+  const std::size_t R = t.region_names.size(), P = t.patch_names.size();
+  out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n" << R + P << "\n";
+  for(std::size_t p = 0; p < P; ++p) out << "2 " << p + 1 << " \"" << t.patch_names[p] << "\"\n";
+  for(std::size_t r = 0; r < R; ++r) out << "3 " << r + 100 << " \"" << t.region_names[r] << "\"\n";
+  out << "$EndPhysicalNames\n$Entities\n0 0 " << P << " " << R << "\n";
+  for(std::size_t p = 0; p < P; ++p) out << p + 1 << " 0 0 0 1 1 1 1 " << p + 1 << " 0\n";
+  for(std::size_t r = 0; r < R; ++r) out << r + 1 << " 0 0 0 1 1 1 1 " << r + 100 << " 0\n";
+  const std::size_t n = t.points.size();
+  out << "$EndEntities\n$Nodes\n1 " << n << " 5 " << 2 * n + 3 << "\n3 1 0 " << n << "\n";
+  for(std::size_t i = 0; i < n; ++i) out << 2 * i + 5 << "\n";
+  for(const auto& q : t.points) out << q[0] << " " << q[1] << " " << q[2] << "\n";
+  out << "$EndNodes\n$Elements\n" << P + R << " " << t.triangles.size() + t.tetrahedra.size() << " 1 "
+      << t.triangles.size() + t.tetrahedra.size() << "\n";
+  std::size_t id = 1;
+  for(std::size_t p = 0; p < P; ++p) {
+    std::vector<std::size_t> mine;
+    for(std::size_t k = 0; k < t.triangles.size(); ++k) if(t.triangle_patch[k] == p) mine.push_back(k);
+    out << "2 " << p + 1 << " 2 " << mine.size() << "\n";
+    for(std::size_t k : mine) out << id++ << " " << 2 * t.triangles[k][0] + 5 << " " << 2 * t.triangles[k][1] + 5 << " " << 2 * t.triangles[k][2] + 5 << "\n";
+  }
+  for(std::size_t r = 0; r < R; ++r) {
+    std::vector<std::size_t> mine;
+    for(std::size_t k = 0; k < t.tetrahedra.size(); ++k) if(t.tetrahedron_region[k] == r) mine.push_back(k);
+    out << "3 " << r + 1 << " 4 " << mine.size() << "\n";
+    for(std::size_t k : mine) {
+      out << id++;
+      for(std::size_t v : t.tetrahedra[k]) out << " " << 2 * v + 5;
+      out << "\n";
+    }
+  }
+  out << "$EndElements\n";
+}
+
+// gmsh 4.1: the shared two-region mesh written in 4.1 reads back to the same dual.
+void test_gmsh41(const fs::path& geometry, const fs::path& dir)
+{
+  PDM::Tetrahedral_mesh_3 v2, v4;
+  std::string error;
+  PDM3_CHECK(PDM::IO::read_tetrahedral_mesh((geometry / "mergedChecks" / "mergedChecks.msh").string(), v2, error));
+  write_gmsh41(v2, dir / "mergedChecks41.msh");
+  const bool ok = PDM::IO::read_tetrahedral_mesh((dir / "mergedChecks41.msh").string(), v4, error);
+  if(!ok) std::cerr << error << "\n";
+  PDM3_CHECK(ok);
+  PDM3_CHECK(v4.region_names == v2.region_names && v4.patch_names == v2.patch_names);
+  PDM3_CHECK(v4.points == v2.points && v4.tetrahedron_region == v2.tetrahedron_region);
+  PDM::Report r2, r4;
+  const PDM::Polyhedral_mesh_3 a = check_dual(v2, 6.0, r2), b = check_dual(v4, 6.0, r4);
+  PDM3_CHECK(a.number_of_cells == b.number_of_cells && a.faces.size() == b.faces.size());
+  std::cout << "gmsh 4.1: " << b.number_of_cells << " cells, as from 2.2\n";
+}
+
+// A region of one tetrahedron inside another region, touching the boundary along an edge
+// (found by fuzzing): the cell around it would pinch there; refused, not given out.
+void test_pinched_cell(const fs::path& geometry)
+{
+  PDM::Tetrahedral_mesh_3 t;
+  std::string error;
+  PDM3_CHECK(PDM::IO::read_tetrahedral_mesh((geometry / "octantCutSphereBlockMerge" / "octantCutSphereBlockMerge.msh").string(), t, error));
+  const std::array<std::size_t, 4> tet = {{1148, 799, 1844, 2460}};
+  auto it = std::find(t.tetrahedra.begin(), t.tetrahedra.end(), tet);
+  PDM3_CHECK(it != t.tetrahedra.end());
+  t.region_names.push_back("lonely");
+  t.tetrahedron_region[std::size_t(it - t.tetrahedra.begin())] = t.region_names.size() - 1;
+  try {
+    PDM::polyhedral_dual_mesh_3(t, PDM::Options());
+    PDM3_CHECK(false);
+  } catch(const std::runtime_error& e) {
+    PDM3_CHECK(std::string(e.what()).find("not valid") != std::string::npos);
+    std::cout << "pinched cell refused: " << e.what() << "\n";
+  }
+}
+
 void expect_failure(const fs::path& path, const std::string& expected)
 {
   PDM::Tetrahedral_mesh_3 t;
@@ -266,7 +345,9 @@ void test_bad_input(const fs::path& dir)
   refused(dir, "huge.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n99999999999\n", "cannot hold them");
   refused(dir, "word.mesh", std::string(one_tet_medit) + "Spheres\n1\n", "unknown section 'Spheres'");
   refused(dir, "bin.msh", "$MeshFormat\n2.2 1 8\n$EndMeshFormat\n", "binary gmsh");
-  refused(dir, "v4.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n", "only 2.2");
+  refused(dir, "v4.msh", "$MeshFormat\n4.0 0 8\n$EndMeshFormat\n", "2.2 and 4.1 are read");
+  refused(dir, "param.msh", "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 1 1 1\n3 1 1 1\n1\n0 0 0 0.5\n$EndNodes\n",
+          "parametric");
   refused(dir, "hexa.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n"
                                "1 5 2 1 1 1 1 1 1 1 1 1 1\n$EndElements\n", "element type 5");
   refused(dir, "unknown.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n$Elements\n1\n"
@@ -329,6 +410,8 @@ int main(int argc, char** argv)
     test_shared_meshes(argv[1], dir);
     test_delaunay_mesh(argv[1]);
     test_tetgen_files(argv[1], dir);
+    test_gmsh41(argv[1], dir);
+    test_pinched_cell(argv[1]);
   }
   else std::cout << "no geometry directory given: shared geometry tests skipped\n";
   std::error_code ec;

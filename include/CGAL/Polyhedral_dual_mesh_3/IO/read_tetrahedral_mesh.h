@@ -15,9 +15,10 @@
 //                   vertices, edges and triangles are skipped; hexahedra, prisms and
 //                   pyramids are refused). Triangle references name patches
 //                   `patch<ref>`, tetrahedron references regions `region<ref>`.
-//   gmsh .msh 2.2   $PhysicalNames, $Nodes, $Elements: tetrahedra (type 4) and triangles
-//                   (type 2) take the name of their physical tag (or `region<tag>`,
-//                   `patch<tag>`); points and lines are skipped.
+//   gmsh .msh       2.2 and 4.1 (ASCII): $PhysicalNames, ($Entities,) $Nodes, $Elements:
+//                   tetrahedra (type 4) and triangles (type 2) take the name of their
+//                   physical tag (4.1: their entity's first one, else the entity's tag;
+//                   unnamed: `region<tag>`, `patch<tag>`); points, lines, quadrangles skipped.
 //   TetGen .ele     with `<stem>.node` and, if present, `<stem>.face` (faces with marker 0
 //                   are not classified): markers name patches `patch<marker>`, the first
 //                   element attribute regions `region<attribute>` (`region0` without).
@@ -337,6 +338,112 @@ inline bool gmsh_elements(Line_reader& in, const std::unordered_map<long long, s
   return true;
 }
 
+// --- gmsh 4.1: entities with physical tags, nodes and elements in entity blocks ---
+
+typedef std::map<std::pair<long long, long long>, long long> Gmsh_entity_physicals;   // (dim, tag) -> physical
+
+inline bool gmsh_counts(Line_reader& in, std::size_t n, std::vector<long long>& values, const char* what,
+                        std::string& problem)
+{
+  std::string_view line;
+  if(!next_content_line(in, line)) { problem = std::string("unexpected end of file in ") + what; return false; }
+  values.assign(n, 0);
+  for(std::size_t k = 0; k < n; ++k)
+    if(!parse_integer(next_token(line), values[k]) || values[k] < 0)
+    { problem = at_line(in.line_number(), std::string("invalid ") + what + " header"); return false; }
+  return true;
+}
+
+// $Entities: points `tag x y z nphys phys...`, then curves, surfaces, volumes
+// `tag 6 bounds nphys phys... nbound bound...`; the first physical tag of each.
+inline bool gmsh4_entities(Line_reader& in, Gmsh_entity_physicals& physical, std::string& problem)
+{
+  std::vector<long long> count;
+  if(!gmsh_counts(in, 4, count, "$Entities", problem)) return false;
+  for(long long dim = 0; dim < 4; ++dim)
+    for(long long i = 0; i < count[std::size_t(dim)]; ++i) {
+      std::string_view line;
+      if(!next_content_line(in, line)) { problem = "unexpected end of file in $Entities"; return false; }
+      long long tag = 0, n = 0, first = 0;
+      double x = 0;
+      std::string what;
+      bool ok = parse_integer(next_token(line), tag);
+      for(int k = 0; ok && k < (dim == 0 ? 3 : 6); ++k) ok = parse_coordinate(next_token(line), x, what);
+      ok = ok && parse_integer(next_token(line), n) && n >= 0;
+      if(ok && n > 0) ok = parse_integer(next_token(line), first);
+      if(!ok) { problem = at_line(in.line_number(), "invalid entity"); return false; }
+      if(n > 0) physical[{dim, tag}] = first;
+    }
+  return true;
+}
+
+inline bool gmsh4_nodes(Line_reader& in, Tetrahedral_mesh_3& mesh, std::unordered_map<long long, std::size_t>& index,
+                        std::string& problem)
+{
+  std::vector<long long> head, block;
+  if(!gmsh_counts(in, 4, head, "$Nodes", problem)) return false;
+  if(!count_fits(in, std::size_t(head[1]), "nodes", in.line_number(), problem)) return false;
+  for(long long b = 0; b < head[0]; ++b) {
+    if(!gmsh_counts(in, 4, block, "node block", problem)) return false;
+    if(block[2] != 0) { problem = at_line(in.line_number(), "parametric nodes are not supported"); return false; }
+    const std::size_t n = std::size_t(block[3]);
+    if(!count_fits(in, n, "nodes", in.line_number(), problem)) return false;
+    std::vector<long long> tags(n);
+    std::string_view line;
+    for(std::size_t k = 0; k < n; ++k)
+      if(!next_content_line(in, line) || !parse_integer(next_token(line), tags[k]))
+      { problem = at_line(in.line_number(), "invalid node tag"); return false; }
+    for(std::size_t k = 0; k < n; ++k) {
+      Point_array p;
+      std::string what;
+      if(!next_content_line(in, line) || !parse_point(line, p, what))
+      { problem = at_line(in.line_number(), what.empty() ? "missing node coordinates" : what); return false; }
+      if(!index.emplace(tags[k], mesh.points.size()).second)
+      { problem = at_line(in.line_number(), "node " + std::to_string(tags[k]) + " given twice"); return false; }
+      mesh.points.push_back(p);
+    }
+  }
+  return true;
+}
+
+inline bool gmsh4_elements(Line_reader& in, const std::unordered_map<long long, std::size_t>& index,
+                           const Gmsh_entity_physicals& physical, Tetrahedral_mesh_3& mesh,
+                           std::vector<long long>& tet_ref, std::vector<long long>& tri_ref, std::string& problem)
+{
+  std::vector<long long> head, block;
+  if(!gmsh_counts(in, 4, head, "$Elements", problem)) return false;
+  for(long long b = 0; b < head[0]; ++b) {
+    if(!gmsh_counts(in, 4, block, "element block", problem)) return false;
+    const long long dim = block[0], type = block[2];
+    const std::size_t n = std::size_t(block[3]);
+    if(!count_fits(in, n, "elements", in.line_number(), problem)) return false;
+    const bool skip = type == 15 || type == 1 || type == 3 || type == 8;
+    if(!skip && type != 4 && type != 2) {
+      problem = at_line(in.line_number(), "element type " + std::to_string(type) + ": only linear tetrahedra (4) and triangles (2) are supported");
+      return false;
+    }
+    auto it = physical.find({dim, block[1]});
+    const long long ref = it != physical.end() ? it->second : block[1];   // else the entity's tag
+    for(std::size_t k = 0; k < n; ++k) {
+      std::string_view line;
+      if(!next_content_line(in, line)) { problem = "unexpected end of file in $Elements"; return false; }
+      if(skip) continue;
+      next_token(line);   // element tag
+      std::array<std::size_t, 4> v = {{0, 0, 0, 0}};
+      for(std::size_t j = 0; j < (type == 4 ? 4u : 3u); ++j) {
+        long long node = 0;
+        auto found = index.end();
+        if(parse_integer(next_token(line), node)) found = index.find(node);
+        if(found == index.end()) { problem = at_line(in.line_number(), "an element refers to an unknown node"); return false; }
+        v[j] = found->second;
+      }
+      if(type == 4) { mesh.tetrahedra.push_back(v); tet_ref.push_back(ref); }
+      else { mesh.triangles.push_back({{v[0], v[1], v[2]}}); tri_ref.push_back(ref); }
+    }
+  }
+  return true;
+}
+
 inline bool parse_gmsh(const std::string& content, Tetrahedral_mesh_3& mesh, std::string& problem)
 {
   Line_reader in(content);
@@ -346,11 +453,13 @@ inline bool parse_gmsh(const std::string& content, Tetrahedral_mesh_3& mesh, std
   const std::string version(next_token(rest));
   long long file_type = 0;
   parse_integer(next_token(rest), file_type);
-  if(version.compare(0, 2, "2.") != 0) {
-    problem = "gmsh format version " + version + ": only 2.2 is read (gmsh -format msh22 writes it)";
+  const bool v4 = version.compare(0, 2, "4.") == 0;
+  if(version.compare(0, 2, "2.") != 0 && version != "4.1") {
+    problem = "gmsh format version " + version + ": 2.2 and 4.1 are read";
     return false;
   }
-  if(file_type != 0) { problem = "binary gmsh file: only ASCII is read (gmsh -format msh22 without -bin)"; return false; }
+  if(file_type != 0) { problem = "binary gmsh file: only ASCII is read (gmsh without -bin)"; return false; }
+  Gmsh_entity_physicals physical;
   std::map<long long, std::string> region_names, patch_names;
   std::unordered_map<long long, std::size_t> index;
   std::vector<long long> tet_ref, tri_ref;
@@ -359,10 +468,15 @@ inline bool parse_gmsh(const std::string& content, Tetrahedral_mesh_3& mesh, std
     rest = line;
     const std::string_view key = next_token(rest);
     if(key == "$PhysicalNames") { if(!gmsh_physical_names(in, region_names, patch_names, problem)) return false; }
-    else if(key == "$Nodes") { if(!gmsh_nodes(in, mesh, index, problem)) return false; nodes = true; }
+    else if(key == "$Entities" && v4) { if(!gmsh4_entities(in, physical, problem)) return false; }
+    else if(key == "$Nodes") {
+      if(!(v4 ? gmsh4_nodes(in, mesh, index, problem) : gmsh_nodes(in, mesh, index, problem))) return false;
+      nodes = true;
+    }
     else if(key == "$Elements") {
       if(!nodes) { problem = "$Elements before $Nodes"; return false; }
-      if(!gmsh_elements(in, index, mesh, tet_ref, tri_ref, problem)) return false;
+      if(!(v4 ? gmsh4_elements(in, index, physical, mesh, tet_ref, tri_ref, problem)
+              : gmsh_elements(in, index, mesh, tet_ref, tri_ref, problem))) return false;
       elements = true;
     }
   }
@@ -452,8 +566,8 @@ inline bool is_tetrahedral_mesh_file(const std::string& path)
 
 /*!
 \ingroup PkgPolyhedralDualMesh3IO
-\brief Reads a classified tetrahedral mesh: Medit `.mesh`, gmsh `.msh` (version 2.2,
-ASCII) or TetGen `.ele` (with `.node` and `.face`). Returns false with a message naming
+\brief Reads a classified tetrahedral mesh: Medit `.mesh`, gmsh `.msh` (versions 2.2 and
+4.1, ASCII) or TetGen `.ele` (with `.node` and `.face`). Returns false with a message naming
 the file and the problem (and line) in `error`.
 */
 inline bool read_tetrahedral_mesh(const std::string& path, Tetrahedral_mesh_3& mesh, std::string& error)
