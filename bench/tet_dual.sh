@@ -57,7 +57,8 @@ for mesh in $MESHES; do
     *.msh) converter=gmshToFoam; read -r w1 p1 < <(timed "$d.convert" gmshToFoam "$mesh" -case "$d") ;;
     *.ele) converter=tetgenToFoam; read -r w1 p1 < <(timed "$d.convert" tetgenToFoam "${mesh%.ele}" -case "$d") ;;
   esac
-  read -r w2 p2 < <(timed "$d.dual" polyDualMesh 60 -overwrite -case "$d")
+  # in the scratch folder: polyDualMesh writes its feature .obj files to the current one
+  read -r w2 p2 < <(cd "$work" && timed "$d.dual" polyDualMesh 60 -overwrite -case "$d")
   if [ "$w1" = FAILED ] || [ "$w2" = FAILED ]; then wall=FAILED peak=FAILED
   else wall=$(python3 -c "print(round($w1 + $w2, 2))"); peak=$(( (p1 > p2 ? p1 : p2) / 1024 )); fi
   read -r v2 f2 o2 s2 < <(verdict "$d")
