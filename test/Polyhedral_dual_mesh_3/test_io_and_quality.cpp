@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#define PDM3_CHECK(c) do { if(!(c)) { std::cerr << "check failed: " #c " at line " << __LINE__ << "\n"; std::exit(EXIT_FAILURE); } } while(0)
+#include "test_utilities.h"
 
 namespace PDM = CGAL::Polyhedral_dual_meshes_3;
 namespace fs = std::filesystem;
@@ -277,14 +277,6 @@ void write_ascii_solid(std::ostream& os, const std::string& name, const std::vec
 }
 
 void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
-
-std::string read_text(const fs::path& path)
-{
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void write_binary_stl(const fs::path& path, const std::vector<Triangle>& t)
 {
@@ -625,20 +617,6 @@ void test_shared_geometry(const fs::path& geometry)
 
 /// Runs checkMesh on `case_dir` (on its region `region` if not empty) and expects
 /// "Mesh OK" with `cells` cells.
-void run_check_mesh(const fs::path& case_dir, std::size_t cells = 2, const std::string& region = std::string())
-{
-  if(!fs::exists("/usr/bin/checkMesh")) { std::cout << "checkMesh not found: skipped\n"; return; }
-  const fs::path log = case_dir.string() + (region.empty() ? "" : "." + region) + ".log";
-  const std::string command = "WM_PROJECT_DIR=/usr/share/openfoam /usr/bin/checkMesh -case '" + case_dir.string()
-                              + "'" + (region.empty() ? "" : " -region " + region) + " > '" + log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  const std::string output = read_text(log);
-  if(output.find("Mesh OK") == std::string::npos) std::cout << output << "\n";
-  PDM3_CHECK(status == 0);
-  PDM3_CHECK(output.find("Mesh OK") != std::string::npos);
-  PDM3_CHECK(output.find("cells:            " + std::to_string(cells) + "\n") != std::string::npos);
-}
-
 void test_writers(const fs::path& dir)
 {
   PDM::Polyhedral_mesh_3 block = make_block(2);
@@ -649,17 +627,17 @@ void test_writers(const fs::path& dir)
   PDM3_CHECK(!fs::exists(ascii_case / "constant/polyMesh/cellZones"));
   PDM3_CHECK(read_text(ascii_case / "constant/polyMesh/owner").find("nCells:2") != std::string::npos);
   PDM3_CHECK(read_text(ascii_case / "constant/polyMesh/boundary").find("type            wall") != std::string::npos);
-  run_check_mesh(ascii_case);
+  run_check_mesh(ascii_case, 2);
 
   block.region_names = {"left", "right"};
   block.cell_region = {0, 1};
   const fs::path binary_case = dir / "binary_case";
   PDM3_CHECK(PDM::IO::write_openfoam(binary_case.string(), block, true, error));
   PDM3_CHECK(read_text(binary_case / "constant/polyMesh/cellZones").find("right") != std::string::npos);
-  run_check_mesh(binary_case);
+  run_check_mesh(binary_case, 2);
   // replace the previous case; no temporary directory is left behind
   PDM3_CHECK(PDM::IO::write_openfoam(binary_case.string(), block, true, error));
-  run_check_mesh(binary_case);
+  run_check_mesh(binary_case, 2);
   for(const fs::directory_entry& e : fs::directory_iterator(dir))
     PDM3_CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
   // refuses to replace something that is not a case

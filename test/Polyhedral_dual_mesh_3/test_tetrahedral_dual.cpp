@@ -21,18 +21,10 @@
 #include <string>
 #include <vector>
 
-#define PDM3_CHECK(c) do { if(!(c)) { std::cerr << "check failed: " #c " at line " << __LINE__ << "\n"; std::exit(EXIT_FAILURE); } } while(0)
+#include "test_utilities.h"
 
 namespace PDM = CGAL::Polyhedral_dual_meshes_3;
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& p)
-{
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
@@ -60,24 +52,6 @@ std::map<std::string, double> input_patch_areas(const PDM::Tetrahedral_mesh_3& t
     area[t.patch_names[t.triangle_patch[i]]] += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   }
   return area;
-}
-
-void run_check_mesh(const fs::path& case_dir, std::size_t cells)
-{
-  if(!fs::exists("/usr/bin/checkMesh")) {
-    std::cout << "checkMesh not found: skipped\n";
-    PDM3_CHECK(std::getenv("CI") == nullptr || std::string(std::getenv("CI")) != "true");
-    return;
-  }
-  const fs::path log = case_dir.string() + ".log";
-  const std::string command = "WM_PROJECT_DIR=/usr/share/openfoam /usr/bin/checkMesh -case '" + case_dir.string()
-                              + "' > '" + log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  const std::string output = read_text(log);
-  if(output.find("Mesh OK") == std::string::npos) std::cout << output << "\n";
-  PDM3_CHECK(status == 0);
-  PDM3_CHECK(output.find("Mesh OK") != std::string::npos);
-  PDM3_CHECK(output.find("cells:            " + std::to_string(cells) + "\n") != std::string::npos);
 }
 
 /// The dual of `t`: closed and conforming cells, the tetrahedra's volume, the input's

@@ -1,0 +1,238 @@
+// Tests of the class CGAL::Polyhedral_dual_mesh_3: its ranges and handles, exact
+// convexity, clip() by a plane (Epick and Epeck), convexify().
+//
+// Usage: test_dual_mesh_class [path/to/shared/geometry]
+
+#include <CGAL/Polyhedral_dual_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/clip_surface.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_tetrahedral_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "test_utilities.h"
+
+namespace PDM = CGAL::Polyhedral_dual_meshes_3;
+namespace fs = std::filesystem;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Epick;
+typedef CGAL::Exact_predicates_exact_constructions_kernel Epeck;
+
+fs::path geometry = "../shared/geometry";
+
+bool near(double a, double b, double tolerance) { return std::abs(a - b) <= tolerance; }
+
+PDM::Triangle_surface_3 surface(const std::string& model)
+{
+  PDM::Triangle_surface_3 s;
+  std::string error;
+  PDM3_CHECK(PDM::IO::read_triangle_surface((geometry / model / (model + ".stl")).string(), s, error));
+  return s;
+}
+
+PDM::Tetrahedral_mesh_3 tetrahedra(const std::string& model)
+{
+  PDM::Tetrahedral_mesh_3 t;
+  std::string error;
+  PDM3_CHECK(PDM::IO::read_tetrahedral_mesh((geometry / model / (model + ".mesh")).string(), t, error));
+  return t;
+}
+
+// The handles and ranges agree with the OpenFOAM arrays.
+template <class K>
+void check_ranges(const CGAL::Polyhedral_dual_mesh_3<K>& m)
+{
+  typedef CGAL::Polyhedral_dual_mesh_3<K> Mesh;
+  const PDM::Polyhedral_mesh_3& a = m.openfoam_arrays();
+  std::size_t cell_faces = 0, cells = 0;
+  for(typename Mesh::Cell_index c : m.cells()) {
+    ++cells;
+    for(typename Mesh::Face_index f : m.faces(c)) {
+      ++cell_faces;
+      PDM3_CHECK(m.owner(f) == c || m.neighbour(f) == c);
+      PDM3_CHECK(m.opposite(f, m.opposite(f, c)) == c || m.is_boundary(f));
+    }
+  }
+  PDM3_CHECK(cells == a.number_of_cells && cell_faces == 2 * a.neighbour.size() + (a.faces.size() - a.neighbour.size()));
+  std::size_t faces = 0;
+  for(typename Mesh::Face_index f : m.faces()) {
+    ++faces;
+    PDM3_CHECK(std::size_t(std::distance(m.vertices(f).begin(), m.vertices(f).end())) == a.faces[f].size());
+    PDM3_CHECK(m.is_boundary(f) == !m.neighbour(f).is_valid());
+    if(m.is_boundary(f)) {
+      const PDM::Polyhedral_mesh_3::Patch& p = m.patch(m.patch_of(f));
+      PDM3_CHECK(f.id() >= p.start && f.id() < p.start + p.size);
+    }
+  }
+  PDM3_CHECK(faces == a.faces.size() && std::size_t(m.vertices().size()) == a.points.size());
+  const typename Mesh::Vertex_index v(a.points.size() / 2);
+  PDM3_CHECK(m.point(v).x() == a.points[v][0] && m.point(v).z() == a.points[v][2]);
+}
+
+std::size_t patch_named(const PDM::Polyhedral_mesh_3& a, const std::string& name)
+{
+  for(std::size_t p = 0; p < a.patches.size(); ++p)
+    if(a.patches[p].name == name) return p;
+  return a.patches.size();
+}
+
+// Every point of the patch on the plane, to `tolerance` (in a x + b y + c z + d).
+bool patch_on_plane(const PDM::Polyhedral_mesh_3& a, std::size_t p, const std::array<double, 4>& h, double tolerance)
+{
+  for(std::size_t f = a.patches[p].start; f < a.patches[p].start + a.patches[p].size; ++f)
+    for(std::size_t id : a.faces[f]) {
+      const std::array<double, 3>& x = a.points[id];
+      if(!(std::abs(h[0] * x[0] + h[1] * x[1] + h[2] * x[2] + h[3]) <= tolerance)) return false;
+    }
+  return true;
+}
+
+// The unit cube's dual (planar pipeline: exact convex cells), clipped by y = 0.3 and by
+// x + y + z = 1.2: volumes and section areas known in closed form, cells still convex.
+template <class K>
+std::size_t test_box_clip(bool write)
+{
+  typedef CGAL::Polyhedral_dual_mesh_3<K> Mesh;
+  Mesh m(surface("box"));
+  std::string problem;
+  PDM3_CHECK(m.is_valid(&problem));
+  check_ranges(m);
+  Mesh oblique = m;
+
+  const PDM::Clip_statistics s = m.clip(typename K::Plane_3(0, 1, 0, -0.3));
+  std::cout << "box y < 0.3: " << s.kept_cells << " cells kept (" << s.cut_cells << " cut), " << s.removed_cells
+            << " removed, " << s.cap_faces << " new faces\n";
+  PDM3_CHECK(s.cut_cells > 0 && s.cap_faces == s.cut_cells && s.kept_cells == m.number_of_cells());
+  PDM3_CHECK(m.is_valid(&problem));
+  check_ranges(m);
+  PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  const std::size_t sym = patch_named(m.openfoam_arrays(), "symmetry");
+  PDM3_CHECK(sym < m.number_of_patches() && m.patch(sym).type == "symmetryPlane");
+  PDM3_CHECK(near(q.total_volume, 0.3, 1e-12) && near(q.patch_area[sym], 1.0, 1e-12));
+  PDM3_CHECK(patch_on_plane(m.openfoam_arrays(), sym, {{0, 1, 0, -0.3}}, 1e-16));
+  PDM3_CHECK(q.concave_cells == 0);
+  if(write) {
+    const fs::path dir = fs::temp_directory_path() / "pdm3_class_box_clip";
+    std::string error;
+    PDM3_CHECK(PDM::IO::write_openfoam(dir.string(), m, true, error));
+    run_check_mesh(dir);
+    fs::remove_all(dir);
+  }
+
+  oblique.clip(typename K::Plane_3(1, 1, 1, -1.2), "cut", "patch");
+  PDM3_CHECK(oblique.is_valid(&problem));
+  q = PDM::compute_mesh_quality(oblique);
+  const std::size_t cut = patch_named(oblique.openfoam_arrays(), "cut");
+  PDM3_CHECK(cut < oblique.number_of_patches());
+  const double s3 = 1.2 * 1.2 * 1.2, t3 = 0.2 * 0.2 * 0.2;     // cube ∩ {x + y + z < 1.2}
+  PDM3_CHECK(near(q.total_volume, (s3 - 3 * t3) / 6, 1e-12));
+  PDM3_CHECK(near(q.patch_area[cut], (1.2 * 1.2 - 3 * 0.2 * 0.2) / 2 * std::sqrt(3.), 1e-12));
+  PDM3_CHECK(patch_on_plane(oblique.openfoam_arrays(), cut, {{1, 1, 1, -1.2}}, 1e-15));
+  return m.number_of_cells();
+}
+
+// The dual of a tetrahedral mesh (non-convex cells, warped faces), clipped: the volume
+// is that of the tetrahedra on the kept side; convexify() rebuilds and clips again.
+void test_tetrahedral_clip(const std::string& model, const std::array<double, 4>& h)
+{
+  typedef CGAL::Polyhedral_dual_mesh_3<Epick> Mesh;
+  const PDM::Tetrahedral_mesh_3 t = tetrahedra(model);
+  Mesh m(t);
+  check_ranges(m);
+  const std::size_t non_convex = m.number_of_non_convex_cells();
+  const PDM::Clip_statistics s = m.clip(Epick::Plane_3(h[0], h[1], h[2], h[3]));
+  std::string problem;
+  PDM3_CHECK(m.is_valid(&problem, false));
+  check_ranges(m);
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  const double expected = PDM::volume_on_negative_side(t, h);
+  std::cout << model << " clipped: " << m.number_of_cells() << " cells (" << s.cut_cells << " cut, " << s.split_cells
+            << " added for separate pieces, " << s.split_faces << " faces split), volume " << q.total_volume
+            << " (tetrahedra: " << expected << "); " << non_convex << " cells not convex before\n";
+  PDM3_CHECK(near(q.total_volume, expected, 1e-10 * expected));
+  const std::size_t sym = patch_named(m.openfoam_arrays(), "symmetry");
+  PDM3_CHECK(sym < m.number_of_patches() && patch_on_plane(m.openfoam_arrays(), sym, h, 1e-12));
+
+  PDM::Options none;
+  none.concave = PDM::Concave_method::NONE;
+  Mesh raw(t, none);
+  raw.clip(Epick::Plane_3(h[0], h[1], h[2], h[3]));
+  raw.convexify(PDM::Concave_method::CUT);
+  PDM3_CHECK(raw.number_of_cells() == m.number_of_cells() && raw.number_of_faces() == m.number_of_faces());
+}
+
+// The half model: the surface clipped (PMP), its cut a model face; the mesh conforms to
+// the plane, so every cell is whole and convex (to rounding).
+void test_half_model(const std::string& model, const std::array<double, 4>& h, double volume, double section)
+{
+  const PDM::Triangle_surface_3 whole = surface(model);
+  PDM::Triangle_surface_3 half;
+  std::string error;
+  PDM3_CHECK(PDM::clip_surface(whole, h, "symmetry", half, error));
+  PDM3_CHECK(near(PDM::enclosed_volume(half), volume, 1e-12));
+  CGAL::Polyhedral_dual_mesh_3<Epick> m(half);
+  std::string problem;
+  PDM3_CHECK(m.is_valid(&problem, false));
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  PDM3_CHECK(q.concave_cells == 0);     // convex to rounding (the exact test sees the rounding of cut cells)
+  const std::size_t sym = patch_named(m.openfoam_arrays(), "symmetry");
+  std::cout << model << " half model: " << m.number_of_cells() << " cells, volume " << q.total_volume << ", section "
+            << q.patch_area[sym] << ", max skewness " << q.max_skewness << "\n";
+  PDM3_CHECK(near(q.total_volume, volume, 1e-12) && near(q.patch_area[sym], section, 1e-12));
+  PDM3_CHECK(patch_on_plane(m.openfoam_arrays(), sym, h, 1e-15));
+  // nothing left, and an open surface, are refused
+  PDM3_CHECK(!PDM::clip_surface(whole, {{0, 1, 0, 10}}, "symmetry", half, error) && error.find("nothing") != std::string::npos);
+  PDM::Triangle_surface_3 open = whole;
+  open.triangles.pop_back();
+  open.triangle_patch.pop_back();
+  PDM3_CHECK(!PDM::clip_surface(open, h, "symmetry", half, error) && error.find("not closed") != std::string::npos);
+}
+
+void test_edge_cases()
+{
+  typedef CGAL::Polyhedral_dual_mesh_3<Epick> Mesh;
+  Mesh m(surface("box"));
+  const std::size_t n = m.number_of_cells();
+  Mesh all = m, none = m;
+  all.clip(Epick::Plane_3(0, 1, 0, -10));          // everything on the kept side
+  PDM3_CHECK(all.number_of_cells() == n && patch_named(all.openfoam_arrays(), "symmetry") == all.number_of_patches());
+  none.clip(Epick::Plane_3(0, 1, 0, 10));          // nothing
+  PDM3_CHECK(none.number_of_cells() == 0 && none.number_of_faces() == 0);
+  bool refused = false;
+  try { m.clip(Epick::Plane_3(0, 0, 0, 1)); } catch(const std::invalid_argument&) { refused = true; }
+  PDM3_CHECK(refused && m.number_of_cells() == n);
+  Mesh arrays(m.openfoam_arrays());
+  refused = false;
+  try { arrays.convexify(); } catch(const std::invalid_argument&) { refused = true; }
+  PDM3_CHECK(refused);
+  m.clip(Epick::Plane_3(1, 0, 0, -0.5));           // twice into one patch: two planes make it `symmetry`
+  m.clip(Epick::Plane_3(0, 0, 1, -0.5));
+  const std::size_t sym = patch_named(m.openfoam_arrays(), "symmetry");
+  PDM3_CHECK(m.patch(sym).type == "symmetry" && m.is_valid());
+  PDM3_CHECK(near(PDM::compute_mesh_quality(m).total_volume, 0.25, 1e-12));
+}
+
+int main(int argc, char** argv)
+{
+  if(argc > 1) geometry = argv[1];
+  const std::size_t inexact = test_box_clip<Epick>(true);
+  const std::size_t exact = test_box_clip<Epeck>(false);
+  PDM3_CHECK(inexact == exact);     // the same decisions with either kernel
+  test_tetrahedral_clip("box", {{0, 1, 0, -0.3}});
+  test_tetrahedral_clip("cavityClipped", {{0, 0, 1, -0.05}});
+  test_tetrahedral_clip("mergedPipes", {{0, 1, 0, 0}});
+  test_half_model("box", {{0, 1, 0, -0.3}}, 0.3, 1.0);
+  test_half_model("cavityClipped", {{0, 0, 1, -0.05}}, 0.042, 0.84);
+  test_edge_cases();
+  std::cout << "test_dual_mesh_class: all checks passed\n";
+  return EXIT_SUCCESS;
+}
