@@ -1,5 +1,8 @@
 // polydual_mesh: polyhedral (dual) mesh of a solid for OpenFOAM and VTK.
 #include <CGAL/polyhedral_dual_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/clip_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/clip_surface.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/foam_face_checks_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_points.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_tetrahedral_mesh.h>
@@ -85,6 +88,15 @@ const char* usage =
   "                          regionN (the default names) become domainN: OpenFOAM reads\n"
   "                          region0 from constant/polyMesh. With --baffles, the internal\n"
   "                          surfaces inside a region become baffles\n"
+  "  --clip A,B,C,D          keep the part where A x + B y + C z + D < 0, e.g. --clip 0,1,0,0\n"
+  "                          keeps y < 0; the cut forms the patch symmetry (type\n"
+  "                          symmetryPlane; several planes: symmetry). Repeatable. A\n"
+  "                          surface (one region) is clipped first and the half model meshed:\n"
+  "                          its cells conform to the plane. A tetrahedral mesh, a model\n"
+  "                          with several regions or --points: the mesh is clipped (exact\n"
+  "                          sides, exact crossing points); where the plane grazes a cell it\n"
+  "                          leaves a sliver, which checkMesh may find too skewed\n"
+  "  --clip-patch NAME       name of the patch of the cut faces (default symmetry)\n"
   "  --binary                binary OpenFOAM files\n"
   "  --write-sites FILE.xyz  also write the Delaunay sites of the mesh (x y z per line, in\n"
   "                          site order), e.g. to time a triangulation of them\n"
@@ -100,7 +112,9 @@ const char* usage =
 struct Arguments
 {
   std::vector<std::string> inputs;
-  std::string output, points, sites, format = "openfoam";
+  std::string output, points, sites, format = "openfoam", clip_patch = "symmetry";
+  std::vector<std::array<double, 4> > clips;
+  bool clip_the_mesh = true;     // false once the surface is clipped (the half model meshed)
   std::vector<PDM::Triangle_surface_3::Region_seed> regions;
   PDM::Options options;
   bool binary = false, quiet = false, baffles = false, split_regions = false;
@@ -135,6 +149,22 @@ PDM::Triangle_surface_3::Region_seed region_seed(const std::string& text)
     if(k < 2) rest = rest.substr(comma + 1);
   }
   return seed;
+}
+
+// A, B, C, D of --clip: four numbers, a normal that is not zero.
+std::array<double, 4> clip_plane(const std::string& text)
+{
+  std::array<double, 4> h{{0, 0, 0, 0}};
+  std::stringstream in(text);
+  std::string item;
+  int k = 0;
+  for(; std::getline(in, item, ','); ++k) {
+    if(k >= 4) usage_error("--clip takes A,B,C,D (four numbers), got '" + text + "'");
+    h[std::size_t(k)] = number("--clip", item.c_str());
+  }
+  if(k != 4) usage_error("--clip takes A,B,C,D (four numbers), got '" + text + "'");
+  if(h[0] == 0 && h[1] == 0 && h[2] == 0) usage_error("--clip: the plane's normal (A, B, C) is zero");
+  return h;
 }
 
 Arguments parse(int argc, char** argv)
@@ -176,6 +206,11 @@ Arguments parse(int argc, char** argv)
     else if(s == "--baffles") a.baffles = true;
     else if(s == "--split-regions") a.split_regions = true;
     else if(s == "--quiet") a.quiet = true;
+    else if(s == "--clip") a.clips.push_back(clip_plane(value()));
+    else if(s == "--clip-patch") {
+      a.clip_patch = value();
+      if(!PDM::IO::internal::is_foam_word(a.clip_patch)) usage_error("--clip-patch takes a patch name (an OpenFOAM word), got '" + a.clip_patch + "'");
+    }
     else if(!s.empty() && s[0] == '-') usage_error("unknown option " + s);
     else a.inputs.push_back(s);
   }
@@ -276,6 +311,32 @@ void show_progress(Arguments& a)
   };
 }
 
+// --clip on a surface: the half model is meshed, its cut a model face in the patch
+// --clip-patch, so its cells conform to the plane. A surface that PMP cannot clip (several
+// regions, internal surfaces) is meshed whole and its mesh clipped. False: nothing is left.
+bool clip_model(Arguments& a, PDM::Triangle_surface_3& surface)
+{
+  PDM::Triangle_surface_3 half = surface;
+  std::string error;
+  for(const std::array<double, 4>& h : a.clips) {
+    PDM::Triangle_surface_3 next;
+    if(!PDM::clip_surface(half, h, a.clip_patch, next, error)) {
+      if(error.find("nothing") != std::string::npos) {
+        std::cerr << "polydual_mesh: --clip: " << error << "\n";
+        return false;
+      }
+      std::cerr << "note: --clip: " << error << "; the whole model is meshed and its mesh clipped\n";
+      return true;
+    }
+    half = std::move(next);
+  }
+  if(!a.quiet)
+    std::cerr << "--clip: meshing the model's part on the kept side: " << half.triangles.size() << " triangles\n";
+  surface = std::move(half);
+  a.clip_the_mesh = false;
+  return true;
+}
+
 // Reads the surface(s) and meshes them; 0, or the exit status.
 int mesh_surface(Arguments& a, PDM::Triangle_surface_3& surface, PDM::Polyhedral_mesh_3& mesh, PDM::Report& report,
                  double& time_read)
@@ -299,6 +360,7 @@ int mesh_surface(Arguments& a, PDM::Triangle_surface_3& surface, PDM::Polyhedral
               << (flipped ? " (orientation flipped to outward)" : "")
               << (welded ? " (" + std::to_string(welded) + " vertices welded to a neighbour differing in the last digits)"
                          : std::string()) << "\n";
+  if(!a.clips.empty() && a.points.empty() && !clip_model(a, surface)) return 1;
   show_progress(a);
   time_read = clock.time();
   try {
@@ -314,13 +376,36 @@ int mesh_surface(Arguments& a, PDM::Triangle_surface_3& surface, PDM::Polyhedral
   return 0;
 }
 
+// The half model's cut: a symmetryPlane patch if its faces lie in the one plane (their
+// normals within 1e-6 of its normal, as the planar pipeline's do), else a symmetry patch
+// (the crust pipeline's boundary faces only approximate the model's).
+void name_symmetry_patch(const Arguments& a, PDM::Polyhedral_mesh_3& mesh, std::vector<std::string>& notes)
+{
+  for(PDM::Polyhedral_mesh_3::Patch& p : mesh.patches) {
+    if(p.name != a.clip_patch) continue;
+    const std::array<double, 4>& h = a.clips.front();
+    const double length = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    double worst = 0;
+    for(std::size_t f = p.start; f < p.start + p.size; ++f) {
+      const auto g = PDM::internal::foam_face_geometry(mesh.points, mesh.faces[f]);
+      const double area = std::sqrt(g.area[0] * g.area[0] + g.area[1] * g.area[1] + g.area[2] * g.area[2]);
+      if(area > 0) worst = std::max(worst, 1 - (g.area[0] * h[0] + g.area[1] * h[1] + g.area[2] * h[2]) / (area * length));
+    }
+    p.type = a.clips.size() == 1 && worst <= 1e-6 ? "symmetryPlane" : "symmetry";
+    if(a.clips.size() == 1 && worst > 1e-6)
+      notes.push_back("--clip: the cells only approximate the plane (a face normal off it by "
+                      + std::to_string(std::acos(std::max(-1.0, 1 - worst)) * 180 / CGAL_PI)
+                      + " degrees): patch " + p.name + " is of type symmetry, not symmetryPlane");
+  }
+}
+
 // Reads a tetrahedral mesh file and takes its dual (Algorithm I); 0, or the exit status.
-int dual_of_tetrahedral_mesh(Arguments& a, PDM::Polyhedral_mesh_3& mesh, PDM::Report& report, double& time_read)
+int dual_of_tetrahedral_mesh(Arguments& a, PDM::Tetrahedral_mesh_3& tets, PDM::Polyhedral_mesh_3& mesh,
+                             PDM::Report& report, double& time_read)
 {
   CGAL::Real_timer clock;
   clock.start();
   std::string error;
-  PDM::Tetrahedral_mesh_3 tets;
   if(!PDM::IO::read_tetrahedral_mesh(a.inputs[0], tets, error)) {
     std::cerr << "polydual_mesh: " << error << "\n";
     return 1;
@@ -345,6 +430,40 @@ int dual_of_tetrahedral_mesh(Arguments& a, PDM::Polyhedral_mesh_3& mesh, PDM::Re
   return 0;
 }
 
+// --clip: cuts the mesh by each plane in turn; the volume to expect becomes the input's
+// part on the kept side (not known for several regions of a surface or several planes:
+// then 0). 0, or the exit status.
+int clip_mesh(const Arguments& a, const PDM::Tetrahedral_mesh_3* tets, const PDM::Triangle_surface_3& surface,
+              PDM::Polyhedral_mesh_3& mesh, PDM::Report& report, std::vector<std::string>& notes)
+{
+  // one plane: the input's volume on its kept side, seen from a point of the plane
+  const bool volume_known = (tets != nullptr || report.regions <= 1) && a.clips.size() == 1;
+  for(const std::array<double, 4>& h : a.clips) {
+    PDM::Clip_statistics stats;
+    try {
+      mesh = PDM::clip_mesh<CGAL::Epick>(mesh, CGAL::Epick::Plane_3(h[0], h[1], h[2], h[3]), a.clip_patch, "symmetryPlane", &stats);
+    } catch(const std::exception& e) {
+      std::cerr << "polydual_mesh: --clip failed: " << e.what() << "\n";
+      return 3;
+    }
+    std::ostringstream note;
+    note << "--clip " << h[0] << "," << h[1] << "," << h[2] << "," << h[3] << ": " << stats.kept_cells << " cells kept ("
+         << stats.cut_cells << " cut by the plane), " << stats.removed_cells << " removed, " << stats.cap_faces
+         << " faces in patch " << a.clip_patch;
+    if(stats.split_cells) note << ", " << stats.split_cells << " cells added where a cell fell apart";
+    notes.push_back(note.str());
+    report.domain_volume = !volume_known ? 0
+                         : tets != nullptr ? PDM::volume_on_negative_side(*tets, h)
+                                           : PDM::volume_on_negative_side(surface.points, surface.triangles, h);
+  }
+  std::string problem;
+  if(!PDM::check_mesh_topology(mesh, problem, a.options.threads)) {
+    std::cerr << "polydual_mesh: internal error, the clipped mesh is not valid: " << problem << "\n";
+    return 3;
+  }
+  return 0;
+}
+
 int run(int argc, char** argv)
 {
   Arguments a = parse(argc, argv);
@@ -355,10 +474,11 @@ int run(int argc, char** argv)
   double time_read = 0, time_check = 0, time_write = 0, time_quality = 0;
   std::string error;
   PDM::Triangle_surface_3 surface;
+  PDM::Tetrahedral_mesh_3 tets;
   PDM::Polyhedral_mesh_3 mesh;
   PDM::Report report;
   const bool tet_input = a.inputs.size() == 1 && PDM::IO::is_tetrahedral_mesh_file(a.inputs[0]);
-  const int status = tet_input ? dual_of_tetrahedral_mesh(a, mesh, report, time_read)
+  const int status = tet_input ? dual_of_tetrahedral_mesh(a, tets, mesh, report, time_read)
                                : mesh_surface(a, surface, mesh, report, time_read);
   if(status != 0) return status;
   clock.reset();
@@ -383,8 +503,11 @@ int run(int argc, char** argv)
     std::cerr << "polydual_mesh: internal error, the mesh is not valid: " << problem << "\n";
     return 3;
   }
-  std::vector<PDM::Polyhedral_mesh_3> regions;
   std::vector<std::string> notes;
+  if(!a.clips.empty() && a.clip_the_mesh && clip_mesh(a, tet_input ? &tets : nullptr, surface, mesh, report, notes) != 0)
+    return 3;
+  if(!a.clips.empty() && !a.clip_the_mesh) name_symmetry_patch(a, mesh, notes);
+  std::vector<PDM::Polyhedral_mesh_3> regions;
   if(a.split_regions) {
     // region0 is OpenFOAM's default region (constant/polyMesh): the default names regionN
     // become domainN, as splitMeshRegions names unnamed regions
@@ -468,7 +591,8 @@ int run(int argc, char** argv)
   }
   std::cout << "polydual_mesh: " << a.output << ": cells=" << q.cells << " faces=" << q.faces << " points=" << q.points
             << " maxNonOrtho=" << q.max_non_orthogonality << " maxSkewness=" << q.max_skewness
-            << " concaveCells=" << q.concave_cells << " volumeError=" << std::abs(q.total_volume - v) / v << "\n";
+            << " concaveCells=" << q.concave_cells << " volumeError="
+            << (v > 0 ? std::to_string(std::abs(q.total_volume - v) / v) : std::string("n/a")) << "\n";
   return 0;
 }
 

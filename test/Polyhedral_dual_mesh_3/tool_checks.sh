@@ -282,6 +282,23 @@ else
     fail "--points: exit $rc, $(summary points cells) cells instead of 125"; show "$tmp/points.log"
 fi
 
+# --clip: the box kept below y = 0.3, the cut faces in the patch symmetry; bad planes refused
+run clip "$SHARED/geometry/box/box.stl" -o "$tmp/clip" --clip 0,1,0,-0.3 --clip-patch sym
+if [ $rc -eq 0 ] && grep -q 'patch sym area: 1$' "$tmp/clip.log" && [ "$(summary clip volumeError)" = 0.000000 ] \
+   && grep -q 'symmetryPlane' "$tmp/clip/constant/polyMesh/boundary"; then
+    pass "--clip: $(summary clip cells) cells below y = 0.3, volume 0.3, section area 1 in patch sym"
+else
+    fail "--clip: exit $rc"; show "$tmp/clip.log"
+fi
+run clip_zero "$SHARED/geometry/box/box.stl" -o "$tmp/clip_zero" --clip 0,0,0,1
+run clip_short "$SHARED/geometry/box/box.stl" -o "$tmp/clip_short" --clip 0,1,0
+if [ $rc -eq 2 ] && grep -q 'four numbers' "$tmp/clip_short.log" && grep -q 'normal' "$tmp/clip_zero.log" \
+   && [ ! -e "$tmp/clip_zero" ] && [ ! -e "$tmp/clip_short" ]; then
+    pass "--clip: a zero normal and three numbers are refused (exit 2), nothing written"
+else
+    fail "--clip: bad planes: exit $rc"; show "$tmp/clip_zero.log"; show "$tmp/clip_short.log"
+fi
+
 # --region: the cellZone takes the name of the region holding the point
 run region "$SHARED/geometry/mergedChecks/mergedChecks.stl" -o "$tmp/region" --size 0.25 \
     --region inner=0.5,0.5,0.5 --region outer=2.5,1.5,0.5 --quiet
