@@ -88,7 +88,6 @@ public:
     else if(patches[cap_patch].type == "symmetryPlane") patches[cap_patch].type = "symmetry";   // now two planes
 
     std::vector<std::size_t> new_cell(mesh_.number_of_cells, no_index);
-    Polyhedral_mesh_3 out_cells;
     std::vector<int> region;
     for(std::size_t c = 0; c < mesh_.number_of_cells; ++c)
       if(cell_kept_[c]) {
