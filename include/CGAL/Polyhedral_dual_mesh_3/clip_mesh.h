@@ -59,7 +59,7 @@ class Mesh_clipper
 
 public:
   Mesh_clipper(const Polyhedral_mesh_3& mesh, const Plane& plane, double snap)
-    : mesh_(mesh), plane_(plane), points_(mesh.points)
+    : mesh_(mesh), plane_(plane), exact_plane_(Cartesian_converter<K, EK>()(plane)), points_(mesh.points)
   {
     const double a = to_double(plane.a()), b = to_double(plane.b()), c = to_double(plane.c());
     normal_ = {{a, b, c}};
@@ -208,8 +208,7 @@ private:
     if(b < a) std::swap(a, b);
     const auto found = crossings_.find(std::make_pair(a, b));
     if(found != crossings_.end()) return found->second;
-    Cartesian_converter<K, EK> to_exact;
-    const typename EK::Plane_3 h = to_exact(plane_);
+    const typename EK::Plane_3& h = exact_plane_;
     const typename EK::Point_3 p(points_[a][0], points_[a][1], points_[a][2]), q(points_[b][0], points_[b][1], points_[b][2]);
     const typename EK::FT sp = h.a() * p.x() + h.b() * p.y() + h.c() * p.z() + h.d();
     const typename EK::FT sq = h.a() * q.x() + h.b() * q.y() + h.c() * q.z() + h.d();
@@ -391,6 +390,7 @@ private:
 
   const Polyhedral_mesh_3& mesh_;
   Plane plane_;
+  typename EK::Plane_3 exact_plane_;     // the crossing points' constructions
   std::array<double, 3> normal_;
   double offset_ = 0, snap_ = 0;
   std::vector<std::array<double, 3> > points_;
