@@ -149,6 +149,27 @@ public:
     build(report);
   }
 
+  /// the dual mesh of the solid bounded by `surface` whose sites are the vertices of
+  /// `triangulation`, as `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(const Triangle_surface_3&, const Triangulation&, Options, Report*)`
+  /// makes it: on a model with planar faces the dual is read off a copy of `triangulation`,
+  /// with only the sites conformity needs inserted (`Report::sites_inserted`). The primal
+  /// kept is `surface` with the vertices as `Options::points`: `convexify()` triangulates
+  /// them anew.
+  /// \tparam Triangulation a CGAL 3D triangulation whose points have Cartesian coordinates
+  /// \throws std::invalid_argument if the model cannot be meshed (the message says why)
+  template <class Triangulation, class = typename Triangulation::Finite_vertices_iterator>
+  Polyhedral_dual_mesh_3(const Polyhedral_dual_meshes_3::Triangle_surface_3& surface, const Triangulation& triangulation,
+                         const Options& options = Options(), Report* report = nullptr)
+    : surface_(std::make_shared<const Polyhedral_dual_meshes_3::Triangle_surface_3>(surface)), options_(options)
+  {
+    mesh_ = Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(surface, triangulation, options, report);
+    index_cells();
+    options_.points.clear();
+    for(auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+      options_.points.push_back({{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()),
+                                  CGAL::to_double(v->point().z())}});
+  }
+
   /// the dual of the classified tetrahedral mesh `tets` (Algorithm I: one cell per vertex
   /// and connected set of its tetrahedra in one region), as
   /// `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(const Tetrahedral_mesh_3&, const Options&, Report*)` makes it.

@@ -111,6 +111,11 @@ struct Report
   double time_mending = 0;          ///< crust pipeline: removing the sites of rejected faces (the rounds' cells and assembly are in theirs)
   double time_release = 0;          ///< freeing the triangulation and the other data of the meshing, once the mesh is made
   std::vector<std::array<double, 3> > site_points;   ///< the Delaunay sites, if `Options::report_sites`
+  /// planar pipeline from a user's triangulation: its copy became the sites' Delaunay
+  /// triangulation (false: its vertices were triangulated anew, see `polyhedral_dual_mesh_3()`)
+  bool given_triangulation_used = false;
+  std::size_t sites_inserted = 0;    ///< sites the given triangulation lacked, inserted into it
+  std::size_t vertices_removed = 0;  ///< vertices of the given triangulation that are no site, removed from it
   /// dual of a tetrahedral mesh: faces between two tetrahedra whose centroid became a dual
   /// vertex, where the dual face of an edge would otherwise turn backwards
   std::size_t face_centroids = 0;
@@ -248,9 +253,19 @@ inline void check_user_sample_conforms(const Polyhedral_mesh_3& mesh, const Tria
                              " (give points on every model face and edge, dense enough near the boundary)");
 }
 
+/// A user's triangulation to adopt as the sites' one (planar pipeline), and the offset
+/// of the local frame its points are moved by.
+struct Given_triangulation
+{
+  typedef Site_triangulation_types_3<Dual_builder_concurrency_tag> Types;
+  typename Types::Copy copy;
+  std::array<double, 3> offset{{0, 0, 0}};
+};
+
 template <class EK>
 Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Options& options, double h,
-                                  Domain_3<EK>& domain, Report& r, Real_timer& timer)
+                                  Domain_3<EK>& domain, Report& r, Real_timer& timer,
+                                  const Given_triangulation* given)
 {
   auto phase = [&](double& t) { t = timer.time(); timer.reset(); };
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
@@ -286,7 +301,14 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   builder.progress = progress;
   builder.merge_pieces = (options.concave == Concave_method::NONE);
   builder.threads = options.threads;
-  builder.triangulate();
+  if(given) {
+    const auto adoption = builder.triangulate_from(given->copy, given->offset);
+    r.given_triangulation_used = adoption.adopted;
+    r.sites_inserted = adoption.inserted;
+    r.vertices_removed = adoption.removed;
+  } else {
+    builder.triangulate();
+  }
   phase(r.time_delaunay);
   builder.group_cospherical_cells();
   phase(r.time_cospherical);
@@ -611,7 +633,8 @@ namespace internal {
 
 // polyhedral_dual_mesh_3() in the model's own coordinates
 template <class EK>
-Polyhedral_mesh_3 mesh_in_place(const Triangle_surface_3& surface, const Options& options, Report* report)
+Polyhedral_mesh_3 mesh_in_place(const Triangle_surface_3& surface, const Options& options, Report* report,
+                                const Given_triangulation* given)
 {
   Report r;
   Real_timer timer;
@@ -636,13 +659,29 @@ Polyhedral_mesh_3 mesh_in_place(const Triangle_surface_3& surface, const Options
       if(options.pipeline == Pipeline::PLANAR) throw;
       planar = false;
     }
-    if(planar) mesh = planar_pipeline<EK>(surface, options, h, domain, r, timer);
+    if(planar) mesh = planar_pipeline<EK>(surface, options, h, domain, r, timer, given);
   }
   if(!planar && options.pipeline == Pipeline::GENERAL) mesh = general_pipeline<EK>(surface, options, h, r, timer);
   else if(!planar) mesh = crust_pipeline<EK>(surface, options, h, r, timer);
   r.time_release = timer.time();
   r.cells = mesh.number_of_cells;
   if(report) *report = r;
+  return mesh;
+}
+
+// mesh_in_place() in a local frame where the model is far from the origin
+template <class EK>
+Polyhedral_mesh_3 mesh_in_local_frame(const Triangle_surface_3& surface, const Options& options, Report* report,
+                                      Given_triangulation* given)
+{
+  const std::array<double, 3> o = local_origin(surface);
+  if(is_origin(o)) return mesh_in_place<EK>(surface, options, report, given);
+  Options local = options;
+  move_points(local.points, o, -1);
+  if(given) given->offset = o;
+  Polyhedral_mesh_3 mesh = mesh_in_place<EK>(moved_to_local_frame(surface, o), local, report, given);
+  move_points(mesh.points, o, +1);
+  if(report) move_points(report->site_points, o, +1);
   return mesh;
 }
 
@@ -677,31 +716,87 @@ template <class EK = Exact_predicates_exact_constructions_kernel>
 Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Options& options = Options(),
                                          Report* report = nullptr)
 {
-  using namespace internal;
-  const std::array<double, 3> o = local_origin(surface);
-  if(is_origin(o)) return mesh_in_place<EK>(surface, options, report);
-  Options local = options;
-  move_points(local.points, o, -1);
-  Polyhedral_mesh_3 mesh = mesh_in_place<EK>(moved_to_local_frame(surface, o), local, report);
-  move_points(mesh.points, o, +1);
-  if(report) move_points(report->site_points, o, +1);
-  return mesh;
+  return internal::mesh_in_local_frame<EK>(surface, options, report, nullptr);
 }
+
+namespace internal {
+
+// A coordinate that is a double exactly (its interval is a point), into `d`.
+template <class FT>
+bool exact_double(const FT& x, double& d)
+{
+  const std::pair<double, double> i = CGAL::to_interval(x);
+  d = i.first;
+  return i.first == i.second && std::isfinite(d);
+}
+
+// copy_tds() converters from a user's triangulation to the sites' one: the points as
+// doubles, flagged where some are not exactly doubles; the site numbers come later
+template <class Triangulation>
+struct Vertex_to_site_vertex
+{
+  typedef typename Triangulation::Triangulation_data_structure::Vertex Source;
+  typedef typename Given_triangulation::Types::Tds::Vertex Target;
+  const Source* infinite;
+  bool* exact;
+  Target operator()(const Source& v) const
+  {
+    if(&v == infinite) return Target();
+    std::array<double, 3> d;
+    const auto& p = v.point();
+    if(!exact_double(p.x(), d[0]) || !exact_double(p.y(), d[1]) || !exact_double(p.z(), d[2])) *exact = false;
+    return Target(typename Given_triangulation::Types::IK::Point_3(d[0], d[1], d[2]));
+  }
+  void operator()(const Source&, Target& t) const { t.info() = std::size_t(-1); }
+};
+
+template <class Triangulation>
+struct Cell_to_site_cell
+{
+  typedef typename Given_triangulation::Types::Tds::Cell Target;
+  Target operator()(const typename Triangulation::Triangulation_data_structure::Cell&) const { return Target(); }
+  void operator()(const typename Triangulation::Triangulation_data_structure::Cell&, Target&) const {}
+};
+
+template <class Triangulation>
+Given_triangulation given_triangulation(const Triangulation& t)
+{
+  Given_triangulation g;
+  g.copy = [&t](typename Given_triangulation::Types::Tds& tds) {
+    typedef typename Given_triangulation::Types::Vertex_handle Vertex_handle;
+    if(t.dimension() != 3) return Vertex_handle();
+    bool exact = true;
+    const Vertex_to_site_vertex<Triangulation> vertex{&*t.infinite_vertex(), &exact};
+    const Vertex_handle infinite = tds.copy_tds(t.tds(), t.infinite_vertex(), vertex, Cell_to_site_cell<Triangulation>());
+    return exact ? infinite : Vertex_handle();
+  };
+  return g;
+}
+
+} // namespace internal
 
 /*!
 \ingroup PkgPolyhedralDualMesh3Functions
-\brief Meshes the solid bounded by `surface` from the vertices of the user's
-triangulation: they are the sites, as `Options::points` would be (which they
-replace).
+\brief Meshes the solid bounded by `surface` from the user's triangulation: its
+vertices are the sites, as `Options::points` would be (which they replace), and on a
+model with planar faces (the planar pipeline) the triangulation itself is the sites'
+Delaunay triangulation: the dual is read off a copy of it, not triangulated anew.
 
 Where the vertices lie exactly on the model's faces and edges they are the
 boundary sample, and only the model's corners are added; a sample that then
 does not conform to the boundary is refused. Otherwise the boundary is sampled
 at `options.size` and the vertices strictly inside are the interior sites,
 except those within the protecting balls of the boundary sample, which would
-let a cell leave the model (`Report::sites` tells how many were kept). The
-triangulation itself is not changed: the sites are triangulated anew, with
-exact predicates.
+let a cell leave the model (`Report::sites` tells how many were kept).
+
+The copy gets only the changes the sample needs: the sites that are no vertex are
+inserted into it (`Report::sites_inserted`: the corners, or the boundary sample) and
+the vertices that are no site are removed (`Report::vertices_removed`: those outside
+the model or too near its boundary). The copy is used where it is the Delaunay
+triangulation of its points by exact tests (every cell positive, every facet locally
+Delaunay) and its coordinates are doubles; otherwise, and in the general and crust
+pipelines, the sites are triangulated anew (`Report::given_triangulation_used` tells
+which). The user's triangulation is not changed.
 
 \tparam Triangulation a CGAL 3D triangulation (`Delaunay_triangulation_3`,
 `Triangulation_3`, ...) whose points have Cartesian coordinates
@@ -716,7 +811,8 @@ Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, cons
   for(auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
     options.points.push_back({{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()),
                                CGAL::to_double(v->point().z())}});
-  return polyhedral_dual_mesh_3<EK>(surface, options, report);
+  internal::Given_triangulation given = internal::given_triangulation(triangulation);
+  return internal::mesh_in_local_frame<EK>(surface, options, report, &given);
 }
 
 

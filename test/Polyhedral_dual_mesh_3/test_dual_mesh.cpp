@@ -9,6 +9,7 @@
 
 #include <CGAL/polyhedral_dual_mesh_3.h>
 #include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
@@ -641,6 +642,20 @@ void run_case(const std::string& name, const std::function<std::string()>& body)
             << " s]" << std::defaultfloat << std::endl;
 }
 
+/// The sanitizer run (scripts/sanitize.sh) sets PDM3_SMALL=1: the cases that take
+/// more than a few seconds in Release are left out there, and counted.
+int left_out = 0;
+void run_large_case(const std::string& name, const std::function<std::string()>& body)
+{
+  const char* small = std::getenv("PDM3_SMALL");
+  if(small && std::string(small) == "1") {
+    ++left_out;
+    std::cout << "LEFT OUT " << name << " (PDM3_SMALL=1: small sizes only)" << std::endl;
+    return;
+  }
+  run_case(name, body);
+}
+
 void skip_case(const std::string& name, const std::string& why)
 {
   if(in_ci()) {
@@ -869,10 +884,42 @@ int main(int argc, char** argv)
           for(int k = 0; k <= 4; ++k) dt.insert(CGAL::Epick::Point_3(i / 4.0, j / 4.0, k / 4.0));
       PDM::Options o;
       o.size = 0.25;
-      const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(box, dt, o);
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(box, dt, o, &r);
       Mesh_stats st = check_mesh(m, box, true);
       if(st.cells != 125 || st.box_cells != 125) st.errors.push_back(std::to_string(st.box_cells) + " of " + std::to_string(st.cells) + " cells are boxes, expected 125 of 125");
+      // the lattice is a whole sample, corners included: its triangulation is the sites' one
+      if(!r.given_triangulation_used || r.sites_inserted != 0 || r.vertices_removed != 0)
+        st.errors.push_back("the given triangulation was not adopted as it is: used " + std::to_string(r.given_triangulation_used)
+                            + ", " + std::to_string(r.sites_inserted) + " inserted, " + std::to_string(r.vertices_removed) + " removed");
       return require(st, describe(st) + "; " + std::to_string(st.box_cells) + " of " + std::to_string(st.cells) + " cells are boxes");
+    });
+    // the same lattice, moved by 1e5 (the model is meshed in a local frame: the copy's
+    // points move with it), and as a plain Triangulation_3, which is not Delaunay: it is
+    // triangulated anew, with the same cells
+    run_case("box lattice 4^3 from triangulations at 1e5: Delaunay adopted, plain Triangulation_3 not", [&box]() {
+      PDM::Triangle_surface_3 far = box;
+      for(auto& p : far.points) for(double& x : p) x += 1e5;
+      CGAL::Delaunay_triangulation_3<CGAL::Epick> dt;
+      CGAL::Triangulation_3<CGAL::Epick> plain;
+      for(int i = 0; i <= 4; ++i)
+        for(int j = 0; j <= 4; ++j)
+          for(int k = 0; k <= 4; ++k) {
+            const CGAL::Epick::Point_3 p(1e5 + i / 4.0, 1e5 + j / 4.0, 1e5 + k / 4.0);
+            dt.insert(p);
+            plain.insert(p);
+          }
+      PDM::Options o;
+      o.size = 0.25;
+      PDM::Report rd, rp;
+      const PDM::Polyhedral_mesh_3 md = PDM::polyhedral_dual_mesh_3(far, dt, o, &rd);
+      const PDM::Polyhedral_mesh_3 mp = PDM::polyhedral_dual_mesh_3(far, plain, o, &rp);
+      PDM3_CHECK_MSG(rd.given_triangulation_used && rd.sites_inserted == 0, "the Delaunay triangulation at 1e5 was not adopted");
+      PDM3_CHECK_MSG(!rp.given_triangulation_used, "a plain Triangulation_3 (not Delaunay) was adopted");
+      Mesh_stats st = check_mesh(md, far, true);
+      PDM3_CHECK_MSG(st.cells == 125 && st.box_cells == 125, std::to_string(st.box_cells) + " boxes of " + std::to_string(st.cells));
+      PDM3_CHECK_MSG(mp.number_of_cells == 125 && mp.faces.size() == md.faces.size(), "the plain triangulation gives another mesh");
+      return require(st, describe(st) + "; plain Triangulation_3 triangulated anew, same " + std::to_string(mp.faces.size()) + " faces");
     });
     run_case("box size 0.1 from a Delaunay_triangulation_3 of interior points", [&box]() {
       CGAL::Delaunay_triangulation_3<CGAL::Epick> dt;
@@ -886,7 +933,13 @@ int main(int argc, char** argv)
       Mesh_stats st = check_mesh(m, box, true);
       const std::size_t kept = r.sites - r.boundary_sites;
       if(kept == 0 || kept > 1000) st.errors.push_back(std::to_string(kept) + " of the 1000 points kept");
-      return require(st, describe(st) + "; " + std::to_string(kept) + " of the 1000 points kept");
+      // the copy of dt lost the points the protecting balls drop and got the boundary sample
+      if(!r.given_triangulation_used || r.vertices_removed != 1000 - kept || r.sites_inserted != r.boundary_sites)
+        st.errors.push_back("adoption: used " + std::to_string(r.given_triangulation_used) + ", " + std::to_string(r.vertices_removed)
+                            + " removed (expected " + std::to_string(1000 - kept) + "), " + std::to_string(r.sites_inserted)
+                            + " inserted (expected " + std::to_string(r.boundary_sites) + ")");
+      return require(st, describe(st) + "; " + std::to_string(kept) + " of the 1000 points kept, "
+                           + std::to_string(r.sites_inserted) + " boundary sites inserted into the copy");
     });
   }
 
@@ -963,7 +1016,7 @@ int main(int argc, char** argv)
     // at 0.089 two tiny interface faces are flattened: in the interface's plane, so the
     // region volumes and the interface's area stay exact
     for(const double size : {0.25, 0.089})
-    run_case("mergedChecks size " + str(size) + " (two regions)", [&]() {
+    (size < 0.1 ? run_large_case : run_case)("mergedChecks size " + str(size) + " (two regions)", [&]() {
       PDM::Report r;
       const PDM::Polyhedral_mesh_3 m = mesh(checks, size, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::GENERAL);
       if(size < 0.1) PDM3_CHECK_MSG(r.flattened_faces > 0, "nothing flattened: the case no longer exercises it");
@@ -986,7 +1039,7 @@ int main(int argc, char** argv)
   if(have_model("octantCutSphereBlockMerge/octantCutSphereBlockMerge.stl"))
   {
     const PDM::Triangle_surface_3 merge = read("octantCutSphereBlockMerge");
-    run_case("octantCutSphereBlockMerge size 0.087 (curved, two regions)", [&]() {
+    run_large_case("octantCutSphereBlockMerge size 0.087 (curved, two regions)", [&]() {
       const PDM::Polyhedral_mesh_3 m = mesh(merge, 0.087, PDM::Concave_method::CUT, nullptr, {}, PDM::Pipeline::GENERAL);
       std::string problem;
       PDM3_CHECK_MSG(PDM::check_mesh_topology(m, problem), problem);   // closed cells, conforming faces
@@ -1006,7 +1059,7 @@ int main(int argc, char** argv)
   if(have_model("mergedPipes/mergedPipes.stl"))
   {
     const PDM::Triangle_surface_3 pipes = read("mergedPipes");
-    run_case("mergedPipes size 0.1 (fillet saddle, fluid-concave walls)", [&]() {
+    run_large_case("mergedPipes size 0.1 (fillet saddle, fluid-concave walls)", [&]() {
       const PDM::Polyhedral_mesh_3 m = mesh(pipes, 0.1, PDM::Concave_method::CUT, nullptr, {}, PDM::Pipeline::GENERAL);
       PDM3_CHECK(m.number_of_cells > 1000);
       Mesh_stats st = check_mesh(m, pipes, false, 2e-2);   // curved: to the faceting of the glued boundary faces
@@ -1027,7 +1080,7 @@ int main(int argc, char** argv)
     for(const bool uniform : {true, false}) {
       const std::string name = uniform ? "mergedPipes default size, uniform spacing (rejected faces flattened)"
                                        : "mergedPipes default size, curvature-aware spacing";
-      run_case(name, [&]() {
+      run_large_case(name, [&]() {
         PDM::Options o;
         o.size = PDM::internal::default_size(pipes);
         o.min_size = uniform ? o.size : 0;
@@ -1175,7 +1228,7 @@ int main(int argc, char** argv)
     return line;
   });
 
-  run_case("box with a ball cavity (flow around a ball: one region, the ball a wall)", [&]() {
+  run_large_case("box with a ball cavity (flow around a ball: one region, the ball a wall)", [&]() {
     const PDM::Triangle_surface_3 s = box_with_ball_cavity(5.0, 1.0, 4);
     validate_surface(s, "box_ball_cavity");
     PDM::Report r;
@@ -1254,7 +1307,7 @@ int main(int argc, char** argv)
   // (5b) above 20,000 sites the sites are inserted on threads (CGAL's parallel
   // triangulation, stored in another order run after run): the same mesh as on one
   // thread, and a right one (cut pieces at three concave edges, sites on model planes)
-  run_case("parallel insertion: octantRemovedCube size 0.03 on 1 and 2 threads", [&octant]() {
+  run_large_case("parallel insertion: octantRemovedCube size 0.03 on 1 and 2 threads", [&octant]() {
     PDM::Options o;
     o.size = 0.03;
     PDM::Report r;
@@ -1294,6 +1347,7 @@ int main(int argc, char** argv)
     std::cout << "\n";
   }
   if(skipped) std::cout << skipped << " skipped\n";
+  if(left_out) std::cout << left_out << " large cases left out (PDM3_SMALL=1)\n";
   std::cout << passed << " passed, " << failed << " failed" << std::endl;
   return failed > 0 ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -7,10 +7,13 @@
 #include <CGAL/Polyhedral_dual_mesh_3/clip_surface.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_tetrahedral_mesh.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
+#include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -221,6 +224,41 @@ void test_edge_cases()
   PDM3_CHECK(near(PDM::compute_mesh_quality(m).total_volume, 0.25, 1e-12));
 }
 
+// A user's Delaunay triangulation (of either kernel) feeds the dual: its copy is the
+// sites' triangulation, with the boundary sample inserted and the points too near the
+// boundary removed; the mesh is the one its points give, triangulated anew.
+template <class K>
+void test_from_triangulation()
+{
+  typedef CGAL::Polyhedral_dual_mesh_3<Epick> Mesh;
+  const PDM::Triangle_surface_3 box = surface("box");
+  CGAL::Delaunay_triangulation_3<K> dt;
+  std::uint32_t seed = 4321;
+  auto next = [&seed]() { seed = seed * 1664525u + 1013904223u; return (seed >> 8) / double(1 << 24); };
+  for(int i = 0; i < 2000; ++i) { const double x = next(), y = next(), z = next(); dt.insert(typename K::Point_3(x, y, z)); }
+  PDM::Options o;
+  o.size = 0.1;
+  PDM::Report r;
+  Mesh m(box, dt, o, &r);
+  PDM3_CHECK(r.given_triangulation_used && r.sites_inserted == r.boundary_sites);
+  PDM3_CHECK(r.vertices_removed == 2000 - (r.sites - r.boundary_sites));
+  PDM3_CHECK(dt.number_of_vertices() == 2000);      // the user's triangulation is not changed
+  std::string problem;
+  PDM3_CHECK(m.is_valid(&problem) && m.number_of_cells() == r.sites);
+  PDM3_CHECK(near(PDM::compute_mesh_quality(m).total_volume, 1.0, 1e-12));
+  o.points.clear();
+  for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+    o.points.push_back({{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()), CGAL::to_double(v->point().z())}});
+  const Mesh anew(box, o);                          // the same points, triangulated anew
+  PDM3_CHECK(anew.number_of_cells() == m.number_of_cells() && anew.number_of_faces() == m.number_of_faces());
+#ifdef CGAL_LINKED_WITH_TBB
+  // numbered by the sites, not by the triangulation's storage order (canonical order)
+  PDM3_CHECK(anew.openfoam_arrays().points == m.openfoam_arrays().points);
+#endif
+  m.convexify();                                    // the kept primal: the surface and the points
+  PDM3_CHECK(m.number_of_faces() == anew.number_of_faces());
+}
+
 int main(int argc, char** argv)
 {
   if(argc > 1) geometry = argv[1];
@@ -233,6 +271,8 @@ int main(int argc, char** argv)
   test_half_model("box", {{0, 1, 0, -0.3}}, 0.3, 1.0);
   test_half_model("cavityClipped", {{0, 0, 1, -0.05}}, 0.042, 0.84);
   test_edge_cases();
+  test_from_triangulation<Epick>();
+  test_from_triangulation<Epeck>();
   std::cout << "test_dual_mesh_class: all checks passed\n";
   return EXIT_SUCCESS;
 }

@@ -77,6 +77,19 @@ public:
   void triangulate()
   {
     this->triangulate_sites();
+    number_cells();
+  }
+
+  /// The sites' triangulation adopted from a copy of the user's (see `adopt_triangulation()`).
+  typename Base::Adoption triangulate_from(const typename Base::Triangulation_copy& copy, const std::array<double, 3>& offset)
+  {
+    const typename Base::Adoption a = this->adopt_triangulation(copy, offset);
+    number_cells();
+    return a;
+  }
+
+  void number_cells()
+  {
     cell_begin_.assign(sites_.size() + 1, 0);
     for(std::size_t i = 0; i < sites_.size(); ++i) cell_begin_[i + 1] = cell_begin_[i] + (merge_pieces ? 1 : pieces_[i].size());
     this->n_cells_ = cell_begin_.back();

@@ -28,6 +28,7 @@
 
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -92,6 +93,22 @@ struct Flat_faces
 /// Voronoi polygon of a Delaunay edge, T-vertex insertion and the assembly of
 /// the raw faces into an OpenFOAM-ordered `Polyhedral_mesh_3`.
 ///
+/// The Delaunay triangulation of the sites (vertex info: the site; cell info: the cell's
+/// number), whatever the exact kernel of the cuts.
+template <class ConcurrencyTag>
+struct Site_triangulation_types_3
+{
+  typedef Exact_predicates_inexact_constructions_kernel IK;
+  typedef Triangulation_vertex_base_with_info_3<std::size_t, IK> Vb;
+  typedef Triangulation_cell_base_with_info_3<std::size_t, IK, Delaunay_triangulation_cell_base_3<IK> > Cb;
+  typedef Triangulation_data_structure_3<Vb, Cb, ConcurrencyTag> Tds;
+  typedef Delaunay_triangulation_3<IK, Tds> DT;
+  typedef typename DT::Vertex_handle Vertex_handle;
+  /// fills a data structure with a copy of a user's triangulation, returns its infinite
+  /// vertex, or a null handle where it cannot (see `Voronoi_dual_base_3::adopt_triangulation()`)
+  typedef std::function<Vertex_handle(Tds&)> Copy;
+};
+
 /// With `ConcurrencyTag` = `Parallel_tag` the sites are inserted on `threads` threads
 /// (CGAL's parallel triangulation, a grid of locks). The triangulation is the same
 /// as the sequential one (CGAL's symbolic perturbation makes it unique even where
@@ -102,11 +119,10 @@ template <class EK, class ConcurrencyTag = Sequential_tag>
 class Voronoi_dual_base_3
 {
 public:
-  typedef Exact_predicates_inexact_constructions_kernel IK;
-  typedef Triangulation_vertex_base_with_info_3<std::size_t, IK> Vb;
-  typedef Triangulation_cell_base_with_info_3<std::size_t, IK, Delaunay_triangulation_cell_base_3<IK> > Cb;
-  typedef Triangulation_data_structure_3<Vb, Cb, ConcurrencyTag> Tds;
-  typedef Delaunay_triangulation_3<IK, Tds> DT;
+  typedef Site_triangulation_types_3<ConcurrencyTag> Types;
+  typedef Exact_predicates_inexact_constructions_kernel IK;     // = Types::IK
+  typedef typename Types::Tds Tds;
+  typedef typename Types::DT DT;
   static constexpr bool parallel_insertion = std::is_same<ConcurrencyTag, Parallel_tag>::value;
   typedef typename DT::Vertex_handle Vertex_handle;
   typedef typename DT::Cell_handle Cell_handle;
@@ -133,11 +149,61 @@ public:
     for(std::size_t i = 0; i < sites_.size(); ++i)
       pts.emplace_back(IK::Point_3(sites_[i].point[0], sites_[i].point[1], sites_[i].point[2]), i);
     insert_sites(pts);
-    handle_.assign(sites_.size(), Vertex_handle());
-    for(auto v : dt_.finite_vertex_handles()) handle_[v->info()] = v;
+    index_site_vertices();
+  }
+
+  /// Fills a triangulation data structure with a copy of the user's triangulation and
+  /// returns its infinite vertex; a null handle where it cannot (not of dimension 3, or
+  /// coordinates that are no doubles).
+  typedef typename Types::Copy Triangulation_copy;
+
+  /// What `adopt_triangulation()` did.
+  struct Adoption
+  {
+    bool adopted = false;            ///< the copy is the sites' triangulation (false: triangulated anew)
+    std::size_t inserted = 0;        ///< sites that were no vertex of it, inserted
+    std::size_t removed = 0;         ///< vertices that are no site (outside, or where the sample has none), removed
+  };
+
+  /// The sites' triangulation taken from a copy of the user's instead of triangulating
+  /// them: its points moved by -`offset` (the local frame, as the sites were), the
+  /// vertices that are no site removed, the sites that are no vertex inserted. Where the
+  /// copy is not the Delaunay triangulation of its points (exact tests: every cell
+  /// positive, every facet locally Delaunay), the sites are triangulated anew.
+  Adoption adopt_triangulation(const Triangulation_copy& copy, const std::array<double, 3>& offset)
+  {
+    Adoption a;
+    const Vertex_handle infinite = copy(dt_.tds());
+    if(infinite != Vertex_handle()) {
+      dt_.set_infinite_vertex(infinite);
+      a.adopted = move_copied_points(offset) && is_delaunay();
+    }
+    if(!a.adopted) {
+      dt_.clear();
+      triangulate_sites();
+      return a;
+    }
+    std::vector<Vertex_handle> strangers;
+    std::vector<bool> present(sites_.size(), false);
+    std::unordered_map<std::array<double, 3>, std::size_t, Point_hash> site_of;
+    site_of.reserve(sites_.size());
+    for(std::size_t i = 0; i < sites_.size(); ++i) site_of.emplace(sites_[i].point, i);
+    for(auto v : dt_.finite_vertex_handles()) {
+      const auto& p = v->point();
+      const auto it = site_of.find({{p.x(), p.y(), p.z()}});
+      if(it == site_of.end()) { strangers.push_back(v); continue; }
+      v->info() = it->second;
+      present[it->second] = true;
+    }
+    for(Vertex_handle v : strangers) dt_.remove(v);
+    std::vector<std::pair<IK::Point_3, std::size_t> > missing;
     for(std::size_t i = 0; i < sites_.size(); ++i)
-      if(handle_[i] == Vertex_handle()) throw std::logic_error("duplicate site");
-    spacing_ = site_spacing();
+      if(!present[i]) missing.emplace_back(IK::Point_3(sites_[i].point[0], sites_[i].point[1], sites_[i].point[2]), i);
+    dt_.insert(missing.begin(), missing.end());
+    a.removed = strangers.size();
+    a.inserted = missing.size();
+    index_site_vertices();
+    return a;
   }
 
   /// Below this many sites the parallel insertion is not worth its locks.
@@ -693,6 +759,57 @@ public:
   double spacing() const { return spacing_; }
 
 protected:
+  struct Point_hash
+  {
+    std::size_t operator()(const std::array<double, 3>& p) const
+    {
+      std::size_t h = std::hash<double>()(p[0]);
+      h = h * 1000003u ^ std::hash<double>()(p[1]);
+      return h * 1000003u ^ std::hash<double>()(p[2]);
+    }
+  };
+
+  void index_site_vertices()
+  {
+    handle_.assign(sites_.size(), Vertex_handle());
+    for(auto v : dt_.finite_vertex_handles()) handle_[v->info()] = v;
+    for(std::size_t i = 0; i < sites_.size(); ++i)
+      if(handle_[i] == Vertex_handle()) throw std::logic_error("duplicate site");
+    spacing_ = site_spacing();
+  }
+
+  // the copied points moved to the local frame, as the sites were (false where a
+  // point is not finite)
+  bool move_copied_points(const std::array<double, 3>& offset)
+  {
+    for(auto v : dt_.finite_vertex_handles()) {
+      const auto& p = v->point();
+      const double x = p.x() - offset[0], y = p.y() - offset[1], z = p.z() - offset[2];
+      if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return false;
+      v->set_point(IK::Point_3(x, y, z));
+    }
+    return true;
+  }
+
+  // every finite cell positively oriented and every facet between finite cells locally
+  // Delaunay, by exact tests: then the triangulation is a Delaunay one
+  bool is_delaunay() const
+  {
+    if(dt_.dimension() != 3) return false;
+    const auto orientation = dt_.geom_traits().orientation_3_object();
+    for(auto c : dt_.finite_cell_handles()) {
+      if(orientation(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point())
+         != POSITIVE)
+        return false;
+      for(int i = 0; i < 4; ++i) {
+        const Cell_handle n = c->neighbor(i);
+        const Vertex_handle opposite = n->vertex(n->index(c));
+        if(!dt_.is_infinite(opposite) && dt_.side_of_sphere(c, opposite->point()) == ON_BOUNDED_SIDE) return false;
+      }
+    }
+    return true;
+  }
+
   const std::vector<Site>& sites_;
   DT dt_;
   std::vector<Vertex_handle> handle_;
