@@ -758,6 +758,17 @@ struct Cell_to_site_cell
   void operator()(const typename Triangulation::Triangulation_data_structure::Cell&, Target&) const {}
 };
 
+// the finite vertices' points, as doubles
+template <class Triangulation>
+std::vector<std::array<double, 3> > vertex_points(const Triangulation& t)
+{
+  std::vector<std::array<double, 3> > points;
+  points.reserve(t.number_of_vertices());
+  for(auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v)
+    points.push_back({{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()), CGAL::to_double(v->point().z())}});
+  return points;
+}
+
 template <class Triangulation>
 Given_triangulation given_triangulation(const Triangulation& t)
 {
@@ -806,11 +817,7 @@ template <class EK = Exact_predicates_exact_constructions_kernel, class Triangul
 Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Triangulation& triangulation,
                                          Options options = Options(), Report* report = nullptr)
 {
-  options.points.clear();
-  options.points.reserve(triangulation.number_of_vertices());
-  for(auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
-    options.points.push_back({{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()),
-                               CGAL::to_double(v->point().z())}});
+  options.points = internal::vertex_points(triangulation);
   internal::Given_triangulation given = internal::given_triangulation(triangulation);
   return internal::mesh_in_local_frame<EK>(surface, options, report, &given);
 }

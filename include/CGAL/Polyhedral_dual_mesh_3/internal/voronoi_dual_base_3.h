@@ -195,15 +195,27 @@ public:
       v->info() = it->second;
       present[it->second] = true;
     }
-    for(Vertex_handle v : strangers) dt_.remove(v);
+    remove_vertices(strangers);
     std::vector<std::pair<IK::Point_3, std::size_t> > missing;
     for(std::size_t i = 0; i < sites_.size(); ++i)
       if(!present[i]) missing.emplace_back(IK::Point_3(sites_[i].point[0], sites_[i].point[1], sites_[i].point[2]), i);
-    dt_.insert(missing.begin(), missing.end());
+    insert_sites(missing);
     a.removed = strangers.size();
     a.inserted = missing.size();
     index_site_vertices();
     return a;
+  }
+
+  /// Removes `vertices` on `threads` threads (CGAL's parallel removal, a grid of locks)
+  /// where there are enough: the triangulation is the Delaunay one of the rest either way.
+  void remove_vertices(std::vector<Vertex_handle>& vertices)
+  {
+    if(threads != 1 && vertices.size() >= min_sites_for_parallel_insertion / 4) {
+      Bbox_3 box;
+      for(auto v : dt_.finite_vertex_handles()) box += v->point().bbox();
+      if(under_locks(box, [&] { dt_.remove(vertices.begin(), vertices.end()); })) return;
+    }
+    for(Vertex_handle v : vertices) dt_.remove(v);
   }
 
   /// Below this many sites the parallel insertion is not worth its locks.
@@ -212,25 +224,36 @@ public:
   template <class Points>
   void insert_sites(Points& pts)
   {
+    if(threads != 1 && pts.size() >= min_sites_for_parallel_insertion) {
+      Bbox_3 box;
+      for(const auto& p : pts) box += p.first.bbox();
+      if(under_locks(box, [&] { dt_.insert(pts.begin(), pts.end()); })) return;
+    }
+    dt_.insert(pts.begin(), pts.end());
+  }
+
+  /// Runs `operation` on `threads` threads with the triangulation under a grid of locks
+  /// over `box` and returns true; false (nothing done) without a parallel triangulation.
+  template <class Operation>
+  bool under_locks(const Bbox_3& box, const Operation& operation)
+  {
 #ifdef CGAL_LINKED_WITH_TBB
     if constexpr(parallel_insertion) {
-      if(threads != 1 && pts.size() >= min_sites_for_parallel_insertion) {
-        Bbox_3 box;
-        for(const auto& p : pts) box += p.first.bbox();
-        typename DT::Lock_data_structure locks(box, 50);
-        dt_.set_lock_data_structure(&locks);
-        try {
-          internal::in_arena(threads, [&] { dt_.insert(pts.begin(), pts.end()); });
-        } catch(...) {
-          dt_.set_lock_data_structure(nullptr);
-          throw;
-        }
+      typename DT::Lock_data_structure locks(box, 50);
+      dt_.set_lock_data_structure(&locks);
+      try {
+        internal::in_arena(threads, operation);
+      } catch(...) {
         dt_.set_lock_data_structure(nullptr);
-        return;
+        throw;
       }
+      dt_.set_lock_data_structure(nullptr);
+      return true;
     }
 #endif
-    dt_.insert(pts.begin(), pts.end());
+    (void)box;
+    (void)operation;
+    return false;
   }
 
   /// Cells sharing a circumsphere are one Voronoi vertex (exact in-sphere test).
