@@ -14,6 +14,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/clip_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/tetrahedral_mesh_from_c3t3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
 
@@ -164,10 +165,7 @@ public:
   {
     mesh_ = Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(surface, triangulation, options, report);
     index_cells();
-    options_.points.clear();
-    for(auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
-      options_.points.push_back({{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()),
-                                  CGAL::to_double(v->point().z())}});
+    options_.points = Polyhedral_dual_meshes_3::internal::vertex_points(triangulation);
   }
 
   /// the dual of the classified tetrahedral mesh `tets` (Algorithm I: one cell per vertex
@@ -177,6 +175,24 @@ public:
   explicit Polyhedral_dual_mesh_3(const Polyhedral_dual_meshes_3::Tetrahedral_mesh_3& tets,
                                   const Options& options = Options(), Report* report = nullptr)
     : tets_(std::make_shared<const Polyhedral_dual_meshes_3::Tetrahedral_mesh_3>(tets)), options_(options)
+  {
+    build(report);
+  }
+
+  /// the dual of the tetrahedra of `c3t3`, the output of `make_mesh_3()`, read by
+  /// `Polyhedral_dual_meshes_3::tetrahedral_mesh_from_c3t3()`: subdomains become regions
+  /// (cells never cross between two), surface patches become patches (faceZones between
+  /// two subdomains). The dual is Algorithm I's, as for any classified tetrahedral mesh:
+  /// its vertices are the centroids of the tetrahedra and of the surface triangles, and the
+  /// midpoints of the surface edges, so every cell stays in its subdomain, closed, with its
+  /// boundary faces on the complex's facets; its cells are not the weighted vertices'
+  /// power cells, and need not be convex.
+  /// \tparam C3T3 a `Mesh_complex_3_in_triangulation_3`
+  template <class C3T3, class = typename C3T3::Cells_in_complex_iterator>
+  explicit Polyhedral_dual_mesh_3(const C3T3& c3t3, const Options& options = Options(), Report* report = nullptr)
+    : tets_(std::make_shared<const Polyhedral_dual_meshes_3::Tetrahedral_mesh_3>(
+              Polyhedral_dual_meshes_3::tetrahedral_mesh_from_c3t3(c3t3))),
+      options_(options)
   {
     build(report);
   }

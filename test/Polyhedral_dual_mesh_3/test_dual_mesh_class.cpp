@@ -8,6 +8,11 @@
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_tetrahedral_mesh.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
 #include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/make_mesh_3.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -259,6 +264,78 @@ void test_from_triangulation()
   PDM3_CHECK(m.number_of_faces() == anew.number_of_faces());
 }
 
+// make_mesh_3's output, two labeled subdomains (a ball of radius 0.3 in a ball of radius
+// 1): regions by subdomain, the outer sphere a patch, the inner one a faceZone; the cells'
+// volume is the tetrahedra's.
+void test_from_mesh_3()
+{
+  typedef CGAL::Labeled_mesh_domain_3<Epick> Domain;
+  typedef CGAL::Mesh_triangulation_3<Domain>::type Tr;
+  typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
+  typedef CGAL::Mesh_criteria_3<Tr> Criteria;
+  namespace params = CGAL::parameters;
+  // the inner ball off the centre: Mesh_3's initial points, found on rays from the
+  // bounding sphere's centre, then lie on both spheres
+  auto label = [](const Epick::Point_3& p) {
+    const double r2 = p.x() * p.x() + p.y() * p.y() + p.z() * p.z();
+    const double i2 = (p.x() - 0.4) * (p.x() - 0.4) + p.y() * p.y() + p.z() * p.z();
+    return i2 < 0.09 ? 1 : (r2 < 1 ? 2 : 0);
+  };
+  const Domain domain(label, Epick::Sphere_3(CGAL::ORIGIN, 2.0), params::relative_error_bound = 1e-6);
+  const Criteria criteria(params::facet_angle = 25, params::facet_size = 0.2, params::facet_distance = 0.02,
+                          params::cell_radius_edge_ratio = 3, params::cell_size = 0.2);
+  const C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
+  std::size_t inside = 0;          // facets in the complex between two cells of one subdomain
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
+    const auto c = f->first, n = c->neighbor(f->second);
+    inside += c3t3.is_in_complex(c) && c3t3.is_in_complex(n) && c3t3.subdomain_index(c) == c3t3.subdomain_index(n);
+  }
+  std::size_t skipped = 0;
+  const PDM::Tetrahedral_mesh_3 tets = PDM::tetrahedral_mesh_from_c3t3(c3t3, &skipped);
+  PDM3_CHECK(skipped == 0 && tets.tetrahedra.size() == c3t3.number_of_cells_in_complex());
+  PDM3_CHECK(tets.triangles.size() + skipped == c3t3.number_of_facets_in_complex() && tets.region_names.size() == 2);
+  const CGAL::Polyhedral_dual_mesh_3<Epick> m(c3t3);
+  typedef CGAL::Polyhedral_dual_mesh_3<Epick>::Face_index Face;
+  std::string problem;
+  PDM3_CHECK(m.is_valid(&problem, false));
+  // the interface: the zone patch_1_2 (the complex's facets; those with one subdomain on
+  // both sides are internal walls), and one the dual makes of the faces between cells of the
+  // two subdomains that the complex leaves out
+  PDM3_CHECK(m.openfoam_arrays().region_names.size() == 2 && !m.face_zones().empty()
+             && m.face_zones()[0].name == "patch_1_2");
+  std::vector<char> zoned(m.number_of_faces(), 0);
+  std::size_t walls = 0;
+  for(const auto& zone : m.face_zones())
+    for(std::size_t f : zone.faces) {
+      PDM3_CHECK(f < m.number_of_internal_faces());
+      zoned[f] = 1;
+      walls += m.region(m.owner(Face(f))) == m.region(m.neighbour(Face(f)));
+    }
+  PDM3_CHECK((walls > 0) == (inside > 0));
+  std::size_t between = 0;                          // every face between the regions is zoned
+  for(std::size_t f = 0; f < m.number_of_internal_faces(); ++f)
+    if(m.region(m.owner(Face(f))) != m.region(m.neighbour(Face(f)))) {
+      PDM3_CHECK(zoned[f]);
+      ++between;
+    }
+  double volume = 0;
+  for(const auto& t : tets.tetrahedra) {
+    const auto &a = tets.points[t[0]], &b = tets.points[t[1]], &c = tets.points[t[2]], &d = tets.points[t[3]];
+    volume += std::abs(CGAL::volume(Epick::Point_3(a[0], a[1], a[2]), Epick::Point_3(b[0], b[1], b[2]),
+                                    Epick::Point_3(c[0], c[1], c[2]), Epick::Point_3(d[0], d[1], d[2])));
+  }
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  PDM3_CHECK(near(q.total_volume, volume, 1e-10 * volume) && near(volume, 4 * CGAL_PI / 3, 0.05 * 4 * CGAL_PI / 3));
+  PDM3_CHECK(patch_named(m.openfoam_arrays(), "patch_0_2") < m.number_of_patches());
+  std::cout << "make_mesh_3 dual: " << tets.tetrahedra.size() << " tetrahedra in 2 subdomains, " << m.number_of_cells()
+            << " cells, interface " << between << " faces, " << walls << " wall faces on " << inside
+            << " facets of the complex inside one subdomain, volume " << q.total_volume
+            << " (tetrahedra: " << volume << "), max skewness " << q.max_skewness << ", max non-orthogonality "
+            << q.max_non_orthogonality << "\n";
+  // not checkMesh: Algorithm I's dual of Mesh_3's tetrahedra has faces whose pyramids turn
+  // inside out where the tetrahedra are flat (fandisk: 2 to 4 of about 10,000 faces)
+}
+
 int main(int argc, char** argv)
 {
   if(argc > 1) geometry = argv[1];
@@ -273,6 +350,7 @@ int main(int argc, char** argv)
   test_edge_cases();
   test_from_triangulation<Epick>();
   test_from_triangulation<Epeck>();
+  test_from_mesh_3();
   std::cout << "test_dual_mesh_class: all checks passed\n";
   return EXIT_SUCCESS;
 }
