@@ -782,14 +782,11 @@ public:
   double spacing() const { return spacing_; }
 
 protected:
+  // a hash of exact coordinates (sites, rounded vertices)
   struct Point_hash
   {
     std::size_t operator()(const std::array<double, 3>& p) const
-    {
-      std::size_t h = std::hash<double>()(p[0]);
-      h = h * 1000003u ^ std::hash<double>()(p[1]);
-      return h * 1000003u ^ std::hash<double>()(p[2]);
-    }
+    { return std::hash<double>()(p[0]) * 0x9E3779B97F4A7C15ull ^ std::hash<double>()(p[1]) * 0xC2B2AE3D27D4EB4Full ^ std::hash<double>()(p[2]); }
   };
 
   void index_site_vertices()
@@ -1214,12 +1211,7 @@ protected:
   // Points of equal coordinates as one (the lowest), in a hash of the coordinates.
   Big_vector<int> merge_equal_points(Big_vector<int>& rep) const
   {
-    struct Hash
-    {
-      std::size_t operator()(const std::array<double, 3>& p) const
-      { return std::hash<double>()(p[0]) * 0x9E3779B97F4A7C15ull ^ std::hash<double>()(p[1]) * 0xC2B2AE3D27D4EB4Full ^ std::hash<double>()(p[2]); }
-    };
-    std::unordered_map<std::array<double, 3>, int, Hash> first;
+    std::unordered_map<std::array<double, 3>, int, Point_hash> first;
     first.reserve(rep.size());
     for(std::size_t i = 0; i < rep.size(); ++i) rep[i] = first.emplace(registry_.coordinates[i], int(i)).first->second;
     return std::move(rep);
