@@ -3,10 +3,11 @@
 # Polyhedral_dual_mesh_3. Runs apt-get only as root and only if a package is missing.
 set -euo pipefail
 
-# clang and libclang-rt-14-dev: libFuzzer and the sanitizers' runtime for scripts/fuzz.sh
+# clang and libclang-rt-14-dev: libFuzzer and the sanitizers' runtime for scripts/fuzz.sh;
+# doxygen: the manual (target doc, built by scripts/test.sh; MathJax formulas, no LaTeX)
 PACKAGES=(build-essential cmake libcgal-dev libboost-dev libgmp-dev libmpfr-dev
           libeigen3-dev libtet1.5-dev libtbb-dev openfoam python3 time ca-certificates
-          clang libclang-rt-14-dev)
+          clang libclang-rt-14-dev doxygen)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

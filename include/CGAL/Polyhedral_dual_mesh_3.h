@@ -101,16 +101,28 @@ class Polyhedral_dual_mesh_3
 public:
   /// \name Types
   /// @{
+
+  /// the geometric traits, a model of `PolyhedralDualMeshTraits_3`
   typedef GeomTraits Geom_traits;
+  /// the traits' point type, which `point()` returns
   typedef typename GeomTraits::Point_3 Point_3;
+  /// the traits' plane type, which `clip()` takes
   typedef typename GeomTraits::Plane_3 Plane_3;
+  /// the OpenFOAM arrays the mesh is held in (`openfoam_arrays()`)
   typedef Polyhedral_dual_meshes_3::Polyhedral_mesh_3 Foam_arrays;
+  /// the meshing options of the constructors from a surface or a tetrahedral mesh
   typedef Polyhedral_dual_meshes_3::Options Options;
+  /// what a construction did (counts, phase times), which the constructors and `convexify()` fill if given one
   typedef Polyhedral_dual_meshes_3::Report Report;
+  /// the concave-edge method that `convexify()` takes
   typedef Polyhedral_dual_meshes_3::Concave_method Concave_method;
+  /// the handle of a vertex, its position in `Foam_arrays::points`
   typedef Polyhedral_dual_meshes_3::Dual_mesh_index<Polyhedral_dual_meshes_3::Vertex_tag> Vertex_index;
+  /// the handle of a face, its position in `Foam_arrays::faces`
   typedef Polyhedral_dual_meshes_3::Dual_mesh_index<Polyhedral_dual_meshes_3::Face_tag> Face_index;
+  /// the handle of a cell, its number as `Foam_arrays::owner` and `Foam_arrays::neighbour` give it
   typedef Polyhedral_dual_meshes_3::Dual_mesh_index<Polyhedral_dual_meshes_3::Cell_tag> Cell_index;
+  /// the type of the numbers of vertices, faces and cells
   typedef std::size_t size_type;
   /// the index of a boundary patch, a region, a face zone
   typedef std::size_t Patch_index;
@@ -122,8 +134,11 @@ private:
   struct To_face { Face_index operator()(std::size_t i) const { return Face_index(i); } };
 
 public:
+  /// the range of all vertices, by index
   typedef Iterator_range<Counting<Vertex_index> > Vertex_range;
+  /// the range of all faces, by index: the internal faces, then the boundary faces by patch
   typedef Iterator_range<Counting<Face_index> > Face_range;
+  /// the range of all cells, by index
   typedef Iterator_range<Counting<Cell_index> > Cell_range;
   /// the vertices of a face, in its order (right-hand normal out of its owner)
   typedef Iterator_range<boost::transform_iterator<To_vertex, std::vector<std::size_t>::const_iterator> > Face_vertex_range;
@@ -200,13 +215,21 @@ public:
 
   /// \name Ranges and handles
   /// @{
+
+  /// the number of vertices
   size_type number_of_vertices() const { return mesh_.points.size(); }
+  /// the number of faces, internal and boundary
   size_type number_of_faces() const { return mesh_.faces.size(); }
+  /// the number of internal faces (between two cells), which come first among the faces
   size_type number_of_internal_faces() const { return mesh_.neighbour.size(); }
+  /// the number of cells
   size_type number_of_cells() const { return mesh_.number_of_cells; }
 
+  /// all vertices
   Vertex_range vertices() const { return range<Vertex_index>(number_of_vertices()); }
+  /// all faces, internal ones first
   Face_range faces() const { return range<Face_index>(number_of_faces()); }
+  /// all cells
   Cell_range cells() const { return range<Cell_index>(number_of_cells()); }
 
   /// the vertices of `f`, in order
@@ -223,6 +246,7 @@ public:
     return Cell_face_range(boost::make_transform_iterator(first + cell_faces_.start[c], To_face()),
                            boost::make_transform_iterator(first + cell_faces_.start[c + 1], To_face()));
   }
+  /// the point of `v`, made from its (rounded) `double` coordinates
   Point_3 point(Vertex_index v) const
   {
     const std::array<double, 3>& p = mesh_.points[v];
@@ -235,6 +259,7 @@ public:
   {
     return is_boundary(f) ? Cell_index::null() : Cell_index(mesh_.neighbour[f]);
   }
+  /// whether `f` is a boundary face (it has no neighbour)
   bool is_boundary(Face_index f) const { return f.id() >= mesh_.neighbour.size(); }
   /// the cell on the other side of `f` from `c`
   Cell_index opposite(Face_index f, Cell_index c) const { return owner(f) == c ? neighbour(f) : owner(f); }
@@ -242,10 +267,16 @@ public:
 
   /// \name Regions, patches and zones
   /// @{
+
+  /// the number of regions (named by `region_name()`)
   size_type number_of_regions() const { return mesh_.region_names.size(); }
+  /// the name of region `r`
   const std::string& region_name(Patch_index r) const { return mesh_.region_names[r]; }
+  /// the region of cell `c` (0 if the mesh has no cell regions)
   Patch_index region(Cell_index c) const { return mesh_.cell_region.empty() ? 0 : Patch_index(mesh_.cell_region[c]); }
+  /// the number of boundary patches
   size_type number_of_patches() const { return mesh_.patches.size(); }
+  /// boundary patch `p`: its name, type and range of boundary faces
   const Foam_arrays::Patch& patch(Patch_index p) const { return mesh_.patches[p]; }
   /// the patch of boundary face `f`
   Patch_index patch_of(Face_index f) const
@@ -348,6 +379,7 @@ public:
 
   /// \name OpenFOAM arrays
   /// @{
+
   /// the mesh in OpenFOAM's layout, as the writers take it
   const Foam_arrays& openfoam_arrays() const { return mesh_; }
   /// gives the arrays away (the mesh is empty after)

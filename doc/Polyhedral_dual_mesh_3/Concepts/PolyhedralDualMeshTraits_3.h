@@ -54,6 +54,7 @@ typedef unspecified_type Orientation_3;
 /// @{
 
 /*!
+returns the `Orientation_3` predicate object.
 */
 Orientation_3 orientation_3_object() const;
 

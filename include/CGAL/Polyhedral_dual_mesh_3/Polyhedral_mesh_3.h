@@ -57,11 +57,12 @@ struct Polyhedral_mesh_3
   std::vector<std::vector<std::size_t> > faces;
   std::vector<std::size_t> owner;
   std::vector<std::size_t> neighbour;
+  /// A face zone (OpenFOAM faceZone): the internal faces on an internal surface of the input.
   struct Face_zone
   {
-    std::string name;
-    std::vector<std::size_t> faces;
-    std::vector<char> flip;
+    std::string name;                ///< the zone's name
+    std::vector<std::size_t> faces;  ///< the zone's faces, indices into `Polyhedral_mesh_3::faces`
+    std::vector<char> flip;          ///< `flip[k]` is 1 when face `faces[k]` points against the input triangles
   };
 
   std::vector<Patch> patches;
