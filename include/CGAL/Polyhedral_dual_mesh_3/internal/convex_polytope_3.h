@@ -209,7 +209,7 @@ private:
       if(c.cut >= 0) continue;
       std::size_t j = i + 1;
       while(j < crossings_.size() && !(crossings_[j].a == c.b && crossings_[j].b == c.a)) ++j;
-      if(j == crossings_.size()) throw std::logic_error("Convex_polytope_3: open polytope");
+      if(j == crossings_.size()) CGAL_error_msg("Convex_polytope_3: open polytope");
       const int other = crossings_[j].plane;
       Vertex v;
       v.point = intersect_planes(planes[c.plane], planes[other], planes[hp], c.a, c.b, v.by_planes);
@@ -231,7 +231,7 @@ private:
     typedef typename EK::Segment_3 Segment_3;
     auto s = CGAL::intersection(Segment_3(vertices[a].point, vertices[b].point), r);
     if(s) if(const Point_3* pt = boost::get<Point_3>(&*s)) return *pt;
-    throw std::logic_error("Convex_polytope_3: degenerate cut");
+    CGAL_error_msg("Convex_polytope_3: degenerate cut");
   }
 
   // The new face on hp: the edges of the clipped faces that lie on hp (both
@@ -249,7 +249,7 @@ private:
     if(cap_edges_.size() < 3) return;
     std::sort(cap_edges_.begin(), cap_edges_.end());
     for(std::size_t k = 1; k < cap_edges_.size(); ++k)
-      if(cap_edges_[k].first == cap_edges_[k - 1].first) throw std::logic_error("Convex_polytope_3: cap is not a cycle");
+      if(cap_edges_[k].first == cap_edges_[k - 1].first) CGAL_error_msg("Convex_polytope_3: cap is not a cycle");
     Face cap{hp, {}};
     const int start = cap_edges_.front().first;
     int v = start;
@@ -257,11 +257,11 @@ private:
       cap.vertices.push_back(v);
       auto it = std::lower_bound(cap_edges_.begin(), cap_edges_.end(), std::make_pair(v, std::numeric_limits<int>::min()));
       if(it == cap_edges_.end() || it->first != v || cap.vertices.size() > cap_edges_.size())
-        throw std::logic_error("Convex_polytope_3: cap is not a cycle");
+        CGAL_error_msg("Convex_polytope_3: cap is not a cycle");
       v = it->second;
     } while(v != start);
     if(cap.vertices.size() != cap_edges_.size())
-      throw std::logic_error("Convex_polytope_3: cap has several cycles");
+      CGAL_error_msg("Convex_polytope_3: cap has several cycles");
     faces.push_back(std::move(cap));
   }
 };
@@ -294,7 +294,7 @@ bool clip_polygon(std::vector<typename EK::Point_3>& poly, const typename EK::Pl
     if((side[i] < 0 && side[j] > 0) || (side[i] > 0 && side[j] < 0)) {
       auto r = CGAL::intersection(Segment_3(poly[i], poly[j]), h);
       const Point_3* p = r ? boost::get<Point_3>(&*r) : nullptr;
-      if(!p) throw std::logic_error("clip_polygon: degenerate crossing");
+      if(!p) CGAL_error_msg("clip_polygon: degenerate crossing");
       out.push_back(*p);
       out_tags.push_back(-1);
     }

@@ -355,7 +355,7 @@ private:
     thread_local std::vector<int> ids;
     auto number = [this](Cell_handle c) {     // numbered up front: read only
       const int id = registry_.class_id(cell_class_[c->info()]);
-      if(id < 0) throw std::logic_error("a Voronoi vertex has no number");
+      if(id < 0) CGAL_error_msg("a Voronoi vertex has no number");
       return id;
     };
     up.clear();

@@ -96,7 +96,7 @@ public:
       Ball& B = balls_[b];
       const std::size_t f = std::size_t(B.face);
       if(gone[f].count(B.nearest) == 0) return;
-      if(!trees[f]) throw std::logic_error("a model face lost every site of its closure");
+      if(!trees[f]) CGAL_error_msg("a model face lost every site of its closure");
       Search search(*trees[f], Point(B.c[0], B.c[1], B.c[2]), 1);
       set_radius(B, search);
     }, 1024);
@@ -211,7 +211,7 @@ private:
       d += h2 * h2;
       if(d < best) { best = d; b.nearest = {{p.x(), p.y(), p.z()}}; }
     }
-    if(!(best < std::numeric_limits<double>::infinity())) throw std::logic_error("no site near a protecting ball");
+    if(!(best < std::numeric_limits<double>::infinity())) CGAL_error_msg("no site near a protecting ball");
     b.r = std::sqrt(best) + 2 * step_;
   }
 

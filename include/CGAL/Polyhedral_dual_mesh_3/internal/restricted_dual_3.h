@@ -472,7 +472,7 @@ private:
         if(nt < 0) add_face(f, id_of, A.cell, -1, std::size_t(patch_out_[std::size_t(tri)]), key);
         else if(t < nt) emit_shared(A, f, id_of, A.site, nt, Plane_label(), key, tri);
       } else {
-        throw std::logic_error("Restricted_dual_3: unexpected plane");
+        CGAL_error_msg("Restricted_dual_3: unexpected plane");
       }
     }
   }
@@ -495,7 +495,7 @@ private:
       return;
     }
     const std::ptrdiff_t w = mirror_neighbour(A.site, t, k);
-    if(w < 0) throw std::logic_error("Restricted_dual_3: a cell ends on a background facet that is no bisector");
+    if(w < 0) CGAL_error_msg("Restricted_dual_3: a cell ends on a background facet that is no bisector");
     const std::int64_t key = make_key(K_NEIGHBOR, key_pair(A.site, std::size_t(w)));
     if(fast_[std::size_t(w)]) add_face(f, id_of, A.cell, std::ptrdiff_t(fast_cell_[std::size_t(w)]), 0, key);
     else if(A.site < std::size_t(w)) emit_shared(A, f, id_of, std::size_t(w), nt, Plane_label(), key);

@@ -351,7 +351,7 @@ public:
     for_each_index(m, [&](std::size_t i) { smallest[i] = sorted_sites(cell_by_index_[i])[0]; }, 4096);
     Big_vector<std::size_t> begin(n + 1, 0);
     for(std::size_t i = 0; i < m; ++i) {
-      if(smallest[i] >= n) throw std::logic_error("a Delaunay cell has no finite vertex");
+      if(smallest[i] >= n) CGAL_error_msg("a Delaunay cell has no finite vertex");
       ++begin[smallest[i] + 1];
     }
     for(std::size_t s = 0; s < n; ++s) begin[s + 1] += begin[s];
@@ -794,7 +794,7 @@ protected:
     handle_.assign(sites_.size(), Vertex_handle());
     for(auto v : dt_.finite_vertex_handles()) handle_[v->info()] = v;
     for(std::size_t i = 0; i < sites_.size(); ++i)
-      if(handle_[i] == Vertex_handle()) throw std::logic_error("duplicate site");
+      if(handle_[i] == Vertex_handle()) CGAL_error_msg("duplicate site");
     spacing_ = site_spacing();
   }
 
