@@ -1,6 +1,6 @@
 // The polyhedral dual of make_mesh_3's output: a polyhedral domain with its sharp
-// features protected, meshed by Mesh_3, then dualized by Polyhedral_dual_mesh_3 and
-// written for OpenFOAM.
+// features protected, meshed by Mesh_3, then dualized by Polyhedral_dual_mesh_3 (the
+// power diagram of Mesh_3's weighted vertices, where it fits) and written for OpenFOAM.
 //
 //   dual_of_mesh_3 model.off [size] [case_dir]
 //
@@ -17,6 +17,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Random.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -53,6 +54,7 @@ int main(int argc, char** argv)
     return EXIT_FAILURE;
   }
 
+  CGAL::get_default_random() = CGAL::Random(0);   // Mesh_3's random choices: the same mesh every run
   Domain domain(surface);
   domain.detect_features(60);       // sharp edges: dihedral angle below 120 degrees
   const Criteria criteria(params::edge_size = size, params::facet_angle = 25, params::facet_size = size,
@@ -62,7 +64,8 @@ int main(int argc, char** argv)
   std::cout << "make_mesh_3: " << c3t3.number_of_cells_in_complex() << " tetrahedra, "
             << c3t3.number_of_facets_in_complex() << " surface triangles\n";
 
-  const CGAL::Polyhedral_dual_mesh_3<K> dual(c3t3);    // Algorithm I: one cell per vertex
+  PDM::Report report;
+  const CGAL::Polyhedral_dual_mesh_3<K> dual(c3t3, PDM::Options(), &report);   // one cell per vertex
   std::string problem;
   if(!dual.is_valid(&problem, false)) {                  // closed and conforming (convexity not required)
     std::cerr << "error: the dual is not valid: " << problem << "\n";
@@ -71,7 +74,10 @@ int main(int argc, char** argv)
   const PDM::Mesh_quality q = PDM::compute_mesh_quality(dual);
   std::cout << "dual: " << dual.number_of_cells() << " cells, " << dual.number_of_faces() << " faces, "
             << dual.number_of_patches() << " patches, volume " << q.total_volume << ", max non-orthogonality "
-            << q.max_non_orthogonality << ", max skewness " << q.max_skewness << "\n";
+            << q.max_non_orthogonality << ", max skewness " << q.max_skewness << "\n"
+            << "power diagram: " << report.orthocentres << " of " << report.tetrahedra
+            << " tetrahedra have their orthocentre as dual vertex, the others their centroid; "
+            << report.flattened_faces << " faces flattened\n";
   if(argc > 3) {
     std::string error;
     if(!PDM::IO::write_openfoam(argv[3], dual, true, error)) {

@@ -563,7 +563,7 @@ int run(int argc, char** argv)
       std::cerr << report.model_faces << " patches and zones, " << report.model_edges << " model edges, "
                 << report.model_vertices << " model vertices; " << report.tetrahedra << " tetrahedra, "
                 << report.cut_sites << " vertices cut along concave edges, " << report.face_centroids
-                << " dual edges bent through a face centroid\n";
+                << " dual edges bent through a face centroid, " << report.flattened_faces << " faces flattened\n";
     else
     std::cerr << report.model_faces << " model faces, " << report.model_edges << " model edges ("
               << report.concave_edges << " concave), " << report.model_vertices << " model vertices; "

@@ -197,11 +197,12 @@ public:
   /// the dual of the tetrahedra of `c3t3`, the output of `make_mesh_3()`, read by
   /// `Polyhedral_dual_meshes_3::tetrahedral_mesh_from_c3t3()`: subdomains become regions
   /// (cells never cross between two), surface patches become patches (faceZones between
-  /// two subdomains). The dual is Algorithm I's, as for any classified tetrahedral mesh:
-  /// its vertices are the centroids of the tetrahedra and of the surface triangles, and the
-  /// midpoints of the surface edges, so every cell stays in its subdomain, closed, with its
-  /// boundary faces on the complex's facets; its cells are not the weighted vertices'
-  /// power cells, and need not be convex.
+  /// two subdomains). The vertices keep their weights, and the dual is the power diagram
+  /// of the weighted vertices where it fits (orthocentres; convex cells with planar faces
+  /// off the surface), Algorithm I's elsewhere (centroids), so that every cell stays in its
+  /// subdomain, closed, with its boundary faces on the complex's facets: see
+  /// `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(const Tetrahedral_mesh_3&, const Options&, Report*)`.
+  /// Cells at the surface need not be convex.
   /// \tparam C3T3 a `Mesh_complex_3_in_triangulation_3`
   template <class C3T3, class = typename C3T3::Cells_in_complex_iterator>
   explicit Polyhedral_dual_mesh_3(const C3T3& c3t3, const Options& options = Options(), Report* report = nullptr)

@@ -98,7 +98,7 @@ struct Report
   std::size_t model_faces = 0, model_edges = 0, concave_edges = 0, model_vertices = 0;
   std::size_t sites = 0, boundary_sites = 0, tetrahedra = 0, cells = 0, t_vertices = 0, empty_cells = 0;
   std::size_t regions = 1, background_tetrahedra = 0, cut_sites = 0;
-  std::size_t flattened_faces = 0;  ///< general pipeline: rejected faces flattened onto a line
+  std::size_t flattened_faces = 0;  ///< general pipeline and tetrahedral duals: rejected faces flattened onto a line
   double finest_size = 0;           ///< general and crust pipelines: the smallest spacing the sizing field asks for
   std::size_t balls = 0;            ///< crust pipeline: surface balls
   std::size_t uncovered_points = 0; ///< crust pipeline: surface candidates no ball covers
@@ -119,6 +119,10 @@ struct Report
   /// dual of a tetrahedral mesh: faces between two tetrahedra whose centroid became a dual
   /// vertex, where the dual face of an edge would otherwise turn backwards
   std::size_t face_centroids = 0;
+  /// dual of a weighted tetrahedral mesh (`Tetrahedral_mesh_3::point_weights`, Mesh_3's):
+  /// tetrahedra whose dual vertex is their orthocentre, a vertex of the power diagram (the
+  /// others have their centroid)
+  std::size_t orthocentres = 0;
 };
 
 namespace internal {
@@ -834,6 +838,15 @@ vertex of `tets`.
   Where the dual face of an edge would turn backwards between the centroids of two
   tetrahedra, the centroid of their common face goes in between (in the dual faces of
   all three of its edges).
+- With `tets.point_weights` (a regular triangulation, as `tetrahedral_mesh_from_c3t3()`
+  gives Mesh_3's): the power diagram where it fits. A tetrahedron's orthocentre, a surface
+  triangle's orthocentre in its plane and a surface edge's radical point replace the
+  centroids and midpoint where they lie strictly inside their triangle or edge, and a
+  tetrahedron's orthocentre where it is on the inner side of the tetrahedron's surface
+  faces and reached by a short walk that crosses no surface; around every edge the dual
+  face is then a convex loop of power points (planar: the cells off the surface are power
+  cells, convex), or the orthocentres on it give way to centroids until it turns
+  counterclockwise about the edge. `Report::orthocentres` counts those kept.
 - Surface: the triangles `tets` lists, its boundary faces and the faces between two
   regions. Model edges: surface edges where the surface is not a 2-manifold, changes
   patch or bends by more than `options.feature_angle`.
@@ -853,6 +866,10 @@ edge's fluid angle; for three, pieces meeting along meeting lines); the faces be
 tetrahedra of two pieces separate the vertex's cells, and only its cells (the cells of
 the faces' other vertices stay whole: the paper's healing). `Report::cut_sites` counts
 the vertices cut. Concave edges on an interface between regions are not cut yet.
+
+Last, internal faces that OpenFOAM's `checkMesh` would reject (skewed, or with a pyramid
+inside out: small cells next to large ones) are flattened onto a line where that makes
+fewer faces fail (`Report::flattened_faces`), as in the general pipeline.
 
 Faces through centroids are in general not planar, and cells need not be convex (on the
 shared models OpenFOAM's `checkMesh -allGeometry` calls 10-60% of the cells concave, as
@@ -880,6 +897,7 @@ inline Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Tetrahedral_mesh_3& tets, 
   progress("cells", 0);
   internal::Tetrahedral_dual_3 dual(topology);
   Polyhedral_mesh_3 mesh = dual.build();
+  r.flattened_faces = internal::Skewed_face_collapser(mesh, 3.75).run();   // what checkMesh would reject
   // what the checks of the input do not catch (a region or the boundary touching itself
   // along an edge pinches a cell there): refused, never given out
   std::string problem;
@@ -897,6 +915,7 @@ inline Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Tetrahedral_mesh_3& tets, 
   r.domain_volume = topology.volume;
   r.cells = mesh.number_of_cells;
   r.face_centroids = dual.face_centroids;
+  r.orthocentres = dual.orthocentres;
   r.cut_sites = topology.cut_vertices;
   if(report) *report = r;
   return mesh;

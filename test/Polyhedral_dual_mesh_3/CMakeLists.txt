@@ -106,3 +106,10 @@ if(TARGET polydual_mesh_checked)
 else()
   message(STATUS "NOTICE: target polydual_mesh_checked does not exist; tool_cavityClipped_checkMesh is not registered")
 endif()
+# make_mesh_3's output of fandisk at two sizes, dualized by the class: checkMesh says Mesh OK
+if(TARGET dual_of_mesh_3)
+  add_test(NAME example_dual_of_mesh_3_checkMesh
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/mesh_3_checks.sh" $<TARGET_FILE:dual_of_mesh_3> "${PDM3_SHARED_DIR}"
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(example_dual_of_mesh_3_checkMesh PROPERTIES TIMEOUT 600 LABELS "example")
+endif()

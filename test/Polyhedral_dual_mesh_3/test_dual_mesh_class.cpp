@@ -267,6 +267,56 @@ void test_from_triangulation()
 // make_mesh_3's output, two labeled subdomains (a ball of radius 0.3 in a ball of radius
 // 1): regions by subdomain, the outer sphere a patch, the inner one a faceZone; the cells'
 // volume is the tetrahedra's.
+// How far the points of cell c lie beyond the planes of its faces (a face's plane through
+// its centre, normal its area vector), over the cell's diameter: <= 0 for a convex cell.
+template <class Mesh>
+double cell_protrusion(const Mesh& m, typename Mesh::Cell_index c)
+{
+  typedef typename Mesh::Point_3 Point;
+  std::vector<Point> points;
+  for(auto f : m.faces(c)) for(auto v : m.vertices(f)) points.push_back(m.point(v));
+  double diameter = 0, worst = -1e300;
+  for(const Point& p : points) for(const Point& q : points) diameter = std::max(diameter, std::sqrt(CGAL::squared_distance(p, q)));
+  for(auto f : m.faces(c)) {
+    std::vector<Point> loop;
+    for(auto v : m.vertices(f)) loop.push_back(m.point(v));
+    Epick::Vector_3 area = CGAL::NULL_VECTOR, centre = CGAL::NULL_VECTOR;
+    for(std::size_t i = 0; i < loop.size(); ++i) {
+      area = area + CGAL::cross_product(loop[i] - CGAL::ORIGIN, loop[(i + 1) % loop.size()] - CGAL::ORIGIN) / 2;
+      centre = centre + (loop[i] - CGAL::ORIGIN) / double(loop.size());
+    }
+    if(m.owner(f) != c) area = -area;
+    const double length = std::sqrt(area * area);
+    for(const Point& p : points) worst = std::max(worst, ((p - CGAL::ORIGIN) - centre) * area / length);
+  }
+  return worst / diameter;
+}
+
+// The largest distance of a face's point from the face's plane, over the face's size,
+// among the faces of cell c.
+template <class Mesh>
+double cell_warp(const Mesh& m, typename Mesh::Cell_index c)
+{
+  typedef typename Mesh::Point_3 Point;
+  double worst = 0;
+  for(auto f : m.faces(c)) {
+    std::vector<Point> loop;
+    for(auto v : m.vertices(f)) loop.push_back(m.point(v));
+    Epick::Vector_3 area = CGAL::NULL_VECTOR, centre = CGAL::NULL_VECTOR;
+    for(std::size_t i = 0; i < loop.size(); ++i) {
+      area = area + CGAL::cross_product(loop[i] - CGAL::ORIGIN, loop[(i + 1) % loop.size()] - CGAL::ORIGIN) / 2;
+      centre = centre + (loop[i] - CGAL::ORIGIN) / double(loop.size());
+    }
+    double size = 0, off = 0;
+    for(const Point& p : loop) {
+      off = std::max(off, std::abs(((p - CGAL::ORIGIN) - centre) * area) / std::sqrt(area * area));
+      for(const Point& q : loop) size = std::max(size, std::sqrt(CGAL::squared_distance(p, q)));
+    }
+    worst = std::max(worst, off / size);
+  }
+  return worst;
+}
+
 void test_from_mesh_3()
 {
   typedef CGAL::Labeled_mesh_domain_3<Epick> Domain;
@@ -294,8 +344,19 @@ void test_from_mesh_3()
   const PDM::Tetrahedral_mesh_3 tets = PDM::tetrahedral_mesh_from_c3t3(c3t3, &skipped);
   PDM3_CHECK(skipped == 0 && tets.tetrahedra.size() == c3t3.number_of_cells_in_complex());
   PDM3_CHECK(tets.triangles.size() + skipped == c3t3.number_of_facets_in_complex() && tets.region_names.size() == 2);
-  const CGAL::Polyhedral_dual_mesh_3<Epick> m(c3t3);
+  for(double bad : {-1.0, std::nan("")}) {   // a weight missing, or not a number: refused
+    PDM::Tetrahedral_mesh_3 broken = tets;
+    if(bad < 0) broken.point_weights.pop_back();
+    else broken.point_weights[0] = bad;
+    bool refused = false;
+    try { PDM::polyhedral_dual_mesh_3(broken, PDM::Options()); } catch(const std::invalid_argument&) { refused = true; }
+    PDM3_CHECK(refused);
+  }
+  PDM::Report report;
+  const CGAL::Polyhedral_dual_mesh_3<Epick> m(c3t3, PDM::Options(), &report);
   typedef CGAL::Polyhedral_dual_mesh_3<Epick>::Face_index Face;
+  // the power diagram (Mesh_3's weights, all 0 here: the Voronoi diagram) where it fits
+  PDM3_CHECK(tets.point_weights.size() == tets.points.size() && report.orthocentres > tets.tetrahedra.size() * 9 / 10);
   std::string problem;
   PDM3_CHECK(m.is_valid(&problem, false));
   // the interface: the zone patch_1_2 (the complex's facets; those with one subdomain on
@@ -327,13 +388,34 @@ void test_from_mesh_3()
   const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
   PDM3_CHECK(near(q.total_volume, volume, 1e-10 * volume) && near(volume, 4 * CGAL_PI / 3, 0.05 * 4 * CGAL_PI / 3));
   PDM3_CHECK(patch_named(m.openfoam_arrays(), "patch_0_2") < m.number_of_patches());
+  // the cells off the boundary and the interface whose faces are all planar are power
+  // cells: convex, to rounding (near the surface, the cells whose tetrahedra gave their
+  // orthocentres up for centroids are neither)
+  std::vector<char> on_surface(m.number_of_cells(), 0);
+  for(auto f : m.faces())
+    if(m.is_boundary(f) || zoned[f]) {
+      on_surface[m.owner(f)] = 1;
+      if(!m.is_boundary(f)) on_surface[m.neighbour(f)] = 1;
+    }
+  std::size_t inner = 0, power_cells = 0, concave_power = 0;
+  double worst = -1;
+  for(auto c : m.cells())
+    if(!on_surface[c]) {
+      ++inner;
+      if(cell_warp(m, c) > 1e-9) continue;
+      ++power_cells;
+      const double p = cell_protrusion(m, c);
+      worst = std::max(worst, p);
+      concave_power += p > 1e-9;
+    }
   std::cout << "make_mesh_3 dual: " << tets.tetrahedra.size() << " tetrahedra in 2 subdomains, " << m.number_of_cells()
             << " cells, interface " << between << " faces, " << walls << " wall faces on " << inside
             << " facets of the complex inside one subdomain, volume " << q.total_volume
             << " (tetrahedra: " << volume << "), max skewness " << q.max_skewness << ", max non-orthogonality "
-            << q.max_non_orthogonality << "\n";
-  // not checkMesh: Algorithm I's dual of Mesh_3's tetrahedra has faces whose pyramids turn
-  // inside out where the tetrahedra are flat (fandisk: 2 to 4 of about 10,000 faces)
+            << q.max_non_orthogonality << ", " << report.orthocentres << " orthocentres, " << inner
+            << " cells off the surface, " << power_cells << " of them with planar faces, of which " << concave_power
+            << " concave (worst protrusion " << worst << " of the cell's diameter)\n";
+  PDM3_CHECK(power_cells > inner / 2 && concave_power == 0);
 }
 
 int main(int argc, char** argv)

@@ -30,6 +30,10 @@ paper's Algorithm I, as Medit `.mesh`, gmsh `.msh` and TetGen `.ele` files give 
   of the mesh's boundary and faces between two regions that the file does not list
   are classified too: in the patch `defaultFaces` (boundary) or `REGION1_REGION2`
   (interface).
+- `point_weights`, empty or one per point: the weights (squared radii) of a regular
+  (weighted Delaunay) triangulation, as Mesh_3 gives them. With them the dual is the
+  power diagram wherever it fits in the mesh (see `polyhedral_dual_mesh_3()`); without
+  them, Algorithm I's centroid dual.
 
 `IO::read_tetrahedral_mesh()` fills it; `polyhedral_dual_mesh_3()` takes its dual.
 */
@@ -42,6 +46,7 @@ struct Tetrahedral_mesh_3
   std::vector<std::array<std::size_t, 3> > triangles;
   std::vector<std::size_t> triangle_patch;
   std::vector<std::string> patch_names;
+  std::vector<double> point_weights;
 };
 
 } // namespace Polyhedral_dual_meshes_3

@@ -69,7 +69,8 @@ of `make_mesh_3()`), as the primal of the dual mesh (Algorithm I).
   takes it as an internal wall (cells do not cross it; its faces are in the patch's faceZone).
   Left out, such facets can leave a subdomain touching itself along an edge, which the dual
   refuses.
-- `points`: the vertices of those cells, their weights dropped.
+- `points` and `point_weights`: the vertices of those cells, with their weights: Mesh_3's
+  triangulation is a regular one, and the dual is its power diagram where it fits.
 
 The complex's features (its edges and corners) are not read: the dual finds the model edges
 where the patch changes or the surface bends more than `Options::feature_angle`, which is
@@ -92,6 +93,7 @@ Tetrahedral_mesh_3 tetrahedral_mesh_from_c3t3(const C3T3& c3t3, std::size_t* ski
       n = t.points.size();
       const auto& p = v->point();
       t.points.push_back({{to_double(p.x()), to_double(p.y()), to_double(p.z())}});
+      t.point_weights.push_back(to_double(p.weight()));
     }
     return n;
   };

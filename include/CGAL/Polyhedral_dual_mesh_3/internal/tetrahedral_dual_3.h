@@ -18,9 +18,12 @@
 // centroid of the face between them (the dual edge is then bent through it, in the dual
 // faces of all three edges of that face). Circumcentres where they lie in their
 // tetrahedron's neighbourhood, centroids elsewhere (as the paper's Algorithm I allows)
-// were tried: mixed, they gave max non-orthogonality 55-75 degrees against 45-47 with
-// centroids alone on the shared gmsh meshes, and 80 against 76 on a TetGen Delaunay mesh.
-// where model edges meet or bend. Dual faces: one per sector of the tetrahedra around
+// were tried on unweighted meshes: mixed, they gave max non-orthogonality 55-75 degrees
+// against 45-47 with centroids alone on the shared gmsh meshes, and 80 against 76 on a
+// TetGen Delaunay mesh. A mesh with weights (a regular triangulation: Mesh_3's) gets its
+// power diagram instead: orthocentres, the surface triangles' orthocentres and the edges'
+// radical points, wherever they fit (power_dual_points_3.h, unfold_power_sectors()).
+// Dual faces: one per sector of the tetrahedra around
 // an edge (between two surface faces, or all of them), and on the surface, per cell
 // and vertex, one per fan of surface triangles between model edges (one per triangle
 // where the fan is not planar, so that the boundary faces lie on the input triangles
@@ -28,6 +31,7 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/assemble_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/power_dual_points_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/tetrahedral_mesh_topology_3.h>
 
 #include <array>
@@ -50,13 +54,14 @@ public:
   explicit Tetrahedral_dual_3(const Topology& topology) : m_(topology) {}
 
   std::size_t face_centroids = 0;   ///< centroids of faces between tetrahedra put in to unfold a dual face
+  std::size_t orthocentres = 0;     ///< tetrahedra whose dual vertex is their orthocentre (a power diagram vertex)
 
   Polyhedral_mesh_3 build()
   {
     place_dual_points();
     std::vector<Mesh_face_record> records;
     add_edge_faces(records);
-    std::vector<Point>().swap(centroid_);
+    std::vector<Point>().swap(tet_point_);
     std::vector<std::size_t>().swap(interior_face_point_);
     add_surface_faces(records);
     std::vector<Polyhedral_mesh_3::Patch> patches;
@@ -74,37 +79,67 @@ private:
 
   // --- dual vertices ------------------------------------------------------
 
-  std::vector<Point> centroid_;
+  std::vector<Point> tet_point_;
+  std::vector<char> is_orthocentre_, face_is_power_, edge_is_power_;
+  bool power_ = false;
 
-  const Point& tet_point(std::size_t t) const { return centroid_[t]; }
+  const Point& tet_point(std::size_t t) const { return tet_point_[t]; }
+  const Point& point(std::size_t v) const { return m_.points[v]; }
+  Point face_point(std::size_t i) const
+  {
+    const std::array<double, 3>& p = points_[face_point0_ + i];
+    return Point(p[0], p[1], p[2]);
+  }
 
-  // points_: tetrahedra, surface faces, surface edges, then every vertex (unused ones
-  // are dropped by the assembly)
+  Point tet_centroid(std::size_t t) const
+  {
+    const std::array<std::size_t, 4>& v = m_.tets[t];
+    return CGAL::centroid(point(v[0]), point(v[1]), point(v[2]), point(v[3]));
+  }
+
+  // points_: tetrahedra, surface faces, cut faces, surface edges, then every vertex
+  // (unused ones are dropped by the assembly). With weights, the power diagram's points
+  // where they fit (see power_dual_points_3.h), else centroids and midpoints.
   void place_dual_points()
   {
     const std::size_t T = m_.tets.size();
-    centroid_.resize(T);
+    const bool power = power_ = !m_.weights.empty();
+    const Power_dual_points_3 powers(m_);
+    tet_point_.resize(T);
+    is_orthocentre_.assign(T, 0);
     for(std::size_t t = 0; t < T; ++t) {
-      const std::array<std::size_t, 4>& v = m_.tets[t];
-      centroid_[t] = CGAL::centroid(m_.points[v[0]], m_.points[v[1]], m_.points[v[2]], m_.points[v[3]]);
+      tet_point_[t] = tet_centroid(t);
+      if(!power) continue;
+      const Point o = powers.tetrahedron_point(t);
+      if(powers.fits(t, o)) { tet_point_[t] = o; is_orthocentre_[t] = 1; }
     }
-    points_.reserve(T + m_.surface.size() + m_.surface_edges + m_.points.size());
-    for(std::size_t t = 0; t < T; ++t) points_.push_back(coordinates(centroid_[t]));
+    points_.reserve(T + m_.surface.size() + m_.cut_faces.size() + m_.surface_edges + m_.points.size());
+    for(std::size_t t = 0; t < T; ++t) points_.push_back(coordinates(tet_point_[t]));
     face_point0_ = points_.size();
-    auto add_face_centroid = [&](std::size_t tf) {
+    auto add_face_point = [&](std::size_t tf, bool use_power) {
       const std::array<std::size_t, 3> f = m_.outward_face(tf);
-      points_.push_back(coordinates(CGAL::centroid(m_.points[f[0]], m_.points[f[1]], m_.points[f[2]])));
+      bool is_power = false;
+      points_.push_back(coordinates(use_power ? powers.face_point(f, is_power)
+                                              : CGAL::centroid(point(f[0]), point(f[1]), point(f[2]))));
+      face_is_power_.push_back(char(is_power));
     };
-    for(const Tet_surface_face& s : m_.surface) add_face_centroid(s.side[0]);
-    for(std::size_t tf : m_.cut_faces) add_face_centroid(tf);
+    for(const Tet_surface_face& s : m_.surface) add_face_point(s.side[0], power);
+    for(std::size_t tf : m_.cut_faces) add_face_point(tf, false);
     edge_point0_ = points_.size();
     points_.resize(points_.size() + m_.surface_edges);
+    edge_is_power_.assign(m_.surface_edges, 0);
     for(std::size_t e = 0; e < m_.edges.size(); ++e)
-      if(m_.surface_edge_index[e] != none)
+      if(m_.surface_edge_index[e] != none) {
+        const std::size_t a = m_.edges[e][0], b = m_.edges[e][1];
+        bool is_power = false;
         points_[edge_point0_ + m_.surface_edge_index[e]] =
-          coordinates(CGAL::midpoint(m_.points[m_.edges[e][0]], m_.points[m_.edges[e][1]]));
+          coordinates(power ? powers.edge_point(a, b, is_power) : CGAL::midpoint(point(a), point(b)));
+        edge_is_power_[m_.surface_edge_index[e]] = char(is_power);
+      }
     vertex_point0_ = points_.size();
     for(const Point& p : m_.points) points_.push_back(coordinates(p));
+    if(power) unfold_power_sectors();
+    for(std::size_t t = 0; t < T; ++t) orthocentres += std::size_t(is_orthocentre_[t]);
   }
 
   std::size_t edge_point(std::size_t a, std::size_t b) const
@@ -205,6 +240,82 @@ private:
     return CGAL::orientation(m_.points[s.a], m_.points[s.b], x, y) != POSITIVE;
   }
 
+  // Orthocentres may lie outside their tetrahedra: around an edge, the turn from one dual
+  // vertex to the next must still be counterclockwise, and the sector's face must wind
+  // less than once around the edge (exactly once for a whole ring). Where not, the
+  // orthocentres there give way to centroids (for which add_edge_faces() mends the folds
+  // left), until every turn that involves an orthocentre is one.
+  void unfold_power_sectors()
+  {
+    Sector sector;
+    std::vector<std::size_t> visited;
+    for(bool changed = true; changed;) {
+      changed = false;
+      for(std::size_t e = 0; e < m_.edges.size(); ++e)
+        for_each_sector(e, sector, visited, [&](const Sector& s) { changed |= unfold_sector(s); });
+    }
+  }
+
+  // Whether the dual face of sector s is a power face: of power points only (the
+  // orthocentres of its tetrahedra, of its surface triangles, its edge's radical point),
+  // and a convex loop, as in a power diagram, whether or not it goes around the edge.
+  bool is_power_face(const Sector& s) const
+  {
+    std::vector<Point> loop;
+    if(s.before != none) {
+      const std::size_t e = m_.surface_edge_index[m_.edge_id(s.a, s.b)];
+      if(!face_is_power_[s.before] || !face_is_power_[s.after] || !edge_is_power_[e]) return false;
+      loop.push_back(face_point(s.before));
+    }
+    for(std::size_t t : s.ring) {
+      if(!is_orthocentre_[t]) return false;
+      loop.push_back(tet_point(t));
+    }
+    if(s.before != none) {
+      loop.push_back(face_point(s.after));
+      const std::array<double, 3>& p = points_[edge_point0_ + m_.surface_edge_index[m_.edge_id(s.a, s.b)]];
+      loop.push_back(Point(p[0], p[1], p[2]));
+    }
+    return Power_dual_points_3::Axis(point(s.a), point(s.b)).is_convex_loop(loop);
+  }
+
+  // Whether sector s, not a power face, had a bad turn at an orthocentre (which is then a
+  // centroid): a face with centroids must be star-shaped about its edge, every turn about
+  // the edge counterclockwise, once around at most.
+  bool unfold_sector(const Sector& s)
+  {
+    if(is_power_face(s)) return false;
+    struct Item { Point p; std::size_t tet; };
+    std::vector<Item> items;
+    if(s.before != none) items.push_back({face_point(s.before), none});
+    for(std::size_t t : s.ring) items.push_back({tet_point(t), t});
+    if(s.before != none) items.push_back({face_point(s.after), none});
+    const bool ring = s.before == none;
+    const Power_dual_points_3::Axis axis(point(s.a), point(s.b));
+    bool changed = false;
+    auto give_way = [&](const Item& x) {
+      if(x.tet == none || !is_orthocentre_[x.tet]) return false;
+      is_orthocentre_[x.tet] = 0;
+      tet_point_[x.tet] = tet_centroid(x.tet);
+      points_[x.tet] = coordinates(tet_point_[x.tet]);
+      return true;
+    };
+    double winding = 0;
+    const std::size_t turns = ring ? items.size() : items.size() - 1;
+    for(std::size_t i = 0; i < turns; ++i) {
+      const Item& x = items[i];
+      const Item& y = items[(i + 1) % items.size()];
+      winding += axis.turn(x.p, y.p);
+      if(!folds(s, x.p, y.p)) continue;
+      changed |= give_way(x);
+      changed |= give_way(y);
+    }
+    // a closed ring of counterclockwise turns winds a whole number of times (2 pi each)
+    if(!changed && (ring ? winding > 3 * CGAL_PI : winding > 1.9 * CGAL_PI))
+      for(const Item& x : items) changed |= give_way(x);
+    return changed;
+  }
+
   // The faces between two tetrahedra (by their lower tet face) at which the turn from
   // one centroid to the other folds about one of the face's edges get their centroid as
   // a dual vertex, in the dual faces of all three edges (they share the dual edge).
@@ -215,6 +326,7 @@ private:
     std::vector<std::size_t> visited;
     for(std::size_t e = 0; e < m_.edges.size(); ++e)
       for_each_sector(e, sector, visited, [&](const Sector& s) {
+        if(power_ && is_power_face(s)) return;
         for(std::size_t i = 0; i < s.between.size(); ++i) {
           const std::size_t tf = s.between[i], key = std::min(tf, m_.neighbour[tf]);
           if(m_.cut_mask[tf] != 0) continue;   // has its point (the same centroid) anyway

@@ -68,6 +68,7 @@ public:
 
   // --- the mesh -----------------------------------------------------------
   std::vector<Point> points;
+  std::vector<double> weights;                     ///< empty, or the points' weights (squared radii)
   std::vector<std::array<std::size_t, 4> > tets;   ///< positively oriented
   std::vector<std::size_t> neighbour;              ///< tet face 4t+i -> tet face across it, or none
   std::vector<std::size_t> surface_of;             ///< tet face -> surface face, or none
@@ -140,6 +141,13 @@ private:
         bad("point " + std::to_string(i + 1) + " has a coordinate that is not a finite number");
       points.emplace_back(p[0], p[1], p[2]);
     }
+    if(!mesh_.point_weights.empty() && mesh_.point_weights.size() != mesh_.points.size())
+      bad("there are " + std::to_string(mesh_.point_weights.size()) + " point weights for "
+          + std::to_string(mesh_.points.size()) + " points");
+    for(std::size_t i = 0; i < mesh_.point_weights.size(); ++i)
+      if(!std::isfinite(mesh_.point_weights[i]))
+        bad("the weight of point " + std::to_string(i + 1) + " is not a finite number");
+    weights = mesh_.point_weights;
   }
 
   void orient_tetrahedra()
