@@ -869,7 +869,8 @@ the vertices cut. Concave edges on an interface between regions are not cut yet.
 
 Last, internal faces that OpenFOAM's `checkMesh` would reject (skewed, or with a pyramid
 inside out: small cells next to large ones) are flattened onto a line where that makes
-fewer faces fail (`Report::flattened_faces`), as in the general pipeline.
+fewer faces fail and moves no point of the boundary (`Report::flattened_faces`), as in the
+general pipeline.
 
 Faces through centroids are in general not planar, and cells need not be convex (on the
 shared models OpenFOAM's `checkMesh -allGeometry` calls 10-60% of the cells concave, as
@@ -897,7 +898,7 @@ inline Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Tetrahedral_mesh_3& tets, 
   progress("cells", 0);
   internal::Tetrahedral_dual_3 dual(topology);
   Polyhedral_mesh_3 mesh = dual.build();
-  r.flattened_faces = internal::Skewed_face_collapser(mesh, 3.75).run();   // what checkMesh would reject
+  r.flattened_faces = internal::Skewed_face_collapser(mesh, 3.75, true).run();   // what checkMesh would reject
   // what the checks of the input do not catch (a region or the boundary touching itself
   // along an edge pinches a cell there): refused, never given out
   std::string problem;

@@ -267,6 +267,20 @@ void test_from_triangulation()
 // make_mesh_3's output, two labeled subdomains (a ball of radius 0.3 in a ball of radius
 // 1): regions by subdomain, the outer sphere a patch, the inner one a faceZone; the cells'
 // volume is the tetrahedra's.
+// The area vector of face f (by its loop) and the average of its points.
+template <class Mesh>
+std::pair<Epick::Vector_3, Epick::Vector_3> face_area_and_centre(const Mesh& m, typename Mesh::Face_index f)
+{
+  std::vector<typename Mesh::Point_3> loop;
+  for(auto v : m.vertices(f)) loop.push_back(m.point(v));
+  Epick::Vector_3 area = CGAL::NULL_VECTOR, centre = CGAL::NULL_VECTOR;
+  for(std::size_t i = 0; i < loop.size(); ++i) {
+    area = area + CGAL::cross_product(loop[i] - CGAL::ORIGIN, loop[(i + 1) % loop.size()] - CGAL::ORIGIN) / 2;
+    centre = centre + (loop[i] - CGAL::ORIGIN) / double(loop.size());
+  }
+  return {area, centre};
+}
+
 // How far the points of cell c lie beyond the planes of its faces (a face's plane through
 // its centre, normal its area vector), over the cell's diameter: <= 0 for a convex cell.
 template <class Mesh>
@@ -278,13 +292,7 @@ double cell_protrusion(const Mesh& m, typename Mesh::Cell_index c)
   double diameter = 0, worst = -1e300;
   for(const Point& p : points) for(const Point& q : points) diameter = std::max(diameter, std::sqrt(CGAL::squared_distance(p, q)));
   for(auto f : m.faces(c)) {
-    std::vector<Point> loop;
-    for(auto v : m.vertices(f)) loop.push_back(m.point(v));
-    Epick::Vector_3 area = CGAL::NULL_VECTOR, centre = CGAL::NULL_VECTOR;
-    for(std::size_t i = 0; i < loop.size(); ++i) {
-      area = area + CGAL::cross_product(loop[i] - CGAL::ORIGIN, loop[(i + 1) % loop.size()] - CGAL::ORIGIN) / 2;
-      centre = centre + (loop[i] - CGAL::ORIGIN) / double(loop.size());
-    }
+    auto [area, centre] = face_area_and_centre(m, f);
     if(m.owner(f) != c) area = -area;
     const double length = std::sqrt(area * area);
     for(const Point& p : points) worst = std::max(worst, ((p - CGAL::ORIGIN) - centre) * area / length);
@@ -297,20 +305,14 @@ double cell_protrusion(const Mesh& m, typename Mesh::Cell_index c)
 template <class Mesh>
 double cell_warp(const Mesh& m, typename Mesh::Cell_index c)
 {
-  typedef typename Mesh::Point_3 Point;
   double worst = 0;
   for(auto f : m.faces(c)) {
-    std::vector<Point> loop;
-    for(auto v : m.vertices(f)) loop.push_back(m.point(v));
-    Epick::Vector_3 area = CGAL::NULL_VECTOR, centre = CGAL::NULL_VECTOR;
-    for(std::size_t i = 0; i < loop.size(); ++i) {
-      area = area + CGAL::cross_product(loop[i] - CGAL::ORIGIN, loop[(i + 1) % loop.size()] - CGAL::ORIGIN) / 2;
-      centre = centre + (loop[i] - CGAL::ORIGIN) / double(loop.size());
-    }
+    const auto [area, centre] = face_area_and_centre(m, f);
     double size = 0, off = 0;
-    for(const Point& p : loop) {
+    for(auto v : m.vertices(f)) {
+      const auto p = m.point(v);
       off = std::max(off, std::abs(((p - CGAL::ORIGIN) - centre) * area) / std::sqrt(area * area));
-      for(const Point& q : loop) size = std::max(size, std::sqrt(CGAL::squared_distance(p, q)));
+      for(auto w : m.vertices(f)) size = std::max(size, std::sqrt(CGAL::squared_distance(p, m.point(w))));
     }
     worst = std::max(worst, off / size);
   }

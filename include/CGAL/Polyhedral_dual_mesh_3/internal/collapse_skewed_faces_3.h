@@ -40,7 +40,10 @@ public:
   typedef Foam_vec Vec;
   typedef std::vector<std::size_t> Loop;
 
-  Skewed_face_collapser(Polyhedral_mesh_3& mesh, double max_skewness) : m_(mesh), max_skewness_(max_skewness) {}
+  /// With `keep_boundary`, no point of a boundary face moves: the boundary stays where it
+  /// is (a flattening that would move one is not tried).
+  Skewed_face_collapser(Polyhedral_mesh_3& mesh, double max_skewness, bool keep_boundary = false)
+    : m_(mesh), max_skewness_(max_skewness), keep_boundary_(keep_boundary) {}
 
   /// Flattens what it can; returns how many faces went.
   std::size_t run()
@@ -61,6 +64,8 @@ public:
 private:
   Polyhedral_mesh_3& m_;
   double max_skewness_;
+  bool keep_boundary_;
+  std::vector<char> fixed_;   ///< per point: on the boundary, with keep_boundary_
   std::vector<Loop> cell_faces_, point_faces_;
   std::vector<Vec> centre_;
   std::vector<char> dead_;
@@ -77,6 +82,10 @@ private:
       if(internal(f)) cell_faces_[m_.neighbour[f]].push_back(f);
       for(std::size_t v : m_.faces[f]) point_faces_[v].push_back(f);
     }
+    fixed_.assign(m_.points.size(), 0);
+    if(keep_boundary_)
+      for(std::size_t f = m_.neighbour.size(); f < m_.faces.size(); ++f)
+        for(std::size_t v : m_.faces[f]) fixed_[v] = 1;
     centre_.resize(m_.number_of_cells);
     for(std::size_t c = 0; c < m_.number_of_cells; ++c) centre_[c] = cell_centre(c);
   }
@@ -160,6 +169,7 @@ private:
     for(std::size_t k = 0; k < n; ++k) {
       order.push_back({t[k], l[k]});
       placed[k] = (k == i1 || k == i2) ? m_.points[l[k]] : Vec{{a[0] + t[k] * u[0], a[1] + t[k] * u[1], a[2] + t[k] * u[2]}};
+      if(fixed_[l[k]] && placed[k] != m_.points[l[k]]) return {};
     }
     std::sort(order.begin(), order.end());
     for(std::size_t k = 0; k + 1 < n; ++k) if(!(order[k].first < order[k + 1].first)) return {};
