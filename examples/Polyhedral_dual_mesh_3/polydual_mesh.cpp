@@ -96,6 +96,10 @@ const char* usage =
   "                          with several regions or --points: the mesh is clipped (exact\n"
   "                          sides, exact crossing points); where the plane grazes a cell it\n"
   "                          leaves a sliver, which checkMesh may find too skewed\n"
+  "  --clip-snap D           clipping the mesh: points within D of the plane count as on it\n"
+  "                          (default 1e-12 of the diagonal): the cells they would leave a\n"
+  "                          sliver of stay whole, the volume kept is off by up to D times\n"
+  "                          the section's area, the cut not quite flat (patch type symmetry)\n"
   "  --clip-patch NAME       name of the patch of the cut faces (default symmetry)\n"
   "  --binary                binary OpenFOAM files\n"
   "  --write-sites FILE.xyz  also write the Delaunay sites of the mesh (x y z per line, in\n"
@@ -114,6 +118,7 @@ struct Arguments
   std::vector<std::string> inputs;
   std::string output, points, sites, format = "openfoam", clip_patch = "symmetry";
   std::vector<std::array<double, 4> > clips;
+  double clip_snap = -1;         // --clip-snap: points this near the plane count as on it (-1: 1e-12 of the diagonal)
   bool clip_the_mesh = true;     // false once the surface is clipped (the half model meshed)
   std::vector<PDM::Triangle_surface_3::Region_seed> regions;
   PDM::Options options;
@@ -207,6 +212,10 @@ Arguments parse(int argc, char** argv)
     else if(s == "--split-regions") a.split_regions = true;
     else if(s == "--quiet") a.quiet = true;
     else if(s == "--clip") a.clips.push_back(clip_plane(value()));
+    else if(s == "--clip-snap") {
+      a.clip_snap = number(s, value());
+      if(!(a.clip_snap >= 0)) usage_error("--clip-snap takes a distance >= 0");
+    }
     else if(s == "--clip-patch") {
       a.clip_patch = value();
       if(!PDM::IO::internal::is_foam_word(a.clip_patch)) usage_error("--clip-patch takes a patch name (an OpenFOAM word), got '" + a.clip_patch + "'");
@@ -376,26 +385,35 @@ int mesh_surface(Arguments& a, PDM::Triangle_surface_3& surface, PDM::Polyhedral
   return 0;
 }
 
-// The half model's cut: a symmetryPlane patch if its faces lie in the one plane (their
-// normals within 1e-6 of its normal, as the planar pipeline's do), else a symmetry patch
-// (the crust pipeline's boundary faces only approximate the model's).
+// The half model's cut: a symmetryPlane patch if OpenFOAM will take it as planar (its
+// symmetryPlanePolyPatch: every face's unit normal within |n - mean|^2 <= 1e-15 of their
+// mean; a face of zero area has none), else a symmetry patch: the crust pipeline's boundary
+// faces only approximate the model's, and a tiny face left where the plane grazed a cell
+// has a normal that rounding turns.
 void name_symmetry_patch(const Arguments& a, PDM::Polyhedral_mesh_3& mesh, std::vector<std::string>& notes)
 {
+  typedef std::array<double, 3> Vec;
   for(PDM::Polyhedral_mesh_3::Patch& p : mesh.patches) {
-    if(p.name != a.clip_patch) continue;
-    const std::array<double, 4>& h = a.clips.front();
-    const double length = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
-    double worst = 0;
+    if(p.name != a.clip_patch || p.size == 0) continue;
+    std::vector<Vec> normals;
+    Vec mean = {{0, 0, 0}};
     for(std::size_t f = p.start; f < p.start + p.size; ++f) {
       const auto g = PDM::internal::foam_face_geometry(mesh.points, mesh.faces[f]);
       const double area = std::sqrt(g.area[0] * g.area[0] + g.area[1] * g.area[1] + g.area[2] * g.area[2]);
-      if(area > 0) worst = std::max(worst, 1 - (g.area[0] * h[0] + g.area[1] * h[1] + g.area[2] * h[2]) / (area * length));
+      Vec n = {{0, 0, 0}};
+      if(area > 1e-300) n = {{g.area[0] / area, g.area[1] / area, g.area[2] / area}};
+      normals.push_back(n);
+      for(int i = 0; i < 3; ++i) mean[i] += n[i] / double(p.size);
     }
-    p.type = a.clips.size() == 1 && worst <= 1e-6 ? "symmetryPlane" : "symmetry";
-    if(a.clips.size() == 1 && worst > 1e-6)
-      notes.push_back("--clip: the cells only approximate the plane (a face normal off it by "
-                      + std::to_string(std::acos(std::max(-1.0, 1 - worst)) * 180 / CGAL_PI)
-                      + " degrees): patch " + p.name + " is of type symmetry, not symmetryPlane");
+    double worst = 0;
+    for(const Vec& n : normals)
+      worst = std::max(worst, (n[0] - mean[0]) * (n[0] - mean[0]) + (n[1] - mean[1]) * (n[1] - mean[1])
+                                + (n[2] - mean[2]) * (n[2] - mean[2]));
+    const bool planar = a.clips.size() == 1 && worst <= 1e-16;   // OpenFOAM's bound with a margin
+    p.type = planar ? "symmetryPlane" : "symmetry";
+    if(a.clips.size() == 1 && !planar)
+      notes.push_back("--clip: a face of the cut is off its plane (a unit normal " + std::to_string(std::sqrt(worst))
+                      + " from their mean, OpenFOAM allows 3e-8): patch " + p.name + " is of type symmetry, not symmetryPlane");
   }
 }
 
@@ -441,10 +459,16 @@ int clip_mesh(const Arguments& a, const PDM::Tetrahedral_mesh_3* tets, const PDM
   for(const std::array<double, 4>& h : a.clips) {
     PDM::Clip_statistics stats;
     try {
-      mesh = PDM::clip_mesh<CGAL::Epick>(mesh, CGAL::Epick::Plane_3(h[0], h[1], h[2], h[3]), a.clip_patch, "symmetryPlane", &stats);
+      mesh = PDM::clip_mesh<CGAL::Epick>(mesh, CGAL::Epick::Plane_3(h[0], h[1], h[2], h[3]), a.clip_patch, "symmetryPlane",
+                                         &stats, a.clip_snap);
     } catch(const std::exception& e) {
       std::cerr << "polydual_mesh: --clip failed: " << e.what() << "\n";
       return 3;
+    }
+    if(stats.kept_cells == 0) {
+      std::cerr << "polydual_mesh: --clip " << h[0] << "," << h[1] << "," << h[2] << "," << h[3]
+                << ": the plane keeps nothing of the mesh (keep A x + B y + C z + D < 0)\n";
+      return 1;
     }
     std::ostringstream note;
     note << "--clip " << h[0] << "," << h[1] << "," << h[2] << "," << h[3] << ": " << stats.kept_cells << " cells kept ("
@@ -504,9 +528,9 @@ int run(int argc, char** argv)
     return 3;
   }
   std::vector<std::string> notes;
-  if(!a.clips.empty() && a.clip_the_mesh && clip_mesh(a, tet_input ? &tets : nullptr, surface, mesh, report, notes) != 0)
-    return 3;
-  if(!a.clips.empty() && !a.clip_the_mesh) name_symmetry_patch(a, mesh, notes);
+  if(!a.clips.empty() && a.clip_the_mesh)
+    if(const int status = clip_mesh(a, tet_input ? &tets : nullptr, surface, mesh, report, notes)) return status;
+  if(!a.clips.empty()) name_symmetry_patch(a, mesh, notes);   // surface or mesh clipped: is the cut planar to OpenFOAM?
   std::vector<PDM::Polyhedral_mesh_3> regions;
   if(a.split_regions) {
     // region0 is OpenFOAM's default region (constant/polyMesh): the default names regionN

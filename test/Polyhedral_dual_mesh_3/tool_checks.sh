@@ -290,6 +290,25 @@ if [ $rc -eq 0 ] && grep -q 'patch sym area: 1$' "$tmp/clip.log" && [ "$(summary
 else
     fail "--clip: exit $rc"; show "$tmp/clip.log"
 fi
+# --clip-snap: octantCutSphere's tetrahedral dual clipped at x = 0.3 leaves a skewed
+# remnant; points within 0.003 of the plane count as on it: Mesh OK, patch type symmetry
+run clip_snap "$SHARED/geometry/octantCutSphere/octantCutSphere.mesh" -o "$tmp/clip_snap" --clip 1,0,0,-0.3 --clip-snap 0.003
+if [ $rc -ne 0 ] || ! grep -q 'symmetry;' "$tmp/clip_snap/constant/polyMesh/boundary"; then
+    fail "--clip-snap: exit $rc"; show "$tmp/clip_snap.log"
+elif [ $have_foam = 0 ]; then
+    skip "--clip-snap: no checkMesh"
+elif "$SHARED/tools/foam-check.sh" --quick "$tmp/clip_snap" >"$tmp/clip_snap.check" 2>&1 && grep -q 'Mesh OK' "$tmp/clip_snap.check"; then
+    pass "--clip-snap 0.003: octantCutSphere's dual clipped at x = 0.3, Mesh OK, patch of type symmetry"
+else
+    fail "--clip-snap: checkMesh"; show "$tmp/clip_snap.check"
+fi
+# a plane that keeps nothing of a tetrahedral mesh's dual (the mesh is clipped): refused
+run clip_nothing "$SHARED/geometry/mergedChecks/mergedChecks.mesh" -o "$tmp/clip_nothing" --clip 0,1,0,10
+if [ $rc -eq 1 ] && grep -q 'keeps nothing' "$tmp/clip_nothing.log" && [ ! -e "$tmp/clip_nothing" ]; then
+    pass "--clip: a plane that keeps nothing of the mesh is refused (exit 1), nothing written"
+else
+    fail "--clip: a plane that keeps nothing: exit $rc"; show "$tmp/clip_nothing.log"
+fi
 run clip_zero "$SHARED/geometry/box/box.stl" -o "$tmp/clip_zero" --clip 0,0,0,1
 run clip_short "$SHARED/geometry/box/box.stl" -o "$tmp/clip_short" --clip 0,1,0
 if [ $rc -eq 2 ] && grep -q 'four numbers' "$tmp/clip_short.log" && grep -q 'normal' "$tmp/clip_zero.log" \

@@ -569,6 +569,7 @@ inline bool same_point_set(const std::vector<std::size_t>& a, const std::vector<
 inline bool check_duplicates_and_unused(const Polyhedral_mesh_3& mesh, std::string& problem, int threads = 1)
 {
   const std::size_t nf = mesh.faces.size(), np = mesh.points.size();
+  if(np == 0) return nf == 0 || fail(problem, "faces but no points");   // an empty mesh is valid
   Big_vector<std::size_t> smallest(nf), start(np + 1, 0);
   for_each_index(threads, nf, [&](std::size_t f) {
     smallest[f] = mesh.faces[f].empty() ? 0 : *std::min_element(mesh.faces[f].begin(), mesh.faces[f].end());
