@@ -74,7 +74,8 @@ int main(int argc, char** argv)
   const PDM::Mesh_quality q = PDM::compute_mesh_quality(dual);
   std::cout << "dual: " << dual.number_of_cells() << " cells, " << dual.number_of_faces() << " faces, "
             << dual.number_of_patches() << " patches, volume " << q.total_volume << ", max non-orthogonality "
-            << q.max_non_orthogonality << ", max skewness " << q.max_skewness << "\n"
+            << q.max_non_orthogonality << ", max skewness " << q.max_skewness << ", built in "
+            << report.time_classify + report.time_cells << " s\n"
             << "power diagram: " << report.orthocentres << " of " << report.tetrahedra
             << " tetrahedra have their orthocentre as dual vertex, the others their centroid; "
             << report.flattened_faces << " faces flattened\n";
