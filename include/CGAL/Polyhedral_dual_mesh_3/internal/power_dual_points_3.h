@@ -124,13 +124,14 @@ public:
     template <class Points>
     bool is_convex_loop(const Points& loop) const
     {
-      std::vector<std::array<double, 2> > q;
+      thread_local std::vector<std::array<double, 2> > q, e;   // reused: called for every dual face
+      q.clear();
+      e.clear();
       for(const Point& x : loop) q.push_back({{(x - a) * u, (x - a) * v}});
       double scale = 0;
       for(const auto& p : q) scale = (std::max)(scale, (std::max)(std::abs(p[0]), std::abs(p[1])));
       const double tiny = 1e-9 * scale;
-      std::vector<std::array<double, 2> > e;   // the edges that have a length
-      for(std::size_t i = 0; i < q.size(); ++i) {
+      for(std::size_t i = 0; i < q.size(); ++i) {   // e: the edges that have a length
         const std::array<double, 2>& p = q[i], &r = q[(i + 1) % q.size()];
         if(std::abs(r[0] - p[0]) > tiny || std::abs(r[1] - p[1]) > tiny) e.push_back({{r[0] - p[0], r[1] - p[1]}});
       }

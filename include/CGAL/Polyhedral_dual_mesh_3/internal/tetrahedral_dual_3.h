@@ -34,6 +34,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/power_dual_points_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/tetrahedral_mesh_topology_3.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <stdexcept>
@@ -82,6 +83,7 @@ private:
   std::vector<Point> tet_point_;
   std::vector<char> is_orthocentre_, face_is_power_, edge_is_power_;
   bool power_ = false;
+  mutable std::vector<Point> loop_;   // is_power_face()'s buffer
 
   const Point& tet_point(std::size_t t) const { return tet_point_[t]; }
   const Point& point(std::size_t v) const { return m_.points[v]; }
@@ -245,14 +247,27 @@ private:
   // less than once around the edge (exactly once for a whole ring). Where not, the
   // orthocentres there give way to centroids (for which add_edge_faces() mends the folds
   // left), until every turn that involves an orthocentre is one.
+  // The first sweep is over every edge, each next one over the edges of the tetrahedra
+  // whose points changed.
   void unfold_power_sectors()
   {
     Sector sector;
-    std::vector<std::size_t> visited;
-    for(bool changed = true; changed;) {
-      changed = false;
-      for(std::size_t e = 0; e < m_.edges.size(); ++e)
-        for_each_sector(e, sector, visited, [&](const Sector& s) { changed |= unfold_sector(s); });
+    std::vector<std::size_t> visited, edges(m_.edges.size()), changed;
+    for(std::size_t e = 0; e < edges.size(); ++e) edges[e] = e;
+    std::vector<char> queued(m_.edges.size(), 0);
+    while(!edges.empty()) {
+      changed.clear();
+      for(std::size_t e : edges)
+        for_each_sector(e, sector, visited, [&](const Sector& s) { unfold_sector(s, changed); });
+      edges.clear();
+      for(std::size_t t : changed)
+        for(std::size_t i = 0; i < 4; ++i)
+          for(std::size_t j = i + 1; j < 4; ++j) {
+            const std::size_t e = m_.edge_id(m_.tets[t][i], m_.tets[t][j]);
+            if(!queued[e]) { queued[e] = 1; edges.push_back(e); }
+          }
+      std::sort(edges.begin(), edges.end());
+      for(std::size_t e : edges) queued[e] = 0;
     }
   }
 
@@ -261,7 +276,8 @@ private:
   // and a convex loop, as in a power diagram, whether or not it goes around the edge.
   bool is_power_face(const Sector& s) const
   {
-    std::vector<Point> loop;
+    std::vector<Point>& loop = loop_;
+    loop.clear();
     if(s.before != none) {
       const std::size_t e = m_.surface_edge_index[m_.edge_id(s.a, s.b)];
       if(!face_is_power_[s.before] || !face_is_power_[s.after] || !edge_is_power_[e]) return false;
@@ -282,7 +298,7 @@ private:
   // Whether sector s, not a power face, had a bad turn at an orthocentre (which is then a
   // centroid): a face with centroids must be star-shaped about its edge, every turn about
   // the edge counterclockwise, once around at most.
-  bool unfold_sector(const Sector& s)
+  bool unfold_sector(const Sector& s, std::vector<std::size_t>& changed_tets)
   {
     if(is_power_face(s)) return false;
     struct Item { Point p; std::size_t tet; };
@@ -298,6 +314,7 @@ private:
       is_orthocentre_[x.tet] = 0;
       tet_point_[x.tet] = tet_centroid(x.tet);
       points_[x.tet] = coordinates(tet_point_[x.tet]);
+      changed_tets.push_back(x.tet);
       return true;
     };
     double winding = 0;
