@@ -82,10 +82,10 @@ private:
 
   std::vector<Point> tet_point_;
   std::vector<char> is_orthocentre_, face_is_power_, edge_is_power_;
-  bool power_ = false;
   mutable std::vector<Point> loop_;   // is_power_face()'s buffer
 
   const Point& tet_point(std::size_t t) const { return tet_point_[t]; }
+  bool with_weights() const { return !m_.weights.empty(); }   // the power diagram where it fits
   const Point& point(std::size_t v) const { return m_.points[v]; }
   Point face_point(std::size_t i) const
   {
@@ -105,7 +105,7 @@ private:
   void place_dual_points()
   {
     const std::size_t T = m_.tets.size();
-    const bool power = power_ = !m_.weights.empty();
+    const bool power = with_weights();
     const Power_dual_points_3 powers(m_);
     tet_point_.resize(T);
     is_orthocentre_.assign(T, 0);
@@ -278,8 +278,8 @@ private:
   {
     std::vector<Point>& loop = loop_;
     loop.clear();
+    const std::size_t e = s.before == none ? none : m_.surface_edge_index[m_.edge_id(s.a, s.b)];
     if(s.before != none) {
-      const std::size_t e = m_.surface_edge_index[m_.edge_id(s.a, s.b)];
       if(!face_is_power_[s.before] || !face_is_power_[s.after] || !edge_is_power_[e]) return false;
       loop.push_back(face_point(s.before));
     }
@@ -289,18 +289,18 @@ private:
     }
     if(s.before != none) {
       loop.push_back(face_point(s.after));
-      const std::array<double, 3>& p = points_[edge_point0_ + m_.surface_edge_index[m_.edge_id(s.a, s.b)]];
+      const std::array<double, 3>& p = points_[edge_point0_ + e];
       loop.push_back(Point(p[0], p[1], p[2]));
     }
     return Power_dual_points_3::Axis(point(s.a), point(s.b)).is_convex_loop(loop);
   }
 
-  // Whether sector s, not a power face, had a bad turn at an orthocentre (which is then a
-  // centroid): a face with centroids must be star-shaped about its edge, every turn about
+  // Where sector s, not a power face, has a bad turn at an orthocentre, that orthocentre
+  // gives way to a centroid (its tetrahedron goes into changed_tets): a face with centroids must be star-shaped about its edge, every turn about
   // the edge counterclockwise, once around at most.
-  bool unfold_sector(const Sector& s, std::vector<std::size_t>& changed_tets)
+  void unfold_sector(const Sector& s, std::vector<std::size_t>& changed_tets)
   {
-    if(is_power_face(s)) return false;
+    if(is_power_face(s)) return;
     struct Item { Point p; std::size_t tet; };
     std::vector<Item> items;
     if(s.before != none) items.push_back({face_point(s.before), none});
@@ -329,8 +329,7 @@ private:
     }
     // a closed ring of counterclockwise turns winds a whole number of times (2 pi each)
     if(!changed && (ring ? winding > 3 * CGAL_PI : winding > 1.9 * CGAL_PI))
-      for(const Item& x : items) changed |= give_way(x);
-    return changed;
+      for(const Item& x : items) give_way(x);
   }
 
   // The faces between two tetrahedra (by their lower tet face) at which the turn from
@@ -343,7 +342,7 @@ private:
     std::vector<std::size_t> visited;
     for(std::size_t e = 0; e < m_.edges.size(); ++e)
       for_each_sector(e, sector, visited, [&](const Sector& s) {
-        if(power_ && is_power_face(s)) return;
+        if(with_weights() && is_power_face(s)) return;
         for(std::size_t i = 0; i < s.between.size(); ++i) {
           const std::size_t tf = s.between[i], key = std::min(tf, m_.neighbour[tf]);
           if(m_.cut_mask[tf] != 0) continue;   // has its point (the same centroid) anyway
