@@ -25,6 +25,13 @@ static double peak_mb()
   return 0;
 }
 
+// the peak memory when each phase starts (a PolyhedralDualMeshVisitor_3)
+struct Peak_memory_visitor
+{
+  std::map<std::string, double> peak;
+  void progress(const std::string& phase, double f) { if(f == 0 && !peak.count(phase)) peak[phase] = peak_mb(); }
+};
+
 int main(int argc, char** argv)
 {
   if(argc < 3) { std::cerr << "usage: bench_box SURFACE [--threads N] H [H...]\n"; return 2; }
@@ -38,18 +45,17 @@ int main(int argc, char** argv)
             << "H cells sites classify sample delaunay cospherical cells+cuts assemble total "
                "ratio(cospherical+cells+assemble)/delaunay | peak MB after: sample delaunay cells assemble\n";
   for(int i = first; i < argc; ++i) {
-    PDM::Options o;
-    o.size = std::atof(argv[i]);
-    o.threads = threads;
-    std::map<std::string, double> peak;      // peak memory when each phase starts
-    o.progress = [&](const std::string& phase, double f) { if(f == 0 && !peak.count(phase)) peak[phase] = peak_mb(); };
+    const double size = std::atof(argv[i]);
+    Peak_memory_visitor visitor;      // peak memory when each phase starts
     PDM::Report r;
     CGAL::Real_timer total;
     total.start();
-    PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(s, o, &r);
+    PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(
+        s, CGAL::parameters::target_cell_size(size).number_of_threads(threads).visitor(std::ref(visitor)).report(r));
+    std::map<std::string, double>& peak = visitor.peak;
     total.stop();
     const double end = peak_mb();
-    std::cout << std::setprecision(6) << o.size << " " << r.cells << " " << r.sites << std::fixed << std::setprecision(2) << " " << r.time_classify
+    std::cout << std::setprecision(6) << size << " " << r.cells << " " << r.sites << std::fixed << std::setprecision(2) << " " << r.time_classify
               << " " << r.time_sample << " " << r.time_delaunay << " " << r.time_cospherical << " " << r.time_cells << " "
               << r.time_assemble << " " << total.time() << " "
               << (r.time_cospherical + r.time_cells + r.time_assemble) / r.time_delaunay << " | " << std::setprecision(0)

@@ -44,17 +44,16 @@ int main(int argc, char** argv)
     t.start();
     const CGAL::Delaunay_triangulation_3<K> dt(points.begin(), points.end());
     const double t_user = t.time();
-    PDM::Options o;
-    o.threads = threads;
     const double volume = (box.xmax() - box.xmin()) * (box.ymax() - box.ymin()) * (box.zmax() - box.zmin());
-    o.size = std::cbrt(volume / double(n));      // the boundary sample as dense as the points
+    const double size = std::cbrt(volume / double(n));      // the boundary sample as dense as the points
     PDM::Report ra, rn;
     t.reset();
-    const PDM::Polyhedral_mesh_3 adopted = PDM::polyhedral_dual_mesh_3(s, dt, o, &ra);
+    const PDM::Polyhedral_mesh_3 adopted =
+        PDM::polyhedral_dual_mesh_3(s, dt, CGAL::parameters::target_cell_size(size).number_of_threads(threads).report(ra));
     const double t_adopted = t.time();
-    for(const K::Point_3& p : points) o.points.push_back({{p.x(), p.y(), p.z()}});
     t.reset();
-    const PDM::Polyhedral_mesh_3 anew = PDM::polyhedral_dual_mesh_3(s, o, &rn);
+    const PDM::Polyhedral_mesh_3 anew = PDM::polyhedral_dual_mesh_3(
+        s, CGAL::parameters::target_cell_size(size).number_of_threads(threads).interior_points(points).report(rn));
     const double t_anew = t.time();
     if(!ra.given_triangulation_used || adopted.number_of_cells != anew.number_of_cells
        || adopted.faces.size() != anew.faces.size()) {

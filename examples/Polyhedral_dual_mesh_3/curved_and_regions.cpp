@@ -37,9 +37,8 @@ int main(int argc, char** argv)
   PDM::Triangle_surface_3 surface;
   std::string error;
   if(!PDM::IO::read_triangle_surface(input, surface, error)) { std::cerr << error << "\n"; return 1; }
-  PDM::Options options;
-  options.size = argc > 2 ? std::atof(argv[2]) : 0.15;
-  const PDM::Polyhedral_mesh_3 mesh = PDM::polyhedral_dual_mesh_3(surface, options);
+  const double size = argc > 2 ? std::atof(argv[2]) : 0.15;
+  const PDM::Polyhedral_mesh_3 mesh = PDM::polyhedral_dual_mesh_3(surface, CGAL::parameters::target_cell_size(size));
 
   std::vector<double> volume(mesh.region_names.size(), 0);
   for(std::size_t f = 0; f < mesh.faces.size(); ++f) {   // divergence theorem per region

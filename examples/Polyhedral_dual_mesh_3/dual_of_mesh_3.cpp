@@ -65,7 +65,7 @@ int main(int argc, char** argv)
             << c3t3.number_of_facets_in_complex() << " surface triangles\n";
 
   PDM::Report report;
-  const CGAL::Polyhedral_dual_mesh_3<K> dual(c3t3, PDM::Options(), &report);   // one cell per vertex
+  const CGAL::Polyhedral_dual_mesh_3<K> dual(c3t3, CGAL::parameters::report(report));   // one cell per vertex
   std::string problem;
   if(!dual.is_valid(&problem, false)) {                  // closed and conforming (convexity not required)
     std::cerr << "error: the dual is not valid: " << problem << "\n";

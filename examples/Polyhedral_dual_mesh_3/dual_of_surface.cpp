@@ -18,10 +18,10 @@ int main(int argc, char** argv)
   std::string error;
   if(!PDM::IO::read_triangle_surface(input, surface, error)) { std::cerr << error << "\n"; return 1; }
 
-  PDM::Options options;
-  options.size = argc > 2 ? std::atof(argv[2]) : 0.1;     // target cell size H
+  const double size = argc > 2 ? std::atof(argv[2]) : 0.1;     // target cell size H
   PDM::Report report;
-  const PDM::Polyhedral_mesh_3 mesh = PDM::polyhedral_dual_mesh_3(surface, options, &report);
+  const PDM::Polyhedral_mesh_3 mesh =
+      PDM::polyhedral_dual_mesh_3(surface, CGAL::parameters::target_cell_size(size).report(report));
 
   const PDM::Mesh_quality q = PDM::compute_mesh_quality(mesh);
   std::cout << mesh.number_of_cells << " cells (" << report.concave_edges << " concave model edges, "

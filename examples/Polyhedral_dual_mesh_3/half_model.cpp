@@ -1,6 +1,7 @@
 // The dual of a model (a closed triangle surface, or a tetrahedral mesh: Medit .mesh,
 // gmsh .msh, TetGen .ele) as a CGAL::Polyhedral_dual_mesh_3, clipped on a symmetry plane
-// and written as an OpenFOAM case.
+// (a tetrahedral mesh's tetrahedra are clipped and their dual taken again) and written as
+// an OpenFOAM case.
 //
 // Usage: half_model INPUT [A B C D [CASE_DIR]]
 //   keeps A x + B y + C z + D < 0 (default: y < 0); the cut faces form the patch symmetry.
@@ -40,7 +41,11 @@ int main(int argc, char** argv)
       mesh = Dual_mesh(surface);              // sampled, Delaunay, dual, cut along concave edges
     }
     const PDM::Clip_statistics cut = mesh.clip(plane, "symmetry");
-    std::cout << cut.cut_cells << " cells cut by the plane, " << cut.removed_cells << " removed\n";
+    if(cut.tetrahedra.kept_tetrahedra > 0)   // a tetrahedral primal: its tetrahedra are clipped, the dual taken again
+      std::cout << cut.tetrahedra.cut_tetrahedra << " tetrahedra cut by the plane, " << cut.tetrahedra.removed_tetrahedra
+                << " removed, " << cut.tetrahedra.snapped_points << " points snapped onto it\n";
+    else
+      std::cout << cut.cut_cells << " cells cut by the plane, " << cut.removed_cells << " removed\n";
   } catch(const std::exception& e) {
     std::cerr << "half_model: " << e.what() << "\n";
     return EXIT_FAILURE;

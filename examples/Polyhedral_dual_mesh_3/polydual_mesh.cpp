@@ -1,6 +1,7 @@
 // polydual_mesh: polyhedral (dual) mesh of a solid for OpenFOAM and VTK.
 #include <CGAL/polyhedral_dual_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/clip_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/clip_tetrahedral_mesh.h>
 #include <CGAL/Polyhedral_dual_mesh_3/clip_surface.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/foam_face_checks_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
@@ -113,6 +114,17 @@ const char* usage =
   "Exit status: 0 success, 1 bad input, 2 bad usage, 3 meshing failed. Nothing is left\n"
   "behind on failure.\n";
 
+// The meshing settings of the command line, given to the mesher as named parameters.
+struct Meshing
+{
+  double size = 0, min_size = 0, feature_angle = 30;
+  PDM::Concave_method concave = PDM::Concave_method::CUT;
+  PDM::Pipeline pipeline = PDM::Pipeline::AUTOMATIC;
+  std::vector<std::array<double, 3> > points;
+  int threads = 0;               // all cores: the mesh is the same for any number
+  bool report_sites = false;
+};
+
 struct Arguments
 {
   std::vector<std::string> inputs;
@@ -121,7 +133,7 @@ struct Arguments
   double clip_snap = -1;         // --clip-snap: points this near the plane count as on it (-1: 1e-12 of the diagonal)
   bool clip_the_mesh = true;     // false once the surface is clipped (the half model meshed)
   std::vector<PDM::Triangle_surface_3::Region_seed> regions;
-  PDM::Options options;
+  Meshing options;
   bool binary = false, quiet = false, baffles = false, split_regions = false;
 };
 
@@ -312,12 +324,25 @@ void print_regions(std::ostream& os, const std::vector<PDM::Polyhedral_mesh_3>& 
   }
 }
 
-void show_progress(Arguments& a)
+// shows each phase's progress on one line of the terminal (a PolyhedralDualMeshVisitor_3)
+struct Progress_printer
 {
-  if(a.quiet) return;
-  a.options.progress = [](const std::string& phase, double f) {
+  void progress(const std::string& phase, double f) const
+  {
     std::cerr << "\r" << phase << " " << std::setw(3) << int(100 * f) << "%" << (f >= 1 ? "\n" : "") << std::flush;
-  };
+  }
+};
+
+// The mesh of `input` (a surface or a tetrahedral mesh) with the command line's settings.
+template <class Input>
+PDM::Polyhedral_mesh_3 mesh_of(const Input& input, const Arguments& a, PDM::Report& report)
+{
+  const Meshing& m = a.options;
+  const auto np = CGAL::parameters::target_cell_size(m.size).minimum_cell_size(m.min_size).feature_angle(m.feature_angle)
+                      .concave_edge_method(m.concave).meshing_pipeline(m.pipeline).interior_points(m.points)
+                      .number_of_threads(m.threads).report_site_points(m.report_sites).report(report);
+  if(a.quiet) return PDM::polyhedral_dual_mesh_3(input, np);
+  return PDM::polyhedral_dual_mesh_3(input, np.visitor(Progress_printer()));
 }
 
 // --clip on a surface: the half model is meshed, its cut a model face in the patch
@@ -370,11 +395,10 @@ int mesh_surface(Arguments& a, PDM::Triangle_surface_3& surface, PDM::Polyhedral
               << (welded ? " (" + std::to_string(welded) + " vertices welded to a neighbour differing in the last digits)"
                          : std::string()) << "\n";
   if(!a.clips.empty() && a.points.empty() && !clip_model(a, surface)) return 1;
-  show_progress(a);
   time_read = clock.time();
   try {
     check_size(surface, a.options.size);
-    mesh = PDM::polyhedral_dual_mesh_3(surface, a.options, &report);
+    mesh = mesh_of(surface, a, report);
   } catch(const std::invalid_argument& e) {
     std::cerr << "polydual_mesh: " << e.what() << "\n";
     return 1;
@@ -418,6 +442,32 @@ void name_symmetry_patch(const Arguments& a, PDM::Polyhedral_mesh_3& mesh, std::
 }
 
 // Reads a tetrahedral mesh file and takes its dual (Algorithm I); 0, or the exit status.
+// --clip on a tetrahedral mesh: the tetrahedra are clipped, so the dual's cells are whole
+// and its cut flat. False: nothing is left.
+bool clip_tetrahedra(Arguments& a, PDM::Tetrahedral_mesh_3& tets)
+{
+  if(a.clip_snap >= 0 && !a.quiet)
+    std::cerr << "note: --clip-snap is not used for a tetrahedral mesh (points inside it near the plane are snapped)\n";
+  for(const std::array<double, 4>& h : a.clips) {
+    PDM::Tetrahedral_clip_statistics s;
+    const double exact_part = PDM::volume_on_negative_side(tets, h);
+    tets = PDM::clip_tetrahedral_mesh<CGAL::Epick>(tets, CGAL::Epick::Plane_3(h[0], h[1], h[2], h[3]), a.clip_patch, &s);
+    if(s.kept_tetrahedra == 0) {
+      std::cerr << "polydual_mesh: --clip " << h[0] << "," << h[1] << "," << h[2] << "," << h[3]
+                << ": the plane keeps nothing of the mesh (keep A x + B y + C z + D < 0)\n";
+      return false;
+    }
+    if(!a.quiet)
+      std::cerr << "--clip " << h[0] << "," << h[1] << "," << h[2] << "," << h[3] << ": " << s.kept_tetrahedra
+                << " tetrahedra kept (" << s.cut_tetrahedra << " cut), " << s.removed_tetrahedra << " removed, "
+                << s.snapped_points << " points snapped onto the plane (" << s.slid_points << " slid on the curved surface, "
+                << "the volume changed by " << std::setprecision(2) << (PDM::volume_on_negative_side(tets, h) - exact_part) / exact_part
+                << std::setprecision(6) << " of it), " << s.cap_triangles << " triangles in patch " << a.clip_patch << "\n";
+  }
+  a.clip_the_mesh = false;
+  return true;
+}
+
 int dual_of_tetrahedral_mesh(Arguments& a, PDM::Tetrahedral_mesh_3& tets, PDM::Polyhedral_mesh_3& mesh,
                              PDM::Report& report, double& time_read)
 {
@@ -434,10 +484,10 @@ int dual_of_tetrahedral_mesh(Arguments& a, PDM::Tetrahedral_mesh_3& tets, PDM::P
   if(a.options.size > 0 || !a.points.empty() || !a.regions.empty() || a.options.pipeline != PDM::Pipeline::AUTOMATIC)
     std::cerr << "note: the dual of a tetrahedral mesh has one cell per vertex; --size, --points, --region and "
                  "--pipeline are not used\n";
-  show_progress(a);
+  if(!a.clips.empty() && !clip_tetrahedra(a, tets)) return 1;
   time_read = clock.time();
   try {
-    mesh = PDM::polyhedral_dual_mesh_3(tets, a.options, &report);
+    mesh = mesh_of(tets, a, report);
   } catch(const std::invalid_argument& e) {
     std::cerr << (a.quiet ? "" : "\n") << "polydual_mesh: " << a.inputs[0] << ": " << e.what() << "\n";
     return 1;
@@ -475,6 +525,7 @@ int clip_mesh(const Arguments& a, const PDM::Tetrahedral_mesh_3* tets, const PDM
          << stats.cut_cells << " cut by the plane), " << stats.removed_cells << " removed, " << stats.cap_faces
          << " faces in patch " << a.clip_patch;
     if(stats.split_cells) note << ", " << stats.split_cells << " cells added where a cell fell apart";
+    if(stats.merged_cells) note << ", " << stats.merged_cells << " cut cells merged into a neighbour (checkMesh would reject a face)";
     notes.push_back(note.str());
     report.domain_volume = !volume_known ? 0
                          : tets != nullptr ? PDM::volume_on_negative_side(*tets, h)
@@ -515,7 +566,7 @@ int run(int argc, char** argv)
               << "); meshing again with --pipeline crust\n";
     try {
       a.options.pipeline = PDM::Pipeline::CRUST;
-      mesh = PDM::polyhedral_dual_mesh_3(surface, a.options, &report);
+      mesh = mesh_of(surface, a, report);
     } catch(const std::exception& e) {
       std::cerr << "\npolydual_mesh: meshing failed: " << e.what() << "\n";
       return 3;

@@ -14,6 +14,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/clip_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/clip_tetrahedral_mesh.h>
 #include <CGAL/Polyhedral_dual_mesh_3/tetrahedral_mesh_from_c3t3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
@@ -110,9 +111,8 @@ public:
   typedef typename GeomTraits::Plane_3 Plane_3;
   /// the OpenFOAM arrays the mesh is held in (`openfoam_arrays()`)
   typedef Polyhedral_dual_meshes_3::Polyhedral_mesh_3 Foam_arrays;
-  /// the meshing options of the constructors from a surface or a tetrahedral mesh
-  typedef Polyhedral_dual_meshes_3::Options Options;
-  /// what a construction did (counts, phase times), which the constructors and `convexify()` fill if given one
+  /// what a construction did (counts, phase times), which the constructors fill if given
+  /// one by `CGAL::parameters::report()`, and `convexify()`
   typedef Polyhedral_dual_meshes_3::Report Report;
   /// the concave-edge method that `convexify()` takes
   typedef Polyhedral_dual_meshes_3::Concave_method Concave_method;
@@ -158,40 +158,55 @@ public:
   /// the dual mesh of the solid bounded by `surface`, as `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3()`
   /// makes it (sampling, Delaunay, dual, cut along concave edges).
   /// \throws std::invalid_argument if the model cannot be meshed (the message says why)
-  explicit Polyhedral_dual_mesh_3(const Polyhedral_dual_meshes_3::Triangle_surface_3& surface,
-                                  const Options& options = Options(), Report* report = nullptr)
-    : surface_(std::make_shared<const Polyhedral_dual_meshes_3::Triangle_surface_3>(surface)), options_(options)
+  /// \param surface the closed triangle surface of the model
+  /// \param np the named parameters of `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3()`
+  template <class T, class Tag, class Base>
+  Polyhedral_dual_mesh_3(const Polyhedral_dual_meshes_3::Triangle_surface_3& surface,
+                         const Named_function_parameters<T, Tag, Base>& np)
+    : surface_(std::make_shared<const Polyhedral_dual_meshes_3::Triangle_surface_3>(surface)),
+      options_(Polyhedral_dual_meshes_3::internal::options_from(np))
   {
-    build(report);
+    build(Polyhedral_dual_meshes_3::internal::report_of(np));
   }
 
+  /// the same with the default parameters
+  explicit Polyhedral_dual_mesh_3(const Polyhedral_dual_meshes_3::Triangle_surface_3& surface)
+    : Polyhedral_dual_mesh_3(surface, parameters::default_values())
+  {}
+
   /// the dual mesh of the solid bounded by `surface` whose sites are the vertices of
-  /// `triangulation`, as `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(const Triangle_surface_3&, const Triangulation&, Options, Report*)`
+  /// `triangulation`, as `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(const Triangle_surface_3&, const Triangulation&, const NamedParameters&)`
   /// makes it: on a model with planar faces the dual is read off a copy of `triangulation`,
   /// with only the sites conformity needs inserted (`Report::sites_inserted`). The primal
-  /// kept is `surface` with the vertices as `Options::points`: `convexify()` triangulates
+  /// kept is `surface` with the vertices as `interior_points`: `convexify()` triangulates
   /// them anew.
   /// \tparam Triangulation a CGAL 3D triangulation whose points have Cartesian coordinates
   /// \throws std::invalid_argument if the model cannot be meshed (the message says why)
-  template <class Triangulation, class = typename Triangulation::Finite_vertices_iterator>
+  template <class Triangulation, class NamedParameters = parameters::Default_named_parameters,
+            class = typename Triangulation::Finite_vertices_iterator>
   Polyhedral_dual_mesh_3(const Polyhedral_dual_meshes_3::Triangle_surface_3& surface, const Triangulation& triangulation,
-                         const Options& options = Options(), Report* report = nullptr)
-    : surface_(std::make_shared<const Polyhedral_dual_meshes_3::Triangle_surface_3>(surface)), options_(options)
+                         const NamedParameters& np = parameters::default_values())
+    : surface_(std::make_shared<const Polyhedral_dual_meshes_3::Triangle_surface_3>(surface)),
+      options_(Polyhedral_dual_meshes_3::internal::options_from(np))
   {
-    mesh_ = Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(surface, triangulation, options, report);
+    mesh_ = Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(surface, triangulation, np);
     index_cells();
     options_.points = Polyhedral_dual_meshes_3::internal::vertex_points(triangulation);
+    options_.progress = nullptr;
   }
 
   /// the dual of the classified tetrahedral mesh `tets` (Algorithm I: one cell per vertex
   /// and connected set of its tetrahedra in one region), as
-  /// `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(const Tetrahedral_mesh_3&, const Options&, Report*)` makes it.
+  /// `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(const Tetrahedral_mesh_3&, const NamedParameters&)` makes it,
+  /// with the same named parameters.
   /// \throws std::invalid_argument if `tets` is not a valid classified mesh (the message says why)
+  template <class NamedParameters = parameters::Default_named_parameters>
   explicit Polyhedral_dual_mesh_3(const Polyhedral_dual_meshes_3::Tetrahedral_mesh_3& tets,
-                                  const Options& options = Options(), Report* report = nullptr)
-    : tets_(std::make_shared<const Polyhedral_dual_meshes_3::Tetrahedral_mesh_3>(tets)), options_(options)
+                                  const NamedParameters& np = parameters::default_values())
+    : tets_(std::make_shared<const Polyhedral_dual_meshes_3::Tetrahedral_mesh_3>(tets)),
+      options_(Polyhedral_dual_meshes_3::internal::options_from(np))
   {
-    build(report);
+    build(Polyhedral_dual_meshes_3::internal::report_of(np));
   }
 
   /// the dual of the tetrahedra of `c3t3`, the output of `make_mesh_3()`, read by
@@ -201,16 +216,18 @@ public:
   /// of the weighted vertices where it fits (orthocentres; convex cells with planar faces
   /// off the surface), Algorithm I's elsewhere (centroids), so that every cell stays in its
   /// subdomain, closed, with its boundary faces on the complex's facets: see
-  /// `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(const Tetrahedral_mesh_3&, const Options&, Report*)`.
+  /// `Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(const Tetrahedral_mesh_3&, const NamedParameters&)`,
+  /// with the same named parameters.
   /// Cells at the surface need not be convex.
   /// \tparam C3T3 a `Mesh_complex_3_in_triangulation_3`
-  template <class C3T3, class = typename C3T3::Cells_in_complex_iterator>
-  explicit Polyhedral_dual_mesh_3(const C3T3& c3t3, const Options& options = Options(), Report* report = nullptr)
+  template <class C3T3, class NamedParameters = parameters::Default_named_parameters,
+            class = typename C3T3::Cells_in_complex_iterator>
+  explicit Polyhedral_dual_mesh_3(const C3T3& c3t3, const NamedParameters& np = parameters::default_values())
     : tets_(std::make_shared<const Polyhedral_dual_meshes_3::Tetrahedral_mesh_3>(
               Polyhedral_dual_meshes_3::tetrahedral_mesh_from_c3t3(c3t3))),
-      options_(options)
+      options_(Polyhedral_dual_meshes_3::internal::options_from(np))
   {
-    build(report);
+    build(Polyhedral_dual_meshes_3::internal::report_of(np));
   }
   /// @}
 
@@ -295,15 +312,39 @@ public:
   /// @{
 
   /// Keeps the part of the mesh on the negative side of `plane` (a x + b y + c z + d < 0)
-  /// and puts the cut faces in the patch `patch_name`, as
-  /// `Polyhedral_dual_meshes_3::clip_mesh()` does: sides by exact predicates, crossing
-  /// points by exact constructions; points nearer the plane than `snap` count as on it
-  /// (`snap < 0`: 1e-12 of the bounding-box diagonal). `convexify()` clips its new mesh the same way.
+  /// and puts the cut faces in the patch `patch_name`, of type `patch_type`.
+  ///
+  /// A mesh with a tetrahedral primal (made from a `Tetrahedral_mesh_3` or a C3T3) clips its
+  /// primal, as `Polyhedral_dual_meshes_3::clip_tetrahedral_mesh()` does, and takes its dual
+  /// again: the cells at the plane are whole, the new patch is flat, and the volume is the
+  /// tetrahedra's on the kept side (`Clip_statistics::tetrahedra` tells what the cut did;
+  /// `snap` is not used: points inside the domain near the plane are moved onto it).
+  ///
+  /// Any other mesh is clipped as `Polyhedral_dual_meshes_3::clip_mesh()` does: sides by
+  /// exact predicates, crossing points by exact constructions; points nearer the plane than
+  /// `snap` count as on it (`snap < 0`: 1e-12 of the bounding-box diagonal). Cut cells with a
+  /// face `checkMesh` would reject are merged into a neighbour where fewer faces then fail
+  /// (`Clip_statistics::merged_cells`; none where convex cells are cut cleanly).
+  /// `convexify()` clips its new mesh the same way.
   /// \throws std::runtime_error if the plane cuts a non-convex cell in a section with a hole
   Polyhedral_dual_meshes_3::Clip_statistics clip(const Plane_3& plane, const std::string& patch_name = "symmetry",
                                                  const std::string& patch_type = "symmetryPlane", double snap = -1)
   {
     Polyhedral_dual_meshes_3::Clip_statistics stats;
+    if(tets_ != nullptr) {
+      const std::size_t before = number_of_cells();
+      tets_ = std::make_shared<const Polyhedral_dual_meshes_3::Tetrahedral_mesh_3>(
+          Polyhedral_dual_meshes_3::clip_tetrahedral_mesh<GeomTraits>(*tets_, plane, patch_name, &stats.tetrahedra));
+      build(nullptr);
+      stats.kept_cells = number_of_cells();
+      stats.removed_cells = before > stats.kept_cells ? before - stats.kept_cells : 0;
+      for(Patch_index p = 0; p < number_of_patches(); ++p)
+        if(mesh_.patches[p].name == patch_name) {
+          mesh_.patches[p].type = patch_type;
+          stats.cap_faces = mesh_.patches[p].size;
+        }
+      return stats;
+    }
     mesh_ = Polyhedral_dual_meshes_3::clip_mesh<GeomTraits>(mesh_, plane, patch_name, patch_type, &stats, snap);
     index_cells();
     clips_.push_back(Clip{plane, patch_name, patch_type, snap});
@@ -402,11 +443,14 @@ private:
     return Iterator_range<Counting<Index> >(Counting<Index>(Index(0)), Counting<Index>(Index(n)));
   }
 
+  // the dual of the primal, with the options given; the visitor only while constructing
   void build(Report* report)
   {
-    mesh_ = surface_ != nullptr ? Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(*surface_, options_, report)
-                                : Polyhedral_dual_meshes_3::polyhedral_dual_mesh_3(*tets_, options_, report);
+    namespace I = Polyhedral_dual_meshes_3::internal;
+    mesh_ = surface_ != nullptr ? I::mesh_in_local_frame<Exact_predicates_exact_constructions_kernel>(*surface_, options_, report, nullptr)
+                                : I::tetrahedral_dual_mesh(*tets_, options_, report);
     index_cells();
+    options_.progress = nullptr;
   }
 
   void index_cells() { cell_faces_ = Polyhedral_dual_meshes_3::internal::Faces_of_cells(mesh_); }
@@ -415,7 +459,7 @@ private:
   Polyhedral_dual_meshes_3::internal::Faces_of_cells cell_faces_{Foam_arrays()};
   std::shared_ptr<const Polyhedral_dual_meshes_3::Triangle_surface_3> surface_;
   std::shared_ptr<const Polyhedral_dual_meshes_3::Tetrahedral_mesh_3> tets_;
-  Options options_;
+  Polyhedral_dual_meshes_3::internal::Options options_;
   std::vector<Clip> clips_;
 };
 

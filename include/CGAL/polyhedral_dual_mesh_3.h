@@ -13,6 +13,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Tetrahedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/parameters.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/collapse_skewed_faces_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/corner_decomposition_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/crust_dual_3.h>
@@ -47,51 +48,6 @@ namespace CGAL {
 namespace Polyhedral_dual_meshes_3 {
 
 /// \ingroup PkgPolyhedralDualMesh3Functions
-/// How concave cells are treated.
-enum class Concave_method
-{
-  CUT,   ///< cut-along-concave-edge (Algorithm IV): every cell convex (default)
-  NONE   ///< keep the concave cells at concave model edges (to show the problem)
-};
-
-/// \ingroup PkgPolyhedralDualMesh3Functions
-/// Which pipeline meshes the model.
-enum class Pipeline
-{
-  AUTOMATIC,   ///< planar faces and one region: PLANAR, else CRUST
-  PLANAR,      ///< model faces are planes: cells cut from the local cone at each site, corners merged
-  GENERAL,     ///< any triangle surface, curved or with several regions: cells glued from exact
-               ///< pieces (Voronoi cell ∩ tetrahedron of a TetGen tetrahedralization of the surface)
-  CRUST        ///< any triangle surface: whole Voronoi cells of seeds in pairs across the surface
-               ///< (VoroCrust): every cell convex, every face planar
-};
-
-/// \ingroup PkgPolyhedralDualMesh3Functions
-/// Options of `polyhedral_dual_mesh_3()`.
-struct Options
-{
-  double size = 0;                       ///< target cell size H; 0: bounding-box diagonal / 20
-  /// crust and general pipelines: the smallest spacing where the surface or a feature
-  /// edge bends faster than H allows (a boundary cell spans at most about 30 degrees of
-  /// it); 0: H / 2; H or more: uniform spacing H; below H / 16: H / 16. The crust
-  /// pipeline also keeps the spacing below 0.4 times the thickness of the solid and of
-  /// its gaps, down to this (0: down to H / 16)
-  double min_size = 0;
-  double feature_angle = 30;             ///< degrees: where the surface bends more, there is a model (feature) edge
-  Concave_method concave = Concave_method::CUT;
-  std::vector<std::array<double, 3> > points;  ///< user interior points (replace the lattice if not empty)
-  std::function<void(const std::string&, double)> progress;  ///< phase name, fraction done
-  Pipeline pipeline = Pipeline::AUTOMATIC;
-  /// threads sampling (crust pipeline), building the cells, their cospherical classes and
-  /// the assembled mesh in the planar and crust pipelines (with TBB; without it, one):
-  /// 1 (default) sequential, 0 all cores. The mesh is the same for any number.
-  int threads = 1;
-  /// If true, `Report::site_points` gets the Delaunay sites of the mesh, the vertices of
-  /// its triangulation (after the crust pipeline's mending), in site order.
-  bool report_sites = false;
-};
-
-/// \ingroup PkgPolyhedralDualMesh3Functions
 /// What a run did, with the time of each phase in seconds.
 struct Report
 {
@@ -110,7 +66,7 @@ struct Report
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
   double time_mending = 0;          ///< crust pipeline: removing the sites of rejected faces (the rounds' cells and assembly are in theirs)
   double time_release = 0;          ///< freeing the triangulation and the other data of the meshing, once the mesh is made
-  std::vector<std::array<double, 3> > site_points;   ///< the Delaunay sites, if `Options::report_sites`
+  std::vector<std::array<double, 3> > site_points;   ///< the Delaunay sites, if `CGAL::parameters::report_site_points()`
   /// planar pipeline from a user's triangulation: its copy became the sites' Delaunay
   /// triangulation (false: its vertices were triangulated anew, see `polyhedral_dual_mesh_3()`)
   bool given_triangulation_used = false;
@@ -694,7 +650,7 @@ Polyhedral_mesh_3 mesh_in_local_frame(const Triangle_surface_3& surface, const O
 /*!
 \ingroup PkgPolyhedralDualMesh3Functions
 \brief Meshes the solid bounded by `surface` with polyhedral cells: the
-restricted Voronoi cells of a sample of spacing `options.size`, cut along the
+restricted Voronoi cells of a sample of spacing `target_cell_size`, cut along the
 concave model edges (Algorithm IV).
 
 Models with planar faces and one region take the planar pipeline (cells cut
@@ -711,16 +667,28 @@ offset and moved back at the end: the sample, volumes and tolerances then
 depend on the model's size, not on its place.
 
 \tparam EK an exact-constructions kernel for the plane cuts (default `Epeck`)
+\param surface the closed triangle surface of the model
+\param np named parameters (\ref PkgPolyhedralDualMesh3Parameters): `target_cell_size`,
+`minimum_cell_size`, `feature_angle`, `concave_edge_method`, `meshing_pipeline`,
+`interior_points`, `number_of_threads`, `report_site_points`, `report`, and CGAL's
+`visitor` (a model of `PolyhedralDualMeshVisitor_3`, default `Default_visitor`)
 \pre `surface` is closed, free of self-intersections, and outward oriented
 where it bounds the outside (as `IO::read_triangle_surface()` guarantees).
 \throws std::invalid_argument for an impossible size, std::runtime_error when the
 model cannot be meshed (the message says why).
 */
-template <class EK = Exact_predicates_exact_constructions_kernel>
-Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Options& options = Options(),
-                                         Report* report = nullptr)
+template <class EK = Exact_predicates_exact_constructions_kernel, class T, class Tag, class Base>
+Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Named_function_parameters<T, Tag, Base>& np)
 {
-  return internal::mesh_in_local_frame<EK>(surface, options, report, nullptr);
+  return internal::mesh_in_local_frame<EK>(surface, internal::options_from(np), internal::report_of(np), nullptr);
+}
+
+/// \ingroup PkgPolyhedralDualMesh3Functions
+/// `polyhedral_dual_mesh_3()` with the default parameters
+template <class EK = Exact_predicates_exact_constructions_kernel>
+Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface)
+{
+  return polyhedral_dual_mesh_3<EK>(surface, parameters::default_values());
 }
 
 namespace internal {
@@ -793,14 +761,14 @@ Given_triangulation given_triangulation(const Triangulation& t)
 /*!
 \ingroup PkgPolyhedralDualMesh3Functions
 \brief Meshes the solid bounded by `surface` from the user's triangulation: its
-vertices are the sites, as `Options::points` would be (which they replace), and on a
+vertices are the sites, as `interior_points` would be (which they replace), and on a
 model with planar faces (the planar pipeline) the triangulation itself is the sites'
 Delaunay triangulation: the dual is read off a copy of it, not triangulated anew.
 
 Where the vertices lie exactly on the model's faces and edges they are the
 boundary sample, and only the model's corners are added; a sample that then
 does not conform to the boundary is refused. Otherwise the boundary is sampled
-at `options.size` and the vertices strictly inside are the interior sites,
+at `target_cell_size` and the vertices strictly inside are the interior sites,
 except those within the protecting balls of the boundary sample, which would
 let a cell leave the model (`Report::sites` tells how many were kept).
 
@@ -815,76 +783,27 @@ which). The user's triangulation is not changed.
 
 \tparam Triangulation a CGAL 3D triangulation (`Delaunay_triangulation_3`,
 `Triangulation_3`, ...) whose points have Cartesian coordinates
+\param surface the closed triangle surface of the model
+\param triangulation the user's triangulation, whose vertices are the sites
+\param np the named parameters of `polyhedral_dual_mesh_3(const Triangle_surface_3&, const NamedParameters&)`
+but `interior_points`
 */
 template <class EK = Exact_predicates_exact_constructions_kernel, class Triangulation,
+          class NamedParameters = parameters::Default_named_parameters,
           class = typename Triangulation::Finite_vertices_iterator>
 Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Triangulation& triangulation,
-                                         Options options = Options(), Report* report = nullptr)
+                                         const NamedParameters& np = parameters::default_values())
 {
+  internal::Options options = internal::options_from(np);
   options.points = internal::vertex_points(triangulation);
   internal::Given_triangulation given = internal::given_triangulation(triangulation);
-  return internal::mesh_in_local_frame<EK>(surface, options, report, &given);
+  return internal::mesh_in_local_frame<EK>(surface, options, internal::report_of(np), &given);
 }
 
 
-/*!
-\ingroup PkgPolyhedralDualMesh3Functions
-\brief The dual of the classified tetrahedral mesh `tets`: the paper's Algorithm I, as
-OpenFOAM's `polyDualMesh` and tet-to-poly converters compute it, one or more cells per
-vertex of `tets`.
+namespace internal {
 
-- Dual vertices: the centroid of every tetrahedron and of every surface triangle, the
-  midpoint of every surface edge, and the vertices where model edges meet or bend.
-  Where the dual face of an edge would turn backwards between the centroids of two
-  tetrahedra, the centroid of their common face goes in between (in the dual faces of
-  all three of its edges).
-- With `tets.point_weights` (a regular triangulation, as `tetrahedral_mesh_from_c3t3()`
-  gives Mesh_3's): the power diagram where it fits. A tetrahedron's orthocentre, a surface
-  triangle's orthocentre in its plane and a surface edge's radical point replace the
-  centroids and midpoint where they lie strictly inside their triangle or edge, and a
-  tetrahedron's orthocentre where it is on the inner side of the tetrahedron's surface
-  faces and reached by a short walk that crosses no surface; around every edge the dual
-  face is then a convex loop of power points (planar: the cells off the surface are power
-  cells, convex), or the orthocentres on it give way to centroids until it turns
-  counterclockwise about the edge. `Report::orthocentres` counts those kept.
-- Surface: the triangles `tets` lists, its boundary faces and the faces between two
-  regions. Model edges: surface edges where the surface is not a 2-manifold, changes
-  patch or bends by more than `options.feature_angle`.
-- Cells: one per vertex and connected set of its tetrahedra (joined across faces not on
-  the surface): cells never cross an interface or listed triangle, whose faces become
-  faceZones. Dual faces: one per sector of the tetrahedra around each edge, and on the
-  surface one per cell and fan of triangles between model edges, or one per triangle
-  where the fan is not planar. Boundary faces lie on the input triangles, so the cells'
-  volume is the tetrahedra's and each patch's area the input's.
-
-With `options.concave == Concave_method::CUT` (the default), the paper's cut along
-concave edges is made on the tetrahedra: at a boundary vertex where only concave model
-edges meet, or one concave edge ends among convex ones, each tetrahedron goes to the
-piece of its centroid, the piece of the model face i whose n_i.(p - v) is the smallest
-(n_i its unit outward normal: for two faces, the side of the plane bisecting the
-edge's fluid angle; for three, pieces meeting along meeting lines); the faces between
-tetrahedra of two pieces separate the vertex's cells, and only its cells (the cells of
-the faces' other vertices stay whole: the paper's healing). `Report::cut_sites` counts
-the vertices cut. Concave edges on an interface between regions are not cut yet.
-
-Last, internal faces that OpenFOAM's `checkMesh` would reject (skewed, or with a pyramid
-inside out: small cells next to large ones) are flattened onto a line where that makes
-fewer faces fail and moves no point of the boundary (`Report::flattened_faces`), as in the
-general pipeline.
-
-Faces through centroids are in general not planar, and cells need not be convex (on the
-shared models OpenFOAM's `checkMesh -allGeometry` calls 10-60% of the cells concave, as
-it does for `polyDualMesh`'s dual of the same meshes). Only `options.feature_angle` and
-`options.concave` are read.
-
-\throws std::runtime_error where the dual would not be a valid mesh (a cell pinched along
-an edge, where a region or the boundary touches itself there; found by fuzzing).
-\throws std::invalid_argument for a mesh that is not valid: a flat tetrahedron, a face of
-three tetrahedra, a listed triangle that is no face, a surface that is not a 2-manifold
-around a vertex.
-*/
-inline Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Tetrahedral_mesh_3& tets, const Options& options,
-                                                Report* report = nullptr)
+inline Polyhedral_mesh_3 tetrahedral_dual_mesh(const Tetrahedral_mesh_3& tets, const Options& options, Report* report)
 {
   Report r;
   Real_timer timer;
@@ -920,6 +839,73 @@ inline Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Tetrahedral_mesh_3& tets, 
   r.cut_sites = topology.cut_vertices;
   if(report) *report = r;
   return mesh;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgPolyhedralDualMesh3Functions
+\brief The dual of the classified tetrahedral mesh `tets`: the paper's Algorithm I, as
+OpenFOAM's `polyDualMesh` and tet-to-poly converters compute it, one or more cells per
+vertex of `tets`.
+
+- Dual vertices: the centroid of every tetrahedron and of every surface triangle, the
+  midpoint of every surface edge, and the vertices where model edges meet or bend.
+  Where the dual face of an edge would turn backwards between the centroids of two
+  tetrahedra, the centroid of their common face goes in between (in the dual faces of
+  all three of its edges).
+- With `tets.point_weights` (a regular triangulation, as `tetrahedral_mesh_from_c3t3()`
+  gives Mesh_3's): the power diagram where it fits. A tetrahedron's orthocentre, a surface
+  triangle's orthocentre in its plane and a surface edge's radical point replace the
+  centroids and midpoint where they lie strictly inside their triangle or edge, and a
+  tetrahedron's orthocentre where it is on the inner side of the tetrahedron's surface
+  faces and reached by a short walk that crosses no surface; around every edge the dual
+  face is then a convex loop of power points (planar: the cells off the surface are power
+  cells, convex), or the orthocentres on it give way to centroids until it turns
+  counterclockwise about the edge. `Report::orthocentres` counts those kept.
+- Surface: the triangles `tets` lists, its boundary faces and the faces between two
+  regions. Model edges: surface edges where the surface is not a 2-manifold, changes
+  patch or bends by more than `feature_angle` (30 degrees by default).
+- Cells: one per vertex and connected set of its tetrahedra (joined across faces not on
+  the surface): cells never cross an interface or listed triangle, whose faces become
+  faceZones. Dual faces: one per sector of the tetrahedra around each edge, and on the
+  surface one per cell and fan of triangles between model edges, or one per triangle
+  where the fan is not planar. Boundary faces lie on the input triangles, so the cells'
+  volume is the tetrahedra's and each patch's area the input's.
+
+With `concave_edge_method(Concave_method::CUT)` (the default), the paper's cut along
+concave edges is made on the tetrahedra: at a boundary vertex where only concave model
+edges meet, or one concave edge ends among convex ones, each tetrahedron goes to the
+piece of its centroid, the piece of the model face i whose n_i.(p - v) is the smallest
+(n_i its unit outward normal: for two faces, the side of the plane bisecting the
+edge's fluid angle; for three, pieces meeting along meeting lines); the faces between
+tetrahedra of two pieces separate the vertex's cells, and only its cells (the cells of
+the faces' other vertices stay whole: the paper's healing). `Report::cut_sites` counts
+the vertices cut. Concave edges on an interface between regions are not cut yet.
+
+Last, internal faces that OpenFOAM's `checkMesh` would reject (skewed, or with a pyramid
+inside out: small cells next to large ones) are flattened onto a line where that makes
+fewer faces fail and moves no point of the boundary (`Report::flattened_faces`), as in the
+general pipeline.
+
+Faces through centroids are in general not planar, and cells need not be convex (on the
+shared models OpenFOAM's `checkMesh -allGeometry` calls 10-60% of the cells concave, as
+it does for `polyDualMesh`'s dual of the same meshes).
+
+\param tets the classified tetrahedral mesh
+\param np named parameters: `feature_angle`, `concave_edge_method`, `number_of_threads`
+(the checks), `report` and `visitor`; the others are not read.
+
+\throws std::runtime_error where the dual would not be a valid mesh (a cell pinched along
+an edge, where a region or the boundary touches itself there; found by fuzzing).
+\throws std::invalid_argument for a mesh that is not valid: a flat tetrahedron, a face of
+three tetrahedra, a listed triangle that is no face, a surface that is not a 2-manifold
+around a vertex.
+*/
+template <class NamedParameters = parameters::Default_named_parameters>
+Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Tetrahedral_mesh_3& tets, const NamedParameters& np = parameters::default_values())
+{
+  return internal::tetrahedral_dual_mesh(tets, internal::options_from(np), internal::report_of(np));
 }
 
 } // namespace Polyhedral_dual_meshes_3

@@ -681,12 +681,11 @@ PDM::Polyhedral_mesh_3 mesh(const PDM::Triangle_surface_3& s, double size,
                             const std::vector<std::array<double, 3> >& points = {},
                             PDM::Pipeline pipeline = PDM::Pipeline::AUTOMATIC)
 {
-  PDM::Options o;
-  o.pipeline = pipeline;
-  o.size = size;
-  o.concave = method;
-  o.points = points;
-  return PDM::polyhedral_dual_mesh_3(s, o, report);
+  PDM::Report r;
+  PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(s, CGAL::parameters::meshing_pipeline(pipeline).target_cell_size(size)
+                                                             .concave_edge_method(method).interior_points(points).report(r));
+  if(report) *report = r;
+  return m;
 }
 
 // ---------------------------------------------------------------------------
@@ -882,10 +881,8 @@ int main(int argc, char** argv)
       for(int i = 0; i <= 4; ++i)
         for(int j = 0; j <= 4; ++j)
           for(int k = 0; k <= 4; ++k) dt.insert(CGAL::Epick::Point_3(i / 4.0, j / 4.0, k / 4.0));
-      PDM::Options o;
-      o.size = 0.25;
       PDM::Report r;
-      const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(box, dt, o, &r);
+      const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(box, dt, CGAL::parameters::target_cell_size(0.25).report(r));
       Mesh_stats st = check_mesh(m, box, true);
       if(st.cells != 125 || st.box_cells != 125) st.errors.push_back(std::to_string(st.box_cells) + " of " + std::to_string(st.cells) + " cells are boxes, expected 125 of 125");
       // the lattice is a whole sample, corners included: its triangulation is the sites' one
@@ -909,11 +906,9 @@ int main(int argc, char** argv)
             dt.insert(p);
             plain.insert(p);
           }
-      PDM::Options o;
-      o.size = 0.25;
       PDM::Report rd, rp;
-      const PDM::Polyhedral_mesh_3 md = PDM::polyhedral_dual_mesh_3(far, dt, o, &rd);
-      const PDM::Polyhedral_mesh_3 mp = PDM::polyhedral_dual_mesh_3(far, plain, o, &rp);
+      const PDM::Polyhedral_mesh_3 md = PDM::polyhedral_dual_mesh_3(far, dt, CGAL::parameters::target_cell_size(0.25).report(rd));
+      const PDM::Polyhedral_mesh_3 mp = PDM::polyhedral_dual_mesh_3(far, plain, CGAL::parameters::target_cell_size(0.25).report(rp));
       PDM3_CHECK_MSG(rd.given_triangulation_used && rd.sites_inserted == 0, "the Delaunay triangulation at 1e5 was not adopted");
       PDM3_CHECK_MSG(!rp.given_triangulation_used, "a plain Triangulation_3 (not Delaunay) was adopted");
       Mesh_stats st = check_mesh(md, far, true);
@@ -926,10 +921,8 @@ int main(int argc, char** argv)
       std::uint32_t seed = 12345;
       auto next = [&seed]() { seed = seed * 1664525u + 1013904223u; return (seed >> 8) / double(1 << 24); };
       for(int i = 0; i < 1000; ++i) { const double x = next(), y = next(), z = next(); dt.insert(CGAL::Epick::Point_3(x, y, z)); }
-      PDM::Options o;
-      o.size = 0.1;
       PDM::Report r;
-      const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(box, dt, o, &r);
+      const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(box, dt, CGAL::parameters::target_cell_size(0.1).report(r));
       Mesh_stats st = check_mesh(m, box, true);
       const std::size_t kept = r.sites - r.boundary_sites;
       if(kept == 0 || kept > 1000) st.errors.push_back(std::to_string(kept) + " of the 1000 points kept");
@@ -1081,16 +1074,15 @@ int main(int argc, char** argv)
       const std::string name = uniform ? "mergedPipes default size, uniform spacing (rejected faces flattened)"
                                        : "mergedPipes default size, curvature-aware spacing";
       run_large_case(name, [&]() {
-        PDM::Options o;
-        o.size = PDM::internal::default_size(pipes);
-        o.min_size = uniform ? o.size : 0;
-        o.pipeline = PDM::Pipeline::GENERAL;
+        const double size = PDM::internal::default_size(pipes);
         PDM::Report r;
-        const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(pipes, o, &r);
+        const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(
+            pipes, CGAL::parameters::target_cell_size(size).minimum_cell_size(uniform ? size : 0)
+                       .meshing_pipeline(PDM::Pipeline::GENERAL).report(r));
         Mesh_stats st = check_mesh(m, pipes, false, 3e-2);   // faceting of glued faces as large as H
         also(st, [&]() {
           if(uniform) PDM3_CHECK_MSG(r.flattened_faces > 0, "nothing flattened: the case no longer exercises it");
-          else PDM3_CHECK_MSG(r.finest_size < 0.75 * o.size, "finest spacing " + str(r.finest_size) + " vs H " + str(o.size));
+          else PDM3_CHECK_MSG(r.finest_size < 0.75 * size, "finest spacing " + str(r.finest_size) + " vs H " + str(size));
           const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
           PDM3_CHECK_MSG(q.max_skewness < 4 && q.wrongly_oriented_faces == 0,
                          "max skewness " + str(q.max_skewness) + ", " + std::to_string(q.wrongly_oriented_faces) + " inverted");
@@ -1158,10 +1150,8 @@ int main(int argc, char** argv)
         });
         if(cc.file == "mergedPipes/mergedPipes.stl")
           also(st, [&]() {     // the same mesh again, on two threads (vertices removed while mending)
-            PDM::Options o;
-            o.pipeline = PDM::Pipeline::CRUST;
-            o.threads = 2;
-            const PDM::Polyhedral_mesh_3 m2 = PDM::polyhedral_dual_mesh_3(s, o);
+            const PDM::Polyhedral_mesh_3 m2 = PDM::polyhedral_dual_mesh_3(
+                s, CGAL::parameters::meshing_pipeline(PDM::Pipeline::CRUST).number_of_threads(2));
             PDM3_CHECK_MSG(m2.points == m.points && m2.faces == m.faces && m2.owner == m.owner && m2.neighbour == m.neighbour,
                            "another mesh on two threads");
           });
@@ -1308,16 +1298,14 @@ int main(int argc, char** argv)
   // triangulation, stored in another order run after run): the same mesh as on one
   // thread, and a right one (cut pieces at three concave edges, sites on model planes)
   run_large_case("parallel insertion: octantRemovedCube size 0.03 on 1 and 2 threads", [&octant]() {
-    PDM::Options o;
-    o.size = 0.03;
     PDM::Report r;
-    const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(octant, o, &r);
+    const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(octant, CGAL::parameters::target_cell_size(0.03).report(r));
     Mesh_stats st = check_mesh(m, octant, true);
     also(st, [&]() { PDM3_CHECK_MSG(r.sites > 20000, std::to_string(r.sites) + " sites: not a parallel insertion"); });
     for(int run = 0; run < 2; ++run)
       also(st, [&]() {
-        o.threads = 2;
-        const PDM::Polyhedral_mesh_3 m2 = PDM::polyhedral_dual_mesh_3(octant, o);
+        const PDM::Polyhedral_mesh_3 m2 =
+            PDM::polyhedral_dual_mesh_3(octant, CGAL::parameters::target_cell_size(0.03).number_of_threads(2));
         PDM3_CHECK_MSG(m2.points == m.points && m2.faces == m.faces && m2.owner == m.owner && m2.neighbour == m.neighbour,
                        "another mesh on two threads");
       });

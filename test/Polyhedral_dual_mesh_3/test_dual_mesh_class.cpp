@@ -94,14 +94,21 @@ std::size_t patch_named(const PDM::Polyhedral_mesh_3& a, const std::string& name
 }
 
 // Every point of the patch on the plane, to `tolerance` (in a x + b y + c z + d).
-bool patch_on_plane(const PDM::Polyhedral_mesh_3& a, std::size_t p, const std::array<double, 4>& h, double tolerance)
+// The faces of patch p with a point farther than `tolerance` from the plane h.
+std::size_t faces_off_plane(const PDM::Polyhedral_mesh_3& a, std::size_t p, const std::array<double, 4>& h, double tolerance)
 {
+  std::size_t off = 0;
   for(std::size_t f = a.patches[p].start; f < a.patches[p].start + a.patches[p].size; ++f)
     for(std::size_t id : a.faces[f]) {
       const std::array<double, 3>& x = a.points[id];
-      if(!(std::abs(h[0] * x[0] + h[1] * x[1] + h[2] * x[2] + h[3]) <= tolerance)) return false;
+      if(!(std::abs(h[0] * x[0] + h[1] * x[1] + h[2] * x[2] + h[3]) <= tolerance)) { ++off; break; }
     }
-  return true;
+  return off;
+}
+
+bool patch_on_plane(const PDM::Polyhedral_mesh_3& a, std::size_t p, const std::array<double, 4>& h, double tolerance)
+{
+  return faces_off_plane(a, p, h, tolerance) == 0;
 }
 
 // The unit cube's dual (planar pipeline: exact convex cells), clipped by y = 0.3 and by
@@ -149,8 +156,9 @@ std::size_t test_box_clip(bool write)
 }
 
 // The dual of a tetrahedral mesh (non-convex cells, warped faces), clipped: the volume
-// is that of the tetrahedra on the kept side; convexify() rebuilds and clips again.
-void test_tetrahedral_clip(const std::string& model, const std::array<double, 4>& h)
+// is that of the tetrahedra on the kept side; the primal is clipped (whole cells, what
+// checkMesh accepts), convexify() rebuilds from it. Its arrays clipped (cut cells) too.
+void test_tetrahedral_clip(const std::string& model, const std::array<double, 4>& h, bool curved)
 {
   typedef CGAL::Polyhedral_dual_mesh_3<Epick> Mesh;
   const PDM::Tetrahedral_mesh_3 t = tetrahedra(model);
@@ -163,16 +171,42 @@ void test_tetrahedral_clip(const std::string& model, const std::array<double, 4>
   check_ranges(m);
   const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
   const double expected = PDM::volume_on_negative_side(t, h);
-  std::cout << model << " clipped: " << m.number_of_cells() << " cells (" << s.cut_cells << " cut, " << s.split_cells
-            << " added for separate pieces, " << s.split_faces << " faces split), volume " << q.total_volume
-            << " (tetrahedra: " << expected << "); " << non_convex << " cells not convex before\n";
-  PDM3_CHECK(near(q.total_volume, expected, 1e-10 * expected));
+  std::cout << model << " clipped: " << m.number_of_cells() << " cells (" << s.tetrahedra.cut_tetrahedra
+            << " tetrahedra cut, " << s.tetrahedra.snapped_points << " points snapped), volume " << q.total_volume
+            << " (tetrahedra: " << expected << "), max skewness " << q.max_skewness << ", " << q.wrongly_oriented_faces
+            << " faces inside out; " << non_convex << " cells not convex before\n";
+  // planar walls: the points near the plane slide in them, the volume is exact; curved
+  // walls: points slide along the surface, the domain changes a little
+  PDM3_CHECK(near(q.total_volume, expected, (curved ? 1e-3 : 1e-10) * expected));
+  PDM3_CHECK(s.kept_cells == m.number_of_cells() && s.tetrahedra.cut_tetrahedra > 0 && s.tetrahedra.snapped_points > 0);
+  PDM3_CHECK(curved == (s.tetrahedra.slid_points > 0));
+  PDM3_CHECK(q.max_skewness < 4 && q.wrongly_oriented_faces == 0);    // whole cells: what checkMesh accepts
+  // the cut is flat, but where a skewed face was flattened into it (mergedPipes: 4 faces)
   const std::size_t sym = patch_named(m.openfoam_arrays(), "symmetry");
-  PDM3_CHECK(sym < m.number_of_patches() && patch_on_plane(m.openfoam_arrays(), sym, h, 1e-12));
+  PDM3_CHECK(sym < m.number_of_patches());
+  const std::size_t off = faces_off_plane(m.openfoam_arrays(), sym, h, 1e-12);
+  std::cout << "  " << off << " faces of the cut off its plane\n";
+  PDM3_CHECK(curved ? 100 * off <= m.patch(sym).size : off == 0);
+  PDM3_CHECK(m.patch(sym).type == "symmetryPlane" && s.cap_faces == m.patch(sym).size);
 
-  PDM::Options none;
-  none.concave = PDM::Concave_method::NONE;
-  Mesh raw(t, none);
+  // the dual's arrays clipped (cells cut): the same volume; cut cells merged only where fewer faces fail
+  const Mesh whole(t);
+  PDM::Clip_statistics cs;
+  const PDM::Polyhedral_mesh_3 merged = PDM::clip_mesh<Epick>(whole.openfoam_arrays(), Epick::Plane_3(h[0], h[1], h[2], h[3]),
+                                                              "symmetry", "symmetryPlane", &cs);
+  const PDM::Polyhedral_mesh_3 unmerged = PDM::clip_mesh<Epick>(whole.openfoam_arrays(), Epick::Plane_3(h[0], h[1], h[2], h[3]),
+                                                                "symmetry", "symmetryPlane", nullptr, -1, false);
+  const PDM::Mesh_quality qm = PDM::compute_mesh_quality(merged), qu = PDM::compute_mesh_quality(unmerged);
+  std::cout << "  its cells clipped: " << merged.number_of_cells << " cells (" << cs.cut_cells << " cut, " << cs.split_cells
+            << " added for separate pieces, " << cs.merged_cells << " merged), " << qm.wrongly_oriented_faces
+            << " faces inside out (" << qu.wrongly_oriented_faces << " unmerged)\n";
+  PDM3_CHECK(near(qm.total_volume, expected, 1e-10 * expected) && near(qu.total_volume, expected, 1e-10 * expected));
+  PDM3_CHECK(cs.kept_cells + cs.split_cells == merged.number_of_cells + cs.merged_cells);
+  PDM3_CHECK(qm.wrongly_oriented_faces <= qu.wrongly_oriented_faces);
+  std::string why;
+  PDM3_CHECK(PDM::check_mesh_topology(merged, why));
+
+  Mesh raw(t, CGAL::parameters::concave_edge_method(PDM::Concave_method::NONE));
   raw.clip(Epick::Plane_3(h[0], h[1], h[2], h[3]));
   raw.convexify(PDM::Concave_method::CUT);
   PDM3_CHECK(raw.number_of_cells() == m.number_of_cells() && raw.number_of_faces() == m.number_of_faces());
@@ -241,20 +275,17 @@ void test_from_triangulation()
   std::uint32_t seed = 4321;
   auto next = [&seed]() { seed = seed * 1664525u + 1013904223u; return (seed >> 8) / double(1 << 24); };
   for(int i = 0; i < 2000; ++i) { const double x = next(), y = next(), z = next(); dt.insert(typename K::Point_3(x, y, z)); }
-  PDM::Options o;
-  o.size = 0.1;
   PDM::Report r;
-  Mesh m(box, dt, o, &r);
+  Mesh m(box, dt, CGAL::parameters::target_cell_size(0.1).report(r));
   PDM3_CHECK(r.given_triangulation_used && r.sites_inserted == r.boundary_sites);
   PDM3_CHECK(r.vertices_removed == 2000 - (r.sites - r.boundary_sites));
   PDM3_CHECK(dt.number_of_vertices() == 2000);      // the user's triangulation is not changed
   std::string problem;
   PDM3_CHECK(m.is_valid(&problem) && m.number_of_cells() == r.sites);
   PDM3_CHECK(near(PDM::compute_mesh_quality(m).total_volume, 1.0, 1e-12));
-  o.points.clear();
-  for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
-    o.points.push_back({{CGAL::to_double(v->point().x()), CGAL::to_double(v->point().y()), CGAL::to_double(v->point().z())}});
-  const Mesh anew(box, o);                          // the same points, triangulated anew
+  std::vector<typename K::Point_3> points;
+  for(auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v) points.push_back(v->point());
+  const Mesh anew(box, CGAL::parameters::target_cell_size(0.1).interior_points(points));   // the same points, triangulated anew
   PDM3_CHECK(anew.number_of_cells() == m.number_of_cells() && anew.number_of_faces() == m.number_of_faces());
 #ifdef CGAL_LINKED_WITH_TBB
   // numbered by the sites, not by the triangulation's storage order (canonical order)
@@ -351,11 +382,11 @@ void test_from_mesh_3()
     if(bad < 0) broken.point_weights.pop_back();
     else broken.point_weights[0] = bad;
     bool refused = false;
-    try { PDM::polyhedral_dual_mesh_3(broken, PDM::Options()); } catch(const std::invalid_argument&) { refused = true; }
+    try { PDM::polyhedral_dual_mesh_3(broken); } catch(const std::invalid_argument&) { refused = true; }
     PDM3_CHECK(refused);
   }
   PDM::Report report;
-  const CGAL::Polyhedral_dual_mesh_3<Epick> m(c3t3, PDM::Options(), &report);
+  const CGAL::Polyhedral_dual_mesh_3<Epick> m(c3t3, CGAL::parameters::report(report));
   typedef CGAL::Polyhedral_dual_mesh_3<Epick>::Face_index Face;
   // the power diagram (Mesh_3's weights, all 0 here: the Voronoi diagram) where it fits
   PDM3_CHECK(tets.point_weights.size() == tets.points.size() && report.orthocentres > tets.tetrahedra.size() * 9 / 10);
@@ -420,21 +451,64 @@ void test_from_mesh_3()
   PDM3_CHECK(power_cells > inner / 2 && concave_power == 0);
 }
 
+// A visitor that records the phases it is told of, as a model of PolyhedralDualMeshVisitor_3.
+struct Phase_recorder
+{
+  std::vector<std::string> phases;
+  void progress(const std::string& phase, double fraction)
+  {
+    PDM3_CHECK(fraction >= 0 && fraction <= 1);
+    if(phases.empty() || phases.back() != phase) phases.push_back(phase);
+  }
+};
+
+// Named parameters: the package's names chain with CGAL's in any order, each is read (the
+// cell size changes the mesh, the method its cuts, the report is filled), the visitor
+// is called, given by reference, and a chain of CGAL's names alone is taken too.
+void test_named_parameters()
+{
+  const PDM::Triangle_surface_3 s = surface("cavityClipped");
+  PDM::Report coarse, fine, uncut;
+  Phase_recorder recorder;
+  const PDM::Polyhedral_mesh_3 a =
+      PDM::polyhedral_dual_mesh_3(s, CGAL::parameters::target_cell_size(0.2).visitor(std::ref(recorder)).report(coarse));
+  const PDM::Polyhedral_mesh_3 b = PDM::polyhedral_dual_mesh_3(
+      s, CGAL::parameters::report(fine).number_of_threads(2).feature_angle(30).target_cell_size(0.1));
+  const PDM::Polyhedral_mesh_3 c = PDM::polyhedral_dual_mesh_3(
+      s, CGAL::parameters::target_cell_size(0.2).concave_edge_method(PDM::Concave_method::NONE).report(uncut));
+  PDM3_CHECK(coarse.cells == a.number_of_cells && fine.cells == b.number_of_cells && uncut.cells == c.number_of_cells);
+  PDM3_CHECK(b.number_of_cells > 4 * a.number_of_cells);
+  PDM3_CHECK(coarse.concave_edges == 1 && c.number_of_cells < a.number_of_cells);   // the cut adds cells
+  PDM3_CHECK(!recorder.phases.empty() && recorder.phases.front() == "classify");
+  std::cout << "named parameters: " << a.number_of_cells << " / " << b.number_of_cells << " / " << c.number_of_cells
+            << " cells; the visitor saw " << recorder.phases.size() << " phases\n";
+
+  Phase_recorder copied;     // a visitor given by value is the mesher's copy
+  const PDM::Polyhedral_mesh_3 d = PDM::polyhedral_dual_mesh_3(s, CGAL::parameters::visitor(copied));
+  PDM3_CHECK(copied.phases.empty() && d.number_of_cells > 0);
+  std::vector<Epick::Point_3> points;    // interior points as CGAL points
+  for(int i = 1; i < 4; ++i) points.emplace_back(0.25 * i, 0.25 * i, 0.5);
+  PDM::Report given;
+  const CGAL::Polyhedral_dual_mesh_3<Epick> m(surface("box"), CGAL::parameters::interior_points(points).target_cell_size(0.2).report(given));
+  PDM3_CHECK(given.sites > given.boundary_sites && m.number_of_cells() == given.cells);
+}
+
 int main(int argc, char** argv)
 {
   if(argc > 1) geometry = argv[1];
   const std::size_t inexact = test_box_clip<Epick>(true);
   const std::size_t exact = test_box_clip<Epeck>(false);
   PDM3_CHECK(inexact == exact);     // the same decisions with either kernel
-  test_tetrahedral_clip("box", {{0, 1, 0, -0.3}});
-  test_tetrahedral_clip("cavityClipped", {{0, 0, 1, -0.05}});
-  test_tetrahedral_clip("mergedPipes", {{0, 1, 0, 0}});
+  test_tetrahedral_clip("box", {{0, 1, 0, -0.3}}, false);
+  test_tetrahedral_clip("cavityClipped", {{0, 0, 1, -0.05}}, false);
+  test_tetrahedral_clip("mergedPipes", {{0, 1, 0, 0}}, true);
   test_half_model("box", {{0, 1, 0, -0.3}}, 0.3, 1.0);
   test_half_model("cavityClipped", {{0, 0, 1, -0.05}}, 0.042, 0.84);
   test_edge_cases();
   test_from_triangulation<Epick>();
   test_from_triangulation<Epeck>();
   test_from_mesh_3();
+  test_named_parameters();
   std::cout << "test_dual_mesh_class: all checks passed\n";
   return EXIT_SUCCESS;
 }

@@ -58,8 +58,7 @@ std::map<std::string, double> input_patch_areas(const PDM::Tetrahedral_mesh_3& t
 /// patch areas, one cell per vertex and region side.
 PDM::Polyhedral_mesh_3 check_dual(const PDM::Tetrahedral_mesh_3& t, double volume, PDM::Report& report)
 {
-  PDM::Options options;
-  const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(t, options, &report);
+  const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_3(t, CGAL::parameters::report(report));
   std::string problem;
   const bool valid = PDM::check_mesh_topology(m, problem);
   if(!valid) std::cerr << problem << "\n";
@@ -109,9 +108,8 @@ void test_shared_meshes(const fs::path& geometry, const fs::path& dir)
     std::cout << name << ": " << b.number_of_cells << " cells, " << r2.model_edges << " model edges, "
               << r2.cut_sites << " vertices cut along concave edges, " << r2.face_centroids << " dual edges bent\n";
     // the same mesh without the cuts: one cell per vertex and region side
-    PDM::Options no_cut;
-    no_cut.concave = PDM::Concave_method::NONE;
-    const PDM::Polyhedral_mesh_3 uncut = PDM::polyhedral_dual_mesh_3(gmsh, no_cut);
+    const PDM::Polyhedral_mesh_3 uncut =
+        PDM::polyhedral_dual_mesh_3(gmsh, CGAL::parameters::concave_edge_method(PDM::Concave_method::NONE));
     std::string why;
     PDM3_CHECK(PDM::check_mesh_topology(uncut, why));
     if(gmsh.region_names.size() == 1) PDM3_CHECK(uncut.number_of_cells == gmsh.points.size());
@@ -261,7 +259,7 @@ void test_pinched_cell(const fs::path& geometry)
   t.region_names.push_back("lonely");
   t.tetrahedron_region[std::size_t(it - t.tetrahedra.begin())] = t.region_names.size() - 1;
   try {
-    PDM::polyhedral_dual_mesh_3(t, PDM::Options());
+    PDM::polyhedral_dual_mesh_3(t);
     PDM3_CHECK(false);
   } catch(const std::runtime_error& e) {
     PDM3_CHECK(std::string(e.what()).find("not valid") != std::string::npos);
@@ -283,7 +281,7 @@ void expect_failure(const fs::path& path, const std::string& expected)
 void expect_dual_failure(const PDM::Tetrahedral_mesh_3& t, const std::string& expected)
 {
   try {
-    PDM::polyhedral_dual_mesh_3(t, PDM::Options());
+    PDM::polyhedral_dual_mesh_3(t);
   } catch(const std::invalid_argument& e) {
     if(std::string(e.what()).find(expected) == std::string::npos) std::cerr << "got: " << e.what() << "\n";
     PDM3_CHECK(std::string(e.what()).find(expected) != std::string::npos);

@@ -290,17 +290,19 @@ if [ $rc -eq 0 ] && grep -q 'patch sym area: 1$' "$tmp/clip.log" && [ "$(summary
 else
     fail "--clip: exit $rc"; show "$tmp/clip.log"
 fi
-# --clip-snap: octantCutSphere's tetrahedral dual clipped at x = 0.3 leaves a skewed
-# remnant; points within 0.003 of the plane count as on it: Mesh OK, patch type symmetry
-run clip_snap "$SHARED/geometry/octantCutSphere/octantCutSphere.mesh" -o "$tmp/clip_snap" --clip 1,0,0,-0.3 --clip-snap 0.003
-if [ $rc -ne 0 ] || ! grep -q 'symmetry;' "$tmp/clip_snap/constant/polyMesh/boundary"; then
-    fail "--clip-snap: exit $rc"; show "$tmp/clip_snap.log"
+# --clip of a tetrahedral mesh: its tetrahedra are clipped (points near the plane snapped
+# onto it, slid along the curved surface), so the dual's cells are whole: octantCutSphere
+# at x = 0.3 is Mesh OK, its cut a flat symmetryPlane
+run clip_tets "$SHARED/geometry/octantCutSphere/octantCutSphere.mesh" -o "$tmp/clip_tets" --clip 1,0,0,-0.3
+if [ $rc -ne 0 ] || ! grep -q 'symmetryPlane;' "$tmp/clip_tets/constant/polyMesh/boundary" \
+   || ! grep -q 'tetrahedra kept (.* cut).* points snapped onto the plane' "$tmp/clip_tets.log"; then
+    fail "--clip of a tetrahedral mesh: exit $rc"; show "$tmp/clip_tets.log"
 elif [ $have_foam = 0 ]; then
-    skip "--clip-snap: no checkMesh"
-elif "$SHARED/tools/foam-check.sh" --quick "$tmp/clip_snap" >"$tmp/clip_snap.check" 2>&1 && grep -q 'Mesh OK' "$tmp/clip_snap.check"; then
-    pass "--clip-snap 0.003: octantCutSphere's dual clipped at x = 0.3, Mesh OK, patch of type symmetry"
+    skip "--clip of a tetrahedral mesh: no checkMesh"
+elif "$SHARED/tools/foam-check.sh" --quick "$tmp/clip_tets" >"$tmp/clip_tets.check" 2>&1 && grep -q 'Mesh OK' "$tmp/clip_tets.check"; then
+    pass "--clip of a tetrahedral mesh: octantCutSphere's tetrahedra clipped at x = 0.3, their dual Mesh OK, patch symmetryPlane"
 else
-    fail "--clip-snap: checkMesh"; show "$tmp/clip_snap.check"
+    fail "--clip of a tetrahedral mesh: checkMesh"; show "$tmp/clip_tets.check"
 fi
 # a plane that keeps nothing of a tetrahedral mesh's dual (the mesh is clipped): refused
 run clip_nothing "$SHARED/geometry/mergedChecks/mergedChecks.mesh" -o "$tmp/clip_nothing" --clip 0,1,0,10

@@ -12,7 +12,9 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Tetrahedral_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/clip_tetrahedral_mesh.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/assemble_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/merge_cut_cells_3.h>
 
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
@@ -44,6 +46,10 @@ struct Clip_statistics
   std::size_t cap_faces = 0;       ///< faces of the new patch
   std::size_t split_faces = 0;     ///< faces crossed more than twice, split into triangles first
   std::size_t split_cells = 0;     ///< cells added where the plane cut a (non-convex) cell in separate pieces
+  std::size_t merged_cells = 0;    ///< cut cells merged into a neighbour, where `checkMesh` would reject one of their faces
+  /// `Polyhedral_dual_mesh_3::clip()` of a mesh with a tetrahedral primal: what the cut of the
+  /// tetrahedra did (the counts of cells above are then the dual's: kept, and fewer than before)
+  Tetrahedral_clip_statistics tetrahedra;
 };
 
 namespace internal {
@@ -490,17 +496,33 @@ into the triangles from its average point to its edges, OpenFOAM's own decomposi
 Cells, regions, the other patches and the face zones keep their order; the cells' volumes
 sum to the volume of the part of `mesh` on the kept side, and a convex cell stays convex.
 
+If `merge_rejected_cells`, a cut cell with a face that OpenFOAM's `checkMesh` would reject
+(a pyramid inside out, or skewness above 3.75; small pieces of non-convex cells next to
+their whole neighbours) is then merged into a neighbour of its region: across that face,
+or across its largest face where that face is on the boundary or in a face zone. The faces
+between the two go, no point moves (the volume and the patches stay as they are), the cell
+numbers after it shift down, and the merged cell need not be convex
+(`Clip_statistics::merged_cells`). A cut of convex cells that leaves no such face merges
+nothing.
+
 \throws std::runtime_error if the plane cuts a (non-convex) cell in several separate
 sections.
 */
 template <class Kernel>
 Polyhedral_mesh_3 clip_mesh(const Polyhedral_mesh_3& mesh, const typename Kernel::Plane_3& plane,
                             const std::string& patch_name = "symmetry", const std::string& patch_type = "symmetryPlane",
-                            Clip_statistics* statistics = nullptr, double snap = -1)
+                            Clip_statistics* statistics = nullptr, double snap = -1, bool merge_rejected_cells = true)
 {
   Clip_statistics stats;
   internal::Mesh_clipper<Kernel> clipper(mesh, plane, snap);
   Polyhedral_mesh_3 result = clipper.run(patch_name, patch_type, stats);
+  if(merge_rejected_cells) {
+    std::vector<char> cut(result.number_of_cells, 0);    // the cells with a face on the plane
+    for(const Polyhedral_mesh_3::Patch& p : result.patches)
+      if(p.name == patch_name)
+        for(std::size_t f = p.start; f < p.start + p.size; ++f) cut[result.owner[f]] = 1;
+    stats.merged_cells = internal::Cut_cell_merger(result, std::move(cut), 3.75).run();
+  }
   if(statistics != nullptr) *statistics = stats;
   return result;
 }

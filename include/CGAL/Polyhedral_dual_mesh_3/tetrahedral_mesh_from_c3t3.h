@@ -73,7 +73,7 @@ of `make_mesh_3()`), as the primal of the dual mesh (Algorithm I).
   triangulation is a regular one, and the dual is its power diagram where it fits.
 
 The complex's features (its edges and corners) are not read: the dual finds the model edges
-where the patch changes or the surface bends more than `Options::feature_angle`, which is
+where the patch changes or the surface bends more than `CGAL::parameters::feature_angle()`, which is
 where Mesh_3 protects its features.
 
 \tparam C3T3 a `Mesh_complex_3_in_triangulation_3`

@@ -25,7 +25,7 @@ namespace IO {
 \ingroup PkgPolyhedralDualMesh3IO
 \brief Reads points from a text file of one point per line, `x y z` (further columns,
 such as normals, are ignored; blank lines and lines starting with `#` are skipped), as
-`Options::points` takes them. The file is read at once and parsed in place. Returns
+`CGAL::parameters::interior_points()` takes them. The file is read at once and parsed in place. Returns
 false with `error` naming the file, and the line for a bad coordinate (missing, not a
 number, NaN or infinite), or saying that the file holds no point.
 */
