@@ -1,7 +1,7 @@
 // Benchmark: a user's Delaunay triangulation of N random points in a planar model, meshed
 // by polyhedral_dual_mesh_3(surface, dt): the copy adopted (only the boundary sample
 // inserted, the points too near the boundary removed), against the same points given as
-// Options::points (triangulated anew), in the same run. The dual must be the same.
+// CGAL::parameters::interior_points() (triangulated anew), in the same run. The dual must be the same.
 // usage: bench_given_triangulation SURFACE [--threads T] N [N...]
 #include <CGAL/polyhedral_dual_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>

@@ -1,6 +1,6 @@
 // Tests of polyhedral_dual_mesh_3(): validity of the meshes of the shared models and of
 // surfaces built here (voxel solids, a rotated L, a prism with an oblique notch), the
-// concave-edge cut, cospherical user points, the meaning of Options::size, bad input,
+// concave-edge cut, cospherical user points, the meaning of target_cell_size, bad input,
 // and (when checkMesh is installed) OpenFOAM's verdict on the written cases.
 //
 // Usage: test_dual_mesh [path/to/shared/geometry]
