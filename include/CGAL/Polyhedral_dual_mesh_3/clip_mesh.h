@@ -105,16 +105,7 @@ public:
     records_.clear();
 
     const std::vector<std::size_t> patch_of = face_patches(mesh_);
-    std::vector<std::size_t> zone_of(mesh_.faces.size(), no_index);
-    std::vector<char> flip_of(mesh_.faces.size(), 0);
-    std::vector<std::string> zone_names;
-    for(std::size_t z = 0; z < mesh_.face_zones.size(); ++z) {
-      zone_names.push_back(mesh_.face_zones[z].name);
-      for(std::size_t k = 0; k < mesh_.face_zones[z].faces.size(); ++k) {
-        zone_of[mesh_.face_zones[z].faces[k]] = z;
-        flip_of[mesh_.face_zones[z].faces[k]] = k < mesh_.face_zones[z].flip.size() ? mesh_.face_zones[z].flip[k] : 0;
-      }
-    }
+    const Face_zones_of_faces zones(mesh_);
 
     std::vector<Mesh_face_record>& records = records_;
     cell_faces_.assign(mesh_.number_of_cells, std::vector<Cell_face>());
@@ -153,8 +144,8 @@ public:
         if(nei != no_index) {
           note_cell_face(nei, piece, false, records.size());
           r.neighbour = new_cell[nei];
-          r.zone = zone_of[f];
-          r.flip = flip_of[f];
+          r.zone = zones.zone[f];
+          r.flip = zones.flip[f];
         }
         else r.patch = patch_of[f];
         records.push_back(r);
@@ -174,7 +165,7 @@ public:
         }
         stats.split_cells += split_cell(c, region);
       }
-    return assemble_mesh(points_, records, patches, zone_names, region.size(), region, mesh_.region_names, true);
+    return assemble_mesh(points_, records, patches, zones.names, region.size(), region, mesh_.region_names, true);
   }
 
 private:

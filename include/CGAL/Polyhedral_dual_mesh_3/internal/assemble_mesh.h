@@ -66,6 +66,27 @@ inline std::vector<std::size_t> face_patches(const Polyhedral_mesh_3& mesh)
   return patch;
 }
 
+/// The face zones of a mesh face by face: their names, each face's zone (`no_index`: none)
+/// and flip, as `Mesh_face_record` takes them.
+struct Face_zones_of_faces
+{
+  std::vector<std::string> names;
+  std::vector<std::size_t> zone;
+  std::vector<char> flip;
+
+  explicit Face_zones_of_faces(const Polyhedral_mesh_3& mesh) : zone(mesh.faces.size(), no_index), flip(mesh.faces.size(), 0)
+  {
+    for(std::size_t z = 0; z < mesh.face_zones.size(); ++z) {
+      const Polyhedral_mesh_3::Face_zone& fz = mesh.face_zones[z];
+      names.push_back(fz.name);
+      for(std::size_t k = 0; k < fz.faces.size(); ++k) {
+        zone[fz.faces[k]] = z;
+        flip[fz.faces[k]] = k < fz.flip.size() ? fz.flip[k] : 0;
+      }
+    }
+  }
+};
+
 /// Builds a `Polyhedral_mesh_3` from `records`: an internal face with owner > neighbour is
 /// reversed (its flip toggled); internal faces are ordered upper-triangular and boundary
 /// faces grouped in the order of `patches`, both keeping the order of `records` among

@@ -220,16 +220,7 @@ private:
         candidate[group[c]] = 1;
       }
     const std::vector<std::size_t> patch_of = face_patches(m_);
-    std::vector<std::string> zone_names;
-    std::vector<std::size_t> zone_of(m_.faces.size(), no_index);
-    std::vector<char> flip_of(m_.faces.size(), 0);
-    for(std::size_t z = 0; z < m_.face_zones.size(); ++z) {
-      zone_names.push_back(m_.face_zones[z].name);
-      for(std::size_t k = 0; k < m_.face_zones[z].faces.size(); ++k) {
-        zone_of[m_.face_zones[z].faces[k]] = z;
-        flip_of[m_.face_zones[z].faces[k]] = k < m_.face_zones[z].flip.size() ? m_.face_zones[z].flip[k] : 0;
-      }
-    }
+    const Face_zones_of_faces zones(m_);
     std::vector<Mesh_face_record> records;
     records.reserve(m_.faces.size());
     for(std::size_t f = 0; f < m_.faces.size(); ++f) {
@@ -238,14 +229,14 @@ private:
       if(internal(f)) {
         r.neighbour = group[m_.neighbour[f]];
         if(r.neighbour == r.owner) continue;
-        r.zone = zone_of[f];
-        r.flip = flip_of[f];
+        r.zone = zones.zone[f];
+        r.flip = zones.flip[f];
       }
       else r.patch = patch_of[f];
       r.points = m_.faces[f];
       records.push_back(std::move(r));
     }
-    m_ = assemble_mesh(m_.points, std::move(records), m_.patches, zone_names, regions.size(),
+    m_ = assemble_mesh(m_.points, std::move(records), m_.patches, zones.names, regions.size(),
                        m_.cell_region.empty() ? std::vector<int>() : regions, m_.region_names, false);
     candidate_ = std::move(candidate);
   }
