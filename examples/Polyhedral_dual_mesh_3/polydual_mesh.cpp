@@ -11,6 +11,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/IO/vtu.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Polyhedral_dual_mesh_3/make_baffles.h>
+#include <CGAL/Polyhedral_dual_mesh_3/mesh_with_prism_layers.h>
 #include <CGAL/Polyhedral_dual_mesh_3/split_regions.h>
 #include <CGAL/Real_timer.h>
 
@@ -69,6 +70,14 @@ const char* usage =
   "                          region attributes, else region0, region1, ...)\n"
   "  --concave cut|none      cut: cut-along-concave-edge, every cell convex (default);\n"
   "                          none: keep the concave cells at concave edges\n"
+  "  --layers N              N polygonal prism layers on the walls (default 0): the core is\n"
+  "                          meshed on the walls moved inward by the layers' thickness, its\n"
+  "                          boundary polygons extruded down to the walls (cellZone layers)\n"
+  "  --first-layer T         thickness of the layer on the wall (default: all the layers\n"
+  "                          together H/4)\n"
+  "  --growth R              each layer R times as thick as the one below (default 1.2)\n"
+  "  --layer-patches A,B,... the patches with layers (default: all but those named like\n"
+  "                          inlet, outlet, farfield or symmetry; the layers end against them)\n"
   "  --points FILE.xyz       points to use instead of the interior lattice (x y z per line);\n"
   "                          if some lie exactly on model faces or edges, those are the\n"
   "                          boundary sample too (planar pipeline; a lattice on a box gives\n"
@@ -134,6 +143,8 @@ struct Arguments
   bool clip_the_mesh = true;     // false once the surface is clipped (the half model meshed)
   std::vector<PDM::Triangle_surface_3::Region_seed> regions;
   Meshing options;
+  PDM::Prism_layer_parameters layers;   // --layers, --first-layer, --growth, --layer-patches
+  PDM::Prism_layer_statistics layer_statistics;
   bool binary = false, quiet = false, baffles = false, split_regions = false;
 };
 
@@ -214,6 +225,26 @@ Arguments parse(int argc, char** argv)
       else if(m == "general") a.options.pipeline = PDM::Pipeline::GENERAL;
       else if(m == "crust") a.options.pipeline = PDM::Pipeline::CRUST;
       else usage_error("--pipeline takes auto, planar, general or crust, got '" + m + "'");
+    }
+    else if(s == "--layers") {
+      const double n = number(s, value());
+      if(!(n >= 0) || n != std::floor(n) || n > 100) usage_error("--layers takes a whole number from 0 to 100");
+      a.layers.layers = std::size_t(n);
+    }
+    else if(s == "--first-layer") {
+      a.layers.first_thickness = number(s, value());
+      if(!(a.layers.first_thickness > 0)) usage_error("--first-layer takes a thickness > 0");
+    }
+    else if(s == "--growth") {
+      a.layers.growth = number(s, value());
+      if(!(a.layers.growth >= 1 && a.layers.growth <= 3)) usage_error("--growth takes a ratio from 1 to 3");
+    }
+    else if(s == "--layer-patches") {
+      a.layers.patches.clear();
+      std::stringstream list(value());
+      for(std::string name; std::getline(list, name, ',');)
+        if(!name.empty()) a.layers.patches.push_back(name);
+      if(a.layers.patches.empty()) usage_error("--layer-patches takes patch names separated by commas");
     }
     else if(s == "--points") a.points = value();
     else if(s == "--write-sites") { a.sites = value(); a.options.report_sites = true; }
@@ -345,6 +376,46 @@ PDM::Polyhedral_mesh_3 mesh_of(const Input& input, const Arguments& a, PDM::Repo
   return PDM::polyhedral_dual_mesh_3(input, np.visitor(Progress_printer()));
 }
 
+// The target cell size: --size, else the mesher's default.
+double target_size(const PDM::Triangle_surface_3& s, const Arguments& a)
+{
+  return a.options.size > 0 ? a.options.size : PDM::internal::default_size(s);
+}
+
+// The model meshed; with --layers, with prism layers on its walls (the paper's Procedure I).
+PDM::Polyhedral_mesh_3 mesh_of_model(const PDM::Triangle_surface_3& surface, Arguments& a, PDM::Report& report)
+{
+  if(a.layers.layers == 0) return mesh_of(surface, a, report);
+  PDM::Prism_layer_parameters p = a.layers;
+  p.feature_angle = a.options.feature_angle;
+  if(!a.quiet) {
+    const double t = p.first_thickness > 0 ? p.first_thickness : PDM::default_first_thickness(p, target_size(surface, a));
+    PDM::Prism_layer_parameters q = p;
+    q.first_thickness = t;
+    std::cerr << "prism layers: " << p.layers << " layers, the first " << t << " thick, " << PDM::total_layer_thickness(q)
+              << " in all; the core is meshed on the walls moved inward\n";
+  }
+  const Meshing& m = a.options;
+  const auto np = CGAL::parameters::target_cell_size(m.size).minimum_cell_size(m.min_size).feature_angle(m.feature_angle)
+                      .concave_edge_method(m.concave).meshing_pipeline(m.pipeline).interior_points(m.points)
+                      .number_of_threads(m.threads).report_site_points(m.report_sites).report(report);
+  if(a.quiet) return PDM::polyhedral_dual_mesh_with_prism_layers_3(surface, p, np, &a.layer_statistics);
+  return PDM::polyhedral_dual_mesh_with_prism_layers_3(surface, p, np.visitor(Progress_printer()), &a.layer_statistics);
+}
+
+void print_layers(std::ostream& os, const Arguments& a)
+{
+  const PDM::Prism_layer_statistics& s = a.layer_statistics;
+  os << "prism layers: " << s.layer_cells << " cells (cellZone layers) on " << s.wall_faces << " wall faces ("
+     << s.wall_triangles << " wall triangles, core: " << (s.planar_core ? "planar pipeline" : "dual of a TetGen mesh")
+     << "); coverage";
+  for(std::size_t i = 0; i < s.patch_names.size(); ++i) os << " " << s.patch_names[i] << " " << 100 * s.coverage[i] << "%";
+  os << "\n  first layer thickness min " << s.min_first_thickness << " mean " << s.mean_first_thickness << " max "
+     << s.max_first_thickness << "; " << s.shrunk_faces << " faces thinner than 95% of it";
+  if(s.shrunk_faces) os << " (down to " << 100 * s.smallest_shrink << "%)";
+  os << "; max aspect ratio " << s.max_aspect_ratio << "\n";
+}
+
 // --clip on a surface: the half model is meshed, its cut a model face in the patch
 // --clip-patch, so its cells conform to the plane. A surface that PMP cannot clip (several
 // regions, internal surfaces) is meshed whole and its mesh clipped. False: nothing is left.
@@ -398,7 +469,7 @@ int mesh_surface(Arguments& a, PDM::Triangle_surface_3& surface, PDM::Polyhedral
   time_read = clock.time();
   try {
     check_size(surface, a.options.size);
-    mesh = mesh_of(surface, a, report);
+    mesh = mesh_of_model(surface, a, report);
   } catch(const std::invalid_argument& e) {
     std::cerr << "polydual_mesh: " << e.what() << "\n";
     return 1;
@@ -553,6 +624,8 @@ int run(int argc, char** argv)
   PDM::Polyhedral_mesh_3 mesh;
   PDM::Report report;
   const bool tet_input = a.inputs.size() == 1 && PDM::IO::is_tetrahedral_mesh_file(a.inputs[0]);
+  if(tet_input && a.layers.layers > 0)
+    usage_error("--layers needs a surface (the core is meshed on the walls moved inward), not a tetrahedral mesh");
   const int status = tet_input ? dual_of_tetrahedral_mesh(a, tets, mesh, report, time_read)
                                : mesh_surface(a, surface, mesh, report, time_read);
   if(status != 0) return status;
@@ -566,7 +639,7 @@ int run(int argc, char** argv)
               << "); meshing again with --pipeline crust\n";
     try {
       a.options.pipeline = PDM::Pipeline::CRUST;
-      mesh = mesh_of(surface, a, report);
+      mesh = mesh_of_model(surface, a, report);
     } catch(const std::exception& e) {
       std::cerr << "\npolydual_mesh: meshing failed: " << e.what() << "\n";
       return 3;
@@ -658,6 +731,7 @@ int run(int argc, char** argv)
               << " s, quality " << time_quality << (a.options.threads == 1 ? " s" : " s (while writing)") << ", total "
               << total.time() << " s\n";
     PDM::print_mesh_quality(std::cout, q, mesh);
+    if(a.layers.layers > 0 && !tet_input) print_layers(std::cout, a);
     if(a.split_regions) print_regions(std::cout, regions);
   }
   if(!a.sites.empty() && !write_sites(a.sites, report.site_points, error)) {

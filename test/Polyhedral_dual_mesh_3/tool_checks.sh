@@ -320,6 +320,26 @@ else
     fail "--clip: bad planes: exit $rc"; show "$tmp/clip_zero.log"; show "$tmp/clip_short.log"
 fi
 
+# --layers: polygonal prism layers on mergedPipes' walls (not on inlet and outlet), cellZone
+# layers, Mesh OK; a model of two regions is refused by name, nothing written
+run layers "$SHARED/geometry/mergedPipes/mergedPipes.stl" -o "$tmp/layers" --layers 5 --first-layer 0.004
+if [ $rc -ne 0 ] || ! grep -q '^layers$' "$tmp/layers/constant/polyMesh/cellZones" \
+   || ! grep -q 'prism layers: .* cells (cellZone layers) .* coverage branch 100% walls 100%' "$tmp/layers.log"; then
+    fail "--layers: exit $rc"; show "$tmp/layers.log"
+elif [ $have_foam = 0 ]; then
+    skip "--layers: no checkMesh"
+elif "$SHARED/tools/foam-check.sh" --quick "$tmp/layers" >"$tmp/layers.check" 2>&1 && grep -q 'Mesh OK' "$tmp/layers.check"; then
+    pass "--layers 5: mergedPipes with prism layers on branch and walls, cellZone layers, Mesh OK"
+else
+    fail "--layers: checkMesh"; show "$tmp/layers.check"
+fi
+run layers_regions "$SHARED/geometry/mergedChecks/mergedChecks.stl" -o "$tmp/layers_regions" --layers 5
+if [ $rc -eq 1 ] && grep -q 'several regions' "$tmp/layers_regions.log" && [ ! -e "$tmp/layers_regions" ]; then
+    pass "--layers: a model of two regions is refused (exit 1), nothing written"
+else
+    fail "--layers on two regions: exit $rc"; show "$tmp/layers_regions.log"
+fi
+
 # --region: the cellZone takes the name of the region holding the point
 run region "$SHARED/geometry/mergedChecks/mergedChecks.stl" -o "$tmp/region" --size 0.25 \
     --region inner=0.5,0.5,0.5 --region outer=2.5,1.5,0.5 --quiet

@@ -31,6 +31,7 @@ namespace Polyhedral_dual_meshes_3 {
 - boundary faces follow, grouped by patch: patch `p` holds faces
   `patches[p].start` to `patches[p].start + patches[p].size - 1`;
 - `cell_region[c]` is the region of cell `c`, an index into `region_names`;
+- `cell_zones` are further named sets of cells (the prism layers' `layers`);
 - `face_zones` name the internal faces that lie on an internal surface of the
   input (OpenFOAM faceZones); `flip[k]` is 1 when face `faces[k]` points against
   the input triangles' orientation.
@@ -65,8 +66,16 @@ struct Polyhedral_mesh_3
     std::vector<char> flip;          ///< `flip[k]` is 1 when face `faces[k]` points against the input triangles
   };
 
+  /// A further cell zone (OpenFOAM cellZone) beside those of the regions, e.g. the prism layers.
+  struct Cell_zone
+  {
+    std::string name;                ///< the zone's name
+    std::vector<std::size_t> cells;  ///< the zone's cells
+  };
+
   std::vector<Patch> patches;
   std::vector<Face_zone> face_zones;
+  std::vector<Cell_zone> cell_zones;   ///< written after one zone per region (those only if there are several)
   std::size_t number_of_cells = 0;
   std::vector<int> cell_region;
   std::vector<std::string> region_names;

@@ -99,8 +99,10 @@ inline Polyhedral_mesh_3 make_baffles(const Polyhedral_mesh_3& mesh)
     else r.patch = patch_of[f];
     records.push_back(r);
   }
-  return internal::assemble_mesh(mesh.points, records, patches, std::vector<std::string>(), mesh.number_of_cells,
-                                 mesh.cell_region, mesh.region_names, false);
+  Polyhedral_mesh_3 baffled = internal::assemble_mesh(mesh.points, records, patches, std::vector<std::string>(),
+                                                      mesh.number_of_cells, mesh.cell_region, mesh.region_names, false);
+  baffled.cell_zones = mesh.cell_zones;   // the same cells
+  return baffled;
 }
 
 } // namespace Polyhedral_dual_meshes_3

@@ -146,6 +146,13 @@ inline std::vector<Polyhedral_mesh_3> split_regions(const Polyhedral_mesh_3& mes
     result.push_back(internal::assemble_mesh(mesh.points, records, patches, zone_names, cells_in[r],
                                              std::vector<int>(cells_in[r], 0), std::vector<std::string>(1, name),
                                              true));
+    for(const Polyhedral_mesh_3::Cell_zone& z : mesh.cell_zones) {   // each zone's cells of this region
+      Polyhedral_mesh_3::Cell_zone part;
+      part.name = z.name;
+      for(std::size_t c : z.cells)
+        if(region(c) == r) part.cells.push_back(new_cell[c]);
+      if(!part.cells.empty()) result.back().cell_zones.push_back(part);
+    }
   }
   return result;
 }

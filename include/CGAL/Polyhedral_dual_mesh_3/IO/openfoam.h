@@ -190,17 +190,18 @@ inline void write_boundary(std::ostream& os, const Polyhedral_mesh_3& mesh)
 
 inline void write_cell_zones(std::ostream& os, const Polyhedral_mesh_3& mesh)
 {
-  std::vector<std::vector<std::size_t> > cells(mesh.region_names.size());
-  for(std::size_t c = 0; c < mesh.cell_region.size(); ++c)
+  const bool regions = mesh.region_names.size() > 1;
+  std::vector<std::vector<std::size_t> > cells(regions ? mesh.region_names.size() : 0);
+  for(std::size_t c = 0; regions && c < mesh.cell_region.size(); ++c)
     cells[std::size_t(mesh.cell_region[c])].push_back(c);
-  os << mesh.region_names.size() << "\n(\n";
-  for(std::size_t r = 0; r < mesh.region_names.size(); ++r)
-  {
-    os << mesh.region_names[r] << "\n{\n    type cellZone;\ncellLabels      List<label> "
-       << cells[r].size() << "\n(\n";
-    for(std::size_t c : cells[r]) os << c << "\n";
+  auto zone = [&](const std::string& name, const std::vector<std::size_t>& labels) {
+    os << name << "\n{\n    type cellZone;\ncellLabels      List<label> " << labels.size() << "\n(\n";
+    for(std::size_t c : labels) os << c << "\n";
     os << ")\n;\n}\n\n";
-  }
+  };
+  os << cells.size() + mesh.cell_zones.size() << "\n(\n";
+  for(std::size_t r = 0; r < cells.size(); ++r) zone(mesh.region_names[r], cells[r]);
+  for(const Polyhedral_mesh_3::Cell_zone& z : mesh.cell_zones) zone(z.name, z.cells);
   os << ")";
 }
 
@@ -294,7 +295,7 @@ inline bool write_poly_mesh(const std::filesystem::path& dir, const Polyhedral_m
                          [&](std::ostream& os) { write_labels(os, mesh.neighbour, binary); }, error)
       && write_foam_file(dir / "boundary", foam_header("polyBoundaryMesh", loc, "boundary", false),
                          [&](std::ostream& os) { write_boundary(os, mesh); }, error)
-      && (mesh.region_names.size() <= 1
+      && ((mesh.region_names.size() <= 1 && mesh.cell_zones.empty())
           || write_foam_file(dir / "cellZones", foam_header("regIOobject", loc, "cellZones", false),
                              [&](std::ostream& os) { write_cell_zones(os, mesh); }, error))
       && (mesh.face_zones.empty()

@@ -15,10 +15,7 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
-#ifndef TETLIBRARY
-#define TETLIBRARY      // tetgen.h's library interface (Debian: libtet1.5-dev, link -ltet)
-#endif
-#include <tetgen.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/tetgen_surface_3.h>
 
 #include <algorithm>
 #include <array>
@@ -147,23 +144,7 @@ private:
   void tetrahedralize_surface()
   {
     tetgenio in;
-    in.firstnumber = 0;
-    in.numberofpoints = int(surface_.points.size());
-    in.pointlist = new REAL[3 * surface_.points.size()];
-    for(std::size_t i = 0; i < surface_.points.size(); ++i)
-      for(int k = 0; k < 3; ++k) in.pointlist[3 * i + k] = surface_.points[i][k];
-    in.numberoffacets = int(surface_.triangles.size());
-    in.facetlist = new tetgenio::facet[surface_.triangles.size()];
-    for(std::size_t t = 0; t < surface_.triangles.size(); ++t) {
-      tetgenio::facet& f = in.facetlist[t];
-      tetgenio::init(&f);
-      f.numberofpolygons = 1;
-      f.polygonlist = new tetgenio::polygon[1];
-      tetgenio::init(&f.polygonlist[0]);
-      f.polygonlist[0].numberofvertices = 3;
-      f.polygonlist[0].vertexlist = new int[3];
-      for(int k = 0; k < 3; ++k) f.polygonlist[0].vertexlist[k] = int(surface_.triangles[t][k]);
-    }
+    tetgen_input(surface_, in);
     // quality tets (radius-edge ratio 2, Steiner points inside only) keep the pieces
     // few and the tets' boxes tight; without quality if TetGen cannot (into a fresh
     // output: a failed run may have filled part of the first one)
