@@ -80,10 +80,11 @@ set(PDM3_EXAMPLE_ARGS_dual_of_surface "@GEOMETRY@/cavityClipped/cavityClipped.st
 set(PDM3_EXAMPLE_ARGS_curved_and_regions "@GEOMETRY@/mergedChecks/mergedChecks.stl;0.25")
 set(PDM3_EXAMPLE_ARGS_half_model "@GEOMETRY@/box/box.mesh;0;1;0;-0.5")
 set(PDM3_EXAMPLE_ARGS_dual_of_mesh_3 "@GEOMETRY@/external/fandisk.off;0.1")
+set(PDM3_EXAMPLE_ARGS_prism_layers "@GEOMETRY@/cavityClipped/cavityClipped.stl;5;0.002;1.2")
 
 # The programs named in the manual, each only if its source exists yet ...
 set(PDM3_NAMED_EXAMPLES polydual_mesh.cpp dual_of_surface.cpp curved_and_regions.cpp half_model.cpp
-    dual_of_mesh_3.cpp)
+    dual_of_mesh_3.cpp prism_layers.cpp)
 foreach(src IN LISTS PDM3_NAMED_EXAMPLES)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${src}")
     pdm3_add_example("${src}")
