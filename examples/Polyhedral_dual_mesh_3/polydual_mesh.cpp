@@ -274,6 +274,8 @@ Arguments parse(int argc, char** argv)
   if(a.format != "openfoam" && a.format != "vtu" && a.format != "openfoam,vtu" && a.format != "vtu,openfoam")
     usage_error("--format takes openfoam, vtu or openfoam,vtu");
   if(a.options.size < 0) usage_error("--size must be positive");
+  if(a.layers.layers > 0 && !a.points.empty())
+    usage_error("--layers and --points: the core is meshed on the walls moved inward, where given points do not fit");
   return a;
 }
 
