@@ -112,7 +112,7 @@ if(BUILD_TESTING)
   add_subdirectory(test/Polyhedral_dual_mesh_3)
   # one target for the unit tests alone, built in parallel (the top-level Makefile builds
   # the targets named on its command line one after the other): scripts/sanitize.sh
-  add_custom_target(unit_tests DEPENDS test_io_and_quality test_tetrahedral_dual test_dual_mesh)
+  add_custom_target(unit_tests DEPENDS test_io_and_quality test_tetrahedral_dual test_dual_mesh test_prism_layers)
 endif()
 
 # ----------------------------------------------------------------------------

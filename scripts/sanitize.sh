@@ -17,7 +17,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=0"
 export PDM3_SMALL=1
 geometry="$(pwd)/../shared/geometry"
 status=0
-for t in test_io_and_quality test_tetrahedral_dual test_dual_mesh; do
+for t in test_io_and_quality test_tetrahedral_dual test_dual_mesh test_prism_layers; do
     log="build-sanitize/$t.log"
     rc=0
     build-sanitize/bin/$t "$geometry" >"$log" 2>&1 || rc=$?
