@@ -366,16 +366,24 @@ struct Progress_printer
   }
 };
 
-// The mesh of `input` (a surface or a tetrahedral mesh) with the command line's settings.
-template <class Input>
-PDM::Polyhedral_mesh_3 mesh_of(const Input& input, const Arguments& a, PDM::Report& report)
+// `mesh(np)` with the command line's settings as named parameters, the progress printed
+// through the visitor unless --quiet.
+template <class Mesh>
+PDM::Polyhedral_mesh_3 with_meshing_parameters(const Arguments& a, PDM::Report& report, Mesh mesh)
 {
   const Meshing& m = a.options;
   const auto np = CGAL::parameters::target_cell_size(m.size).minimum_cell_size(m.min_size).feature_angle(m.feature_angle)
                       .concave_edge_method(m.concave).meshing_pipeline(m.pipeline).interior_points(m.points)
                       .number_of_threads(m.threads).report_site_points(m.report_sites).report(report);
-  if(a.quiet) return PDM::polyhedral_dual_mesh_3(input, np);
-  return PDM::polyhedral_dual_mesh_3(input, np.visitor(Progress_printer()));
+  if(a.quiet) return mesh(np);
+  return mesh(np.visitor(Progress_printer()));
+}
+
+// The mesh of `input` (a surface or a tetrahedral mesh) with the command line's settings.
+template <class Input>
+PDM::Polyhedral_mesh_3 mesh_of(const Input& input, const Arguments& a, PDM::Report& report)
+{
+  return with_meshing_parameters(a, report, [&](const auto& np) { return PDM::polyhedral_dual_mesh_3(input, np); });
 }
 
 // The target cell size: --size, else the mesher's default.
@@ -397,12 +405,9 @@ PDM::Polyhedral_mesh_3 mesh_of_model(const PDM::Triangle_surface_3& surface, Arg
     std::cerr << "prism layers: " << p.layers << " layers, the first " << t << " thick, " << PDM::total_layer_thickness(q)
               << " in all; the core is meshed on the walls moved inward\n";
   }
-  const Meshing& m = a.options;
-  const auto np = CGAL::parameters::target_cell_size(m.size).minimum_cell_size(m.min_size).feature_angle(m.feature_angle)
-                      .concave_edge_method(m.concave).meshing_pipeline(m.pipeline).interior_points(m.points)
-                      .number_of_threads(m.threads).report_site_points(m.report_sites).report(report);
-  if(a.quiet) return PDM::polyhedral_dual_mesh_with_prism_layers_3(surface, p, np, &a.layer_statistics);
-  return PDM::polyhedral_dual_mesh_with_prism_layers_3(surface, p, np.visitor(Progress_printer()), &a.layer_statistics);
+  return with_meshing_parameters(a, report, [&](const auto& np) {
+    return PDM::polyhedral_dual_mesh_with_prism_layers_3(surface, p, np, &a.layer_statistics);
+  });
 }
 
 void print_layers(std::ostream& os, const Arguments& a)

@@ -68,20 +68,21 @@ struct Prism_layer_statistics
   bool planar_core = false;              ///< the core is the planar pipeline's (else the dual of a TetGen mesh)
 };
 
-/// The first layer's thickness that makes the layers together a quarter of the cell size `h`.
-inline double default_first_thickness(const Prism_layer_parameters& p, double h)
-{
-  double sum = 0, t = 1;
-  for(std::size_t k = 0; k < p.layers; ++k, t *= p.growth) sum += t;
-  return sum > 0 ? 0.25 * h / sum : 0;
-}
-
 /// The thickness of all the layers together.
 inline double total_layer_thickness(const Prism_layer_parameters& p)
 {
   double total = 0, t = p.first_thickness;
   for(std::size_t k = 0; k < p.layers; ++k, t *= p.growth) total += t;
   return total;
+}
+
+/// The first layer's thickness that makes the layers together a quarter of the cell size `h`.
+inline double default_first_thickness(const Prism_layer_parameters& p, double h)
+{
+  Prism_layer_parameters unit = p;
+  unit.first_thickness = 1;
+  const double sum = total_layer_thickness(unit);
+  return sum > 0 ? 0.25 * h / sum : 0;
 }
 
 /// Whether a patch named `name` gets layers unless the patches are named: not an inlet,
@@ -367,6 +368,44 @@ inline double first_layer_thickness(const Polyhedral_mesh_3& m, const Mesh_geome
   return 0;
 }
 
+/// The layers' measures on the mesh `mesh` with layers (its cells from `core_cells` on, in
+/// columns of `p.layers`): the first layer over every wall face, the coverage of the
+/// layered patches (`patch_layered`, one flag per patch).
+inline void measure_layers(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, const Faces_of_cells& of,
+                           std::size_t nc, const std::vector<char>& patch_layered, const Prism_layer_parameters& p,
+                           Prism_layer_statistics& s)
+{
+  const std::size_t n = p.layers, cells = mesh.number_of_cells;
+  s.layer_cells = cells - nc;
+  s.wall_faces = 0;
+  double sum = 0;
+  s.min_first_thickness = -1;
+  std::vector<double> covered(mesh.patches.size(), 0), area(mesh.patches.size(), 0);
+  for(std::size_t q = 0; q < mesh.patches.size(); ++q)
+    for(std::size_t f = mesh.patches[q].start; f < mesh.patches[q].start + mesh.patches[q].size; ++f) {
+      const double a = norm(g.face_areas[f]);
+      area[q] += a;
+      const std::size_t c = mesh.owner[f];
+      if(!patch_layered[q] || c < nc) continue;   // only the walls' faces under the layers
+      covered[q] += a;
+      const double t = first_layer_thickness(mesh, g, of, f, c, nc, n);
+      ++s.wall_faces;
+      sum += t;
+      s.min_first_thickness = s.min_first_thickness < 0 ? t : std::min(s.min_first_thickness, t);
+      s.max_first_thickness = std::max(s.max_first_thickness, t);
+      s.max_aspect_ratio = std::max(s.max_aspect_ratio, std::sqrt(a) / t);
+      if(t < 0.95 * p.first_thickness) { ++s.shrunk_faces; s.smallest_shrink = std::min(s.smallest_shrink, t / p.first_thickness); }
+    }
+  s.mean_first_thickness = s.wall_faces ? sum / double(s.wall_faces) : 0;
+  s.patch_names.clear();
+  s.coverage.clear();
+  for(std::size_t q = 0; q < mesh.patches.size(); ++q)
+    if(q < patch_layered.size() && patch_layered[q]) {
+      s.patch_names.push_back(mesh.patches[q].name);
+      s.coverage.push_back(area[q] > 0 ? covered[q] / area[q] : 0);
+    }
+}
+
 } // namespace internal
 
 /*!
@@ -505,37 +544,7 @@ inline Polyhedral_mesh_3 add_prism_layers(const Polyhedral_mesh_3& core, const T
   if(inverted > 0)
     throw std::runtime_error("prism layers: " + std::to_string(inverted) + " layer cells would be inverted "
                              "(the walls bend faster than the layers allow)");
-  if(stats) {
-    Prism_layer_statistics& s = *stats;
-    s.layer_cells = cells - nc;
-    s.wall_faces = 0;
-    double sum = 0;
-    s.min_first_thickness = -1;
-    std::vector<double> covered(mesh.patches.size(), 0), area(mesh.patches.size(), 0);
-    for(std::size_t q = 0; q < mesh.patches.size(); ++q)
-      for(std::size_t f = mesh.patches[q].start; f < mesh.patches[q].start + mesh.patches[q].size; ++f) {
-        const double a = norm(g.face_areas[f]);
-        area[q] += a;
-        const std::size_t c = mesh.owner[f];
-        if(!patch_layered[q] || c < nc) continue;   // only the walls' faces under the layers
-        covered[q] += a;
-        const double t = first_layer_thickness(mesh, g, of, f, c, nc, n);
-        ++s.wall_faces;
-        sum += t;
-        s.min_first_thickness = s.min_first_thickness < 0 ? t : std::min(s.min_first_thickness, t);
-        s.max_first_thickness = std::max(s.max_first_thickness, t);
-        s.max_aspect_ratio = std::max(s.max_aspect_ratio, std::sqrt(a) / t);
-        if(t < 0.95 * p.first_thickness) { ++s.shrunk_faces; s.smallest_shrink = std::min(s.smallest_shrink, t / p.first_thickness); }
-      }
-    s.mean_first_thickness = s.wall_faces ? sum / double(s.wall_faces) : 0;
-    s.patch_names.clear();
-    s.coverage.clear();
-    for(std::size_t q = 0; q < mesh.patches.size(); ++q)
-      if(q < patch_layered.size() && patch_layered[q]) {
-        s.patch_names.push_back(mesh.patches[q].name);
-        s.coverage.push_back(area[q] > 0 ? covered[q] / area[q] : 0);
-      }
-  }
+  if(stats) measure_layers(mesh, g, of, nc, patch_layered, p, *stats);
   return mesh;
 }
 
