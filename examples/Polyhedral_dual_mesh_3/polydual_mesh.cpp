@@ -68,7 +68,9 @@ const char* usage =
   "                          tetrahedralization (exact volumes on flat multi-region models)\n"
   "  --region NAME=x,y,z     name the region containing the point (repeatable; else .smesh\n"
   "                          region attributes, else region0, region1, ...)\n"
-  "  --concave cut|none      cut: cut-along-concave-edge, every cell convex (default);\n"
+  "  --concave cut|cone|none cut: cut-along-concave-edge, every cell convex (default);\n"
+  "                          cone: conical decomposition, every cut cell split into cones\n"
+  "                          from its concave vertex (planar pipeline);\n"
   "                          none: keep the concave cells at concave edges\n"
   "  --layers N              N polygonal prism layers on the walls (default 0): the core is\n"
   "                          meshed on the walls moved inward by the layers' thickness, its\n"
@@ -216,7 +218,8 @@ Arguments parse(int argc, char** argv)
       const std::string m = value();
       if(m == "cut") a.options.concave = PDM::Concave_method::CUT;
       else if(m == "none") a.options.concave = PDM::Concave_method::NONE;
-      else usage_error("--concave takes cut or none (cone and insert are not implemented yet), got '" + m + "'");
+      else if(m == "cone") a.options.concave = PDM::Concave_method::CONE;
+      else usage_error("--concave takes cut, cone or none (insert is not implemented yet), got '" + m + "'");
     }
     else if(s == "--pipeline") {
       const std::string m = value();
@@ -737,6 +740,11 @@ int run(int argc, char** argv)
               << ", release " << report.time_release << " s, check " << time_check << " s, write " << time_write
               << " s, quality " << time_quality << (a.options.threads == 1 ? " s" : " s (while writing)") << ", total "
               << total.time() << " s\n";
+    if(report.decomposed_cells > 0)
+      std::cerr << "conical decomposition: " << report.decomposed_cells << " cut cells split into " << report.cone_cells
+                << " cones" << (report.undecomposed_sites ? ", " + std::to_string(report.undecomposed_sites)
+                                + " cut sites left cut (their site is inside no edge of their pieces)" : std::string())
+                << "\n";
     PDM::print_mesh_quality(std::cout, q, mesh);
     if(a.layers.layers > 0 && !tet_input) print_layers(std::cout, a);
     if(a.split_regions) print_regions(std::cout, regions);
@@ -748,7 +756,8 @@ int run(int argc, char** argv)
   std::cout << "polydual_mesh: " << a.output << ": cells=" << q.cells << " faces=" << q.faces << " points=" << q.points
             << " maxNonOrtho=" << q.max_non_orthogonality << " maxSkewness=" << q.max_skewness
             << " concaveCells=" << q.concave_cells << " volumeError="
-            << (v > 0 ? std::to_string(std::abs(q.total_volume - v) / v) : std::string("n/a")) << "\n";
+            << (v > 0 ? std::to_string(std::abs(q.total_volume - v) / v) : std::string("n/a"))
+            << " minRelativeVolume=" << q.min_relative_volume << "\n";
   return 0;
 }
 

@@ -352,8 +352,9 @@ public:
   }
 
   /// Takes the dual of the primal again with the concave-edge method `method`
-  /// (`Concave_method::CUT`: every cell at a concave model edge is cut along it; `NONE`:
-  /// the raw dual), then applies the clips made so far. The concave-edge treatment is part
+  /// (`Concave_method::CUT`: every cell at a concave model edge is cut along it; `CONE`:
+  /// the cut cells further split into cones from their concave vertex, planar pipeline;
+  /// `NONE`: the raw dual), then applies the clips made so far. The concave-edge treatment is part
   /// of the construction of the dual (its cuts are decided on the primal), so a mesh made
   /// from OpenFOAM arrays has no primal to take it from.
   /// \throws std::invalid_argument if the mesh was made from arrays

@@ -15,6 +15,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/parameters.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/collapse_skewed_faces_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/cone_decomposition_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/corner_decomposition_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/crust_dual_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/crust_filter_3.h>
@@ -54,6 +55,11 @@ struct Report
   std::size_t model_faces = 0, model_edges = 0, concave_edges = 0, model_vertices = 0;
   std::size_t sites = 0, boundary_sites = 0, tetrahedra = 0, cells = 0, t_vertices = 0, empty_cells = 0;
   std::size_t regions = 1, background_tetrahedra = 0, cut_sites = 0;
+  /// `Concave_method::CONE`: the cut cells split into cones, and the cones they became
+  std::size_t decomposed_cells = 0, cone_cells = 0;
+  /// `Concave_method::CONE`: cut sites whose cells stay cut, not cones (their site is not
+  /// inside every piece's faces as the decomposition needs it)
+  std::size_t undecomposed_sites = 0;
   std::size_t flattened_faces = 0;  ///< general pipeline and tetrahedral duals: rejected faces flattened onto a line
   double finest_size = 0;           ///< general and crust pipelines: the smallest spacing the sizing field asks for
   std::size_t balls = 0;            ///< crust pipeline: surface balls
@@ -222,6 +228,19 @@ struct Given_triangulation
   std::array<double, 3> offset{{0, 0, 0}};
 };
 
+// Concave_method::CONE: each split site's pieces decomposed into cones from its apex.
+inline Polyhedral_mesh_3 decompose_split_sites(Polyhedral_mesh_3 mesh, const std::vector<Split_site>& split, Report& r)
+{
+  std::size_t skipped = 0;
+  const std::vector<Cone_group> groups = cone_groups(mesh, split, skipped);
+  Cone_statistics stats;
+  Polyhedral_mesh_3 out = Cone_decomposer_3(mesh, groups)(&stats);
+  r.decomposed_cells = stats.decomposed_cells;
+  r.cone_cells = stats.cone_cells;
+  r.undecomposed_sites = skipped + stats.kept_groups;
+  return out;
+}
+
 template <class EK>
 Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Options& options, double h,
                                   Domain_3<EK>& domain, Report& r, Real_timer& timer,
@@ -280,9 +299,12 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   progress("assemble", 0);
   r.tetrahedra = builder.triangulation().number_of_finite_cells();
   report_site_points(builder.triangulation(), options, r);
+  const bool cones = options.concave == Concave_method::CONE;
+  const std::vector<Split_site> split = cones ? builder.split_sites() : std::vector<Split_site>();
   builder.release_triangulation();
   std::vector<std::vector<Cone<EK> > >().swap(pieces);
   Polyhedral_mesh_3 mesh = builder.assemble_once(surface.patch_names);
+  if(cones) mesh = decompose_split_sites(std::move(mesh), split, r);
   mesh.region_names = {"region0"};
   for(const auto& seed : surface.region_seeds) {      // one region: the seeds name it
     if(!queries.is_inside(Surface_queries::Point_3(seed.point[0], seed.point[1], seed.point[2])))
@@ -621,6 +643,9 @@ Polyhedral_mesh_3 mesh_in_place(const Triangle_surface_3& surface, const Options
     }
     if(planar) mesh = planar_pipeline<EK>(surface, options, h, domain, r, timer, given);
   }
+  if(!planar && options.pipeline == Pipeline::GENERAL && options.concave == Concave_method::CONE)
+    throw std::invalid_argument("the conical decomposition (Concave_method::CONE) is made in the planar pipeline: "
+                                "the general pipeline cuts its concave cells (CUT) or keeps them (NONE)");
   if(!planar && options.pipeline == Pipeline::GENERAL) mesh = general_pipeline<EK>(surface, options, h, r, timer);
   else if(!planar) mesh = crust_pipeline<EK>(surface, options, h, r, timer);
   r.time_release = timer.time();
@@ -808,6 +833,9 @@ inline Polyhedral_mesh_3 tetrahedral_dual_mesh(const Tetrahedral_mesh_3& tets, c
   Report r;
   Real_timer timer;
   timer.start();
+  if(options.concave == Concave_method::CONE)
+    throw std::invalid_argument("the conical decomposition (Concave_method::CONE) is made in the planar pipeline: "
+                                "the dual of a tetrahedral mesh cuts its concave cells (CUT) or keeps them (NONE)");
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
   progress("classify", 0);
   const internal::Tetrahedral_mesh_topology_3 topology(tets, options.feature_angle, options.concave == Concave_method::CUT);

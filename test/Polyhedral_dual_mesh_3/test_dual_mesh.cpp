@@ -1294,6 +1294,42 @@ int main(int argc, char** argv)
       return require(st, describe(st) + ", concave model edges " + std::to_string(r.concave_edges));
     });
 
+  // (5a) the conical decomposition (Algorithm III): every cut cell split into cones from
+  // its concave vertex; the cones convex, the mesh closed and conforming, its volume the
+  // model's; cells with one concave edge (rotatedL, notchPrism, cavityClipped), a vertex
+  // of two concave edges and a convex one (barOnWall) and of three (octantRemovedCube)
+  const PDM::Triangle_surface_3 bar_on_wall = voxel_solid({{{0, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}, {{0, 1, 1}}, {{1, 0, 0}}}, 0.5);
+  std::vector<Built> cone_models = {Built{"octantRemovedCube", &octant, 0.1, 3}, Built{"barOnWall", &bar_on_wall, 0.1, 2},
+                                    Built{"rotatedL", &rotated_l, 0.12, 1}, Built{"notchPrism", &notch, 0.17, 1}};
+  const PDM::Triangle_surface_3 cavity_for_cones = have_model("cavityClipped/cavityClipped.stl") ? read("cavityClipped")
+                                                                                                 : PDM::Triangle_surface_3();
+  if(!cavity_for_cones.points.empty()) cone_models.push_back(Built{"cavityClipped", &cavity_for_cones, 0.1, 1});
+  for(const Built& b : cone_models)
+    run_case(b.name + " size " + str(b.size) + " CONE", [&b]() {
+      PDM::Report cut, cone;
+      const PDM::Polyhedral_mesh_3 mc = mesh(*b.surface, b.size, PDM::Concave_method::CUT, &cut);
+      const PDM::Polyhedral_mesh_3 m = mesh(*b.surface, b.size, PDM::Concave_method::CONE, &cone);
+      Mesh_stats st = check_mesh(m, *b.surface, true);
+      also(st, [&]() {
+        PDM3_CHECK_MSG(cone.concave_edges == b.concave_edges, std::to_string(cone.concave_edges) + " concave model edges");
+        PDM3_CHECK_MSG(cone.undecomposed_sites == 0, std::to_string(cone.undecomposed_sites) + " cut sites not decomposed");
+        PDM3_CHECK_MSG(cone.decomposed_cells > 0 && cone.cone_cells > 2 * cone.decomposed_cells,
+                       std::to_string(cone.decomposed_cells) + " cells into " + std::to_string(cone.cone_cells) + " cones");
+        PDM3_CHECK_MSG(m.number_of_cells == mc.number_of_cells - cone.decomposed_cells + cone.cone_cells,
+                       std::to_string(m.number_of_cells) + " cells, " + std::to_string(mc.number_of_cells) + " cut");
+        PDM3_CHECK_MSG(m.cell_zones.size() == 1 && m.cell_zones[0].name == "cones"
+                       && m.cell_zones[0].cells.size() == cone.cone_cells, "no cellZone cones of every cone");
+        // no new point but the concave edge sites themselves (two cut cells each)
+        PDM3_CHECK_MSG(m.points.size() > mc.points.size() && m.points.size() - mc.points.size() <= cone.decomposed_cells / 2,
+                       std::to_string(m.points.size()) + " points, " + std::to_string(mc.points.size()) + " cut");
+      });
+      also(st, [&]() { check_with_openfoam(m, b.name + "_cone"); });
+      const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+      return require(st, describe(st) + ", " + std::to_string(cone.decomposed_cells) + " cut cells into "
+                           + std::to_string(cone.cone_cells) + " cones, smallest cell over its neighbours' median "
+                           + str(q.min_relative_volume));
+    });
+
   // (5b) above 20,000 sites the sites are inserted on threads (CGAL's parallel
   // triangulation, stored in another order run after run): the same mesh as on one
   // thread, and a right one (cut pieces at three concave edges, sites on model planes)

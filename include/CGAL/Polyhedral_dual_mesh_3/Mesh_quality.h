@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -39,6 +40,9 @@ struct Mesh_quality
   std::size_t cells = 0, faces = 0, internal_faces = 0, points = 0;
   double min_volume = 0, max_volume = 0, total_volume = 0;
   double max_volume_ratio = 1;           ///< max over internal faces of larger / smaller neighbour volume
+  /// min over cells with a neighbour of the cell's volume over the median volume of the
+  /// cells it shares a face with (1: a cell as large as its neighbours)
+  double min_relative_volume = 1;
   double max_non_orthogonality = 0;      ///< degrees
   double average_non_orthogonality = 0;  ///< degrees, over internal faces
   double max_skewness = 0;
@@ -225,6 +229,7 @@ struct Cell_scratch
   std::vector<std::size_t> points;
   std::vector<Vec3> coordinates;
   std::vector<std::size_t> table;     // open addressing: point index + 1, 0 for a free slot
+  std::vector<double> volumes;        // the neighbours' volumes
 };
 
 // The distinct points of cell c's faces, in the order first met, into `scratch.points`.
@@ -297,13 +302,31 @@ inline bool is_concave(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, co
 
 /// Per-cell closedness and concavity, cell by cell on `threads` threads: outward area
 /// sums and point-vs-face-plane tests.
+// Cell c's volume over the median volume of its face neighbours (1 without any).
+inline double volume_over_neighbours_median(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g,
+                                            const Faces_of_cells& of, std::size_t c, std::vector<double>& volumes)
+{
+  volumes.clear();
+  for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k) {
+    const std::size_t f = of.face[k];
+    if(f < mesh.neighbour.size()) volumes.push_back(std::abs(g.cell_volumes[mesh.owner[f] == c ? mesh.neighbour[f] : mesh.owner[f]]));
+  }
+  if(volumes.empty()) return 1;
+  const auto mid = volumes.begin() + std::ptrdiff_t(volumes.size() / 2);
+  std::nth_element(volumes.begin(), mid, volumes.end());
+  return *mid > 0 ? std::abs(g.cell_volumes[c]) / *mid : 1;
+}
+
 inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, const Faces_of_cells& of, Mesh_quality& q,
                         int threads = 1)
 {
   const std::size_t nc = mesh.number_of_cells;
   Big_vector<unsigned char> flags(nc, 0);     // 1: not closed, 2: concave
+  std::atomic<double> smallest_relative(1.0);     // a min: the same for any order
   for_each_index(threads, nc, [&](std::size_t c) {
     thread_local Cell_scratch scratch;
+    const double relative = volume_over_neighbours_median(mesh, g, of, c, scratch.volumes);
+    for(double now = smallest_relative.load(); relative < now && !smallest_relative.compare_exchange_weak(now, relative);) {}
     Vec3 sum_area = {{0, 0, 0}};
     double sum_mag = 0;
     for(std::size_t k = of.start[c]; k < of.start[c + 1]; ++k)
@@ -316,6 +339,7 @@ inline void check_cells(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, c
     flags[c] = (norm(sum_area) > 1e-6 * sum_mag ? 1 : 0) | (is_concave(mesh, g, of, c, sum_mag, scratch) ? 2 : 0);
   }, 1024);
   for(unsigned char x : flags) { q.non_closed_cells += (x & 1); q.concave_cells += (x >> 1); }
+  q.min_relative_volume = smallest_relative.load();
 }
 
 /// Face pyramid check (primitiveMeshCheck checkFacePyramids, minPyrVol = -small).
@@ -663,6 +687,7 @@ inline void print_mesh_quality(std::ostream& os, const Mesh_quality& q, const Po
      << q.points << "\n"
      << "cell volume: min " << q.min_volume << "  max " << q.max_volume << "  total " << q.total_volume << "\n"
      << "max neighbour volume ratio: " << q.max_volume_ratio << "\n"
+     << "smallest cell over the median of its neighbours: " << q.min_relative_volume << "\n"
      << "non-orthogonality: max " << q.max_non_orthogonality << "  average " << q.average_non_orthogonality << " deg\n"
      << "max skewness: " << q.max_skewness << "\n"
      << "max face warpage: " << q.max_warpage << " deg\n"

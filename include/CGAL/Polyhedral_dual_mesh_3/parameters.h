@@ -31,7 +31,9 @@ namespace Polyhedral_dual_meshes_3 {
 enum class Concave_method
 {
   CUT,   ///< cut-along-concave-edge (Algorithm IV): every cell convex (default)
-  NONE   ///< keep the concave cells at concave model edges (to show the problem)
+  NONE,  ///< keep the concave cells at concave model edges (to show the problem)
+  CONE   ///< conical decomposition and bisection (Algorithm III): every cut cell split into
+         ///< the cones from its concave vertex over its faces (planar pipeline)
 };
 
 /// \ingroup PkgPolyhedralDualMesh3Functions

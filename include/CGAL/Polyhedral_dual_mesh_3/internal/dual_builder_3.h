@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_DUAL_BUILDER_3_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/cone_decomposition_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/convex_polytope_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
@@ -73,6 +74,25 @@ public:
   }
 
   bool merge_pieces = false;     // one cell per site: concave cells are kept (--concave none)
+
+  /// The sites whose cells were cut into pieces, with their cells as `assemble()` will
+  /// number them (call before it).
+  std::vector<Split_site> split_sites() const
+  {
+    const std::vector<char> used = this->used_cells();
+    const std::vector<std::size_t> map = this->dense_cells();
+    std::vector<Split_site> out;
+    for(std::size_t s = 0; s < sites_.size() && !merge_pieces; ++s) {
+      if(pieces_[s].size() < 2) continue;
+      Split_site x;
+      x.point = sites_[s].point;
+      x.on_edge = sites_[s].kind == Site::EDGE;
+      for(std::size_t c = cell_begin_[s]; c < cell_begin_[s + 1]; ++c)
+        if(used[c]) x.cells.push_back(map[c]);
+      if(x.cells.size() > 1) out.push_back(std::move(x));
+    }
+    return out;
+  }
 
   void triangulate()
   {

@@ -725,11 +725,19 @@ public:
   }
 
   /// Dense renumbering of the cells that got faces (empty cells dropped).
-  std::vector<std::size_t> dense_cells() const
+  /// Whether each cell has a face (an empty piece has none).
+  std::vector<char> used_cells() const
   {
     std::vector<char> used(n_cells_, 0);
     for(const Raw_face& f : faces_) { used[f.owner] = 1; if(f.neighbour >= 0) used[std::size_t(f.neighbour)] = 1; }
     for(std::size_t f = 0; f < flat_.size(); ++f) used[flat_.owner[f]] = used[flat_.neighbour[f]] = 1;
+    return used;
+  }
+
+  /// The cells' numbers in the assembled mesh: the used cells, in order.
+  std::vector<std::size_t> dense_cells() const
+  {
+    const std::vector<char> used = used_cells();
     std::vector<std::size_t> map(used.size(), 0);
     std::size_t n = 0;
     for(std::size_t c = 0; c < used.size(); ++c) { map[c] = n; n += used[c]; }
