@@ -5,9 +5,10 @@
 #      solids of cubes from bench/voxel_models.py: octantRemovedCube, a vertex of three
 #      concave edges, and barOnWall, of two), at the default size and at half of it, with
 #      --concave none, cut and cone;
-#   2. the dual of the same tetrahedra (each shared model's .msh): this package's
-#      (--concave none and cut) and OpenFOAM's polyDualMesh 60, plain and
-#      -concaveMultiCells (after gmshToFoam);
+#   2. the dual of the same tetrahedra (gmsh meshes of the shared models at two sizes, and
+#      of mergedPipes with a sharp junction, by ../shared/tools/make-meshes.sh; the shared
+#      .msh files without gmsh): this package's (--concave none and cut) and OpenFOAM's
+#      polyDualMesh 60, plain and -concaveMultiCells (after gmshToFoam);
 #   3. the curved construction (crust pipeline, whole Voronoi cells) on the shared models
 #      that are curved or have several regions, at their default size.
 # Per run: cells; concave cells by the tool's exact test (its summary; n/a for OpenFOAM's
@@ -21,7 +22,7 @@
 # (unless FLOW=0) bench/cavity_flow.sh's lid-driven cavity into the same OUT.
 #
 # usage: [THREADS=2] [FLOW=1] bench/concave.sh [BUILD_DIR] [SHARED_DIR] [OUT]
-# (as root it installs python3-matplotlib if it is missing)
+# (as root it installs python3-matplotlib and gmsh if they are missing)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-$here/../build}"
@@ -34,6 +35,9 @@ geo="$shared/geometry"
 foam_env
 if [ "$(id -u)" -eq 0 ] && ! /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   apt-get install -y --no-install-recommends python3-matplotlib >/dev/null 2>&1 || true
+fi
+if [ "$(id -u)" -eq 0 ] && ! command -v gmsh >/dev/null 2>&1; then
+  apt-get install -y --no-install-recommends gmsh >/dev/null 2>&1 || true
 fi
 cmake --build "$build" --target polydual_mesh -j2 >/dev/null
 mkdir -p "$out"
@@ -88,35 +92,54 @@ for model in "$geo/cavityClipped/cavityClipped.stl" "$work/models/octantRemovedC
   done
 done
 
-# 2. the dual of the same tetrahedra
-for name in cavityClipped octantCutSphere octantCutSphereBlockMerge mergedChecks mergedPipes; do
-  msh="$geo/$name/$name.msh"
-  [ -f "$msh" ] || continue
-  tets=$(sed -n '/^\$Elements/{n;p;q}' "$msh")
-  for method in none cut; do
-    c="$work/$name-tets-$method"
-    wall=$(ours "$c" "$msh" --concave "$method")
-    row "$name" "$name.msh" "tet dual, $method" "$c" "$wall" "$(cat "$c.line")"
+# 2. the dual of the same tetrahedra: gmsh meshes of the shared models at two sizes
+# (make-meshes.sh -s 1 and -s 0.7, about 3 times the tetrahedra) and of mergedPipes with a
+# sharp junction (-D rf=0); without gmsh, the shared .msh files
+meshes=()
+if command -v gmsh >/dev/null 2>&1; then
+  for scale in 1 0.7; do
+    "$shared/tools/make-meshes.sh" -n -s "$scale" -o "$work/gmsh-$scale" \
+      cavityClipped octantCutSphere octantCutSphereBlockMerge mergedChecks mergedPipes > "$work/gmsh-$scale.log" 2>&1 || true
+    "$shared/tools/make-meshes.sh" -n -s "$scale" -o "$work/gmsh-rf0-$scale" -D rf=0 mergedPipes > "$work/gmsh-rf0-$scale.log" 2>&1 || true
+    for name in cavityClipped octantCutSphere octantCutSphereBlockMerge mergedChecks mergedPipes; do
+      meshes+=("$name|gmsh -s $scale|$work/gmsh-$scale/$name/$name.msh")
+    done
+    meshes+=("mergedPipes_rf0|gmsh -s $scale -D rf=0|$work/gmsh-rf0-$scale/mergedPipes/mergedPipes.msh")
   done
-  d="$work/$name-foam"
+else
+  for name in cavityClipped octantCutSphere octantCutSphereBlockMerge mergedChecks mergedPipes; do
+    meshes+=("$name|$name.msh (shared)|$geo/$name/$name.msh")
+  done
+fi
+for entry in "${meshes[@]}"; do
+  IFS='|' read -r name label msh <<< "$entry"
+  [ -f "$msh" ] || continue
+  key="$name-$(tr -c 'A-Za-z0-9\n' _ <<< "$label")"
+  for method in none cut; do
+    c="$work/$key-tets-$method"
+    wall=$(ours "$c" "$msh" --concave "$method")
+    row "$name" "$label" "tet dual, $method" "$c" "$wall" "$(cat "$c.line")"
+  done
+  d="$work/$key-foam"
   mkdir -p "$d"
   foam_ensure_system "$d"
   if /usr/bin/time -f "%e" -o "$d.convert.time" gmshToFoam "$msh" -case "$d" > "$d.convert.log" 2>&1; then
     for opt in "" "-concaveMultiCells"; do
-      e="$work/$name-dual${opt}"
+      e="$work/$key-dual${opt}"
       rm -rf "$e"; cp -r "$d" "$e"
       if (cd "$work" && /usr/bin/time -f "%e" -o "$e.time" polyDualMesh 60 $opt -overwrite -case "$e" > "$e.log" 2>&1); then
         wall=$(python3 -c "print(round($(cat "$d.convert.time") + $(cat "$e.time"), 2))")
       else wall=FAILED; fi
-      row "$name" "$name.msh" "polyDualMesh 60${opt:+ $opt}" "$e" "$wall" ""
+      row "$name" "$label" "polyDualMesh 60${opt:+ $opt}" "$e" "$wall" ""
     done
   fi
 done
 
-# 3. the curved construction
-for name in octantCutSphere octantCutSphereBlockMerge mergedChecks mergedPipes; do
-  stl="$geo/$name/$name.stl"
+# 3. the curved construction, at the default size
+for stl in "$geo"/{octantCutSphere,octantCutSphereBlockMerge,mergedChecks,mergedPipes}/*.stl "$work/gmsh-rf0-1/mergedPipes/mergedPipes.stl"; do
   [ -f "$stl" ] || continue
+  name=$(basename "${stl%.stl}")
+  case "$stl" in *gmsh-rf0*) name=mergedPipes_rf0 ;; esac
   c="$work/$name-crust"
   wall=$(ours "$c" "$stl")
   row "$name" "crust, default H" "whole Voronoi cells" "$c" "$wall" "$(cat "$c.line")"

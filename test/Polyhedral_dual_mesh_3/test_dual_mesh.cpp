@@ -1304,6 +1304,46 @@ int main(int argc, char** argv)
   const PDM::Triangle_surface_3 cavity_for_cones = have_model("cavityClipped/cavityClipped.stl") ? read("cavityClipped")
                                                                                                  : PDM::Triangle_surface_3();
   if(!cavity_for_cones.points.empty()) cone_models.push_back(Built{"cavityClipped", &cavity_for_cones, 0.1, 1});
+  // The paper's Algorithm IV at a vertex of two concave edges (its Fig. 8): the cuts along
+  // the edges to their meeting line, then a third cut through the meeting line along the
+  // bisector of the edges' directions; barOnWall's vertex (0.5, 0.5, 0.5) has the concave
+  // edges towards -y and -z and a convex one towards +x: the cuts x = z and x = y meet in
+  // x = y = z, the third cut is y = z, and the three cells are where x, y or z is the largest
+  run_case("Algorithm IV at two concave edges: barOnWall's vertex in three pieces, the third cut y = z", [&bar_on_wall]() {
+    typedef CGAL::Epeck EK;
+    PDM::internal::Domain_3<EK> d(bar_on_wall);
+    d.classify();
+    std::size_t v = bar_on_wall.points.size();
+    for(std::size_t c : d.corners)
+      if(bar_on_wall.points[c] == std::array<double, 3>{{0.5, 0.5, 0.5}}) v = c;
+    PDM3_CHECK(v < bar_on_wall.points.size());
+    auto inside = [](const std::array<double, 3>&) { return true; };
+    PDM::internal::Corner_decomposition_3<EK, decltype(inside)> corner(d, inside);
+    const std::vector<PDM::internal::Cone<EK> > pieces = corner(v);
+    PDM3_CHECK_MSG(pieces.size() == 3, std::to_string(pieces.size()) + " pieces");
+    const EK::Point_3 p(0.5, 0.5, 0.5);
+    std::size_t third = 0;
+    for(const auto& cone : pieces)
+      for(const auto& c : cone)
+        if(c.label.kind == PDM::internal::Plane_label::CUT && (c.label.id >> 1) == std::int64_t(d.edges.size() + v)) {
+          ++third;
+          PDM3_CHECK(c.plane.has_on(p) && c.plane.has_on(p + EK::Vector_3(1, 1, 1)) && c.plane.has_on(p + EK::Vector_3(0, 1, 1)));
+        }
+    PDM3_CHECK_MSG(third == 2, "the third cut bounds " + std::to_string(third) + " pieces");
+    // each piece is where one coordinate is the largest: its direction inside, the others out
+    const EK::Vector_3 axes[3] = {EK::Vector_3(1, -0.1, -0.2), EK::Vector_3(-0.2, 1, 0.1), EK::Vector_3(-0.2, 0.1, 1)};   // in the fluid
+    for(const EK::Vector_3& a : axes) {
+      std::size_t holding = 0;
+      for(const auto& cone : pieces) {
+        bool in = true;
+        for(const auto& c : cone) in = in && c.plane.oriented_side(p + a) != CGAL::ON_POSITIVE_SIDE;
+        holding += in;
+      }
+      PDM3_CHECK_MSG(holding == 1, std::to_string(holding) + " pieces hold a direction");
+    }
+    return std::string("3 pieces: x, y or z the largest, the third cut y = z");
+  });
+
   for(const Built& b : cone_models)
     run_case(b.name + " size " + str(b.size) + " CONE", [&b]() {
       PDM::Report cut, cone;

@@ -31,9 +31,11 @@ namespace internal {
   planes of exactly those model faces whose sectors at v enter W_s. Wedges that
   differ in one cut plane and whose union is still convex are merged again
   (three concave edges at an octant corner give three pieces, as in the
-  paper's meeting-line construction). All tests are exact; they are made on
-  the cones truncated by a small box around v, which changes nothing since
-  every plane passes through v.
+  paper's meeting-line construction). At a vertex of exactly two concave
+  edges the paper's own construction is made instead (two_edge_pieces: the
+  cuts to the meeting line and a third cut through it along the edges'
+  bisector). All tests are exact; they are made on the cones truncated by a
+  small box around v, which changes nothing since every plane passes through v.
 */
 template <class EK, class InsideFn>
 class Corner_decomposition_3
@@ -58,6 +60,12 @@ public:
     }
     if(cuts.size() > 12) throw std::runtime_error("more than 12 concave edges meet at one model vertex");
     std::vector<Piece> pieces;
+    if(cuts.size() == 2 && two_edge_pieces(v, cuts, pieces)) {
+      std::vector<Cone<EK> > out;
+      for(const Piece& p : pieces) out.push_back(p.cone);
+      return out;
+    }
+    pieces.clear();
     for(unsigned s = 0; s < (1u << cuts.size()); ++s) add_wedge_piece(v, cuts, s, pieces);
     merge_convex_unions(pieces, v);
     std::vector<Cone<EK> > out;
@@ -124,6 +132,63 @@ private:
   {
     Cone<EK> wedge;
     for(std::size_t j = 0; j < cuts.size(); ++j) wedge.push_back((s >> j) & 1 ? flipped(cuts[j]) : cuts[j]);
+    add_piece(v, wedge, pieces);
+  }
+
+  // The direction of concave edge e away from its end v.
+  typename EK::Vector_3 edge_direction(int e, std::size_t v) const
+  {
+    const auto& chain = d_.edges[e].chain;
+    const std::size_t next = chain.front() == v ? chain[1] : chain[chain.size() - 2];
+    return d_.epoints[next] - d_.epoints[v];
+  }
+
+  // The paper's Algorithm IV at a vertex of two concave edges a and b (its Fig. 8): their cut
+  // planes Q_a, Q_b meet in the meeting line M; the cut along a runs from a to M and the cut
+  // along b from b to M, which leaves the convex sector between them (cell 0) and the
+  // concave rest; that is cut again by the plane T through M and the bisector of the two
+  // edges' directions (cells 1 and 2). Exact: T is spanned by M and d_a/|d_a| + d_b/|d_b|
+  // with rounded norms, a rational plane through M. Returns false (the sign-vector
+  // decomposition is used instead) when the sectors are not each below 180 degrees.
+  bool two_edge_pieces(std::size_t v, const Cone<EK>& cuts, std::vector<Piece>& pieces) const
+  {
+    std::vector<int> concave;
+    for(int e : d_.edges_at_corner(v)) if(d_.edges[e].concave) concave.push_back(e);
+    if(concave.size() != 2) return false;
+    const EPoint& p = d_.epoints[v];
+    const typename EK::Vector_3 da = edge_direction(concave[0], v), db = edge_direction(concave[1], v);
+    // cut planes oriented so that cell 0 (the sector containing both edges) is their negative side
+    auto towards = [&](const Constraint<EK>& c, const typename EK::Vector_3& d, bool& ok) {
+      const Oriented_side side = c.plane.oriented_side(p + d);
+      ok = ok && side != ON_ORIENTED_BOUNDARY;
+      return side == ON_NEGATIVE_SIDE ? c : flipped(c);
+    };
+    bool ok = true;
+    const Constraint<EK> ca = towards(cuts[0], db, ok), cb = towards(cuts[1], da, ok);
+    const typename EK::Vector_3 m = CGAL::cross_product(ca.plane.orthogonal_vector(), cb.plane.orthogonal_vector());
+    auto norm = [](const typename EK::Vector_3& x) { return std::sqrt(CGAL::to_double(x.squared_length())); };
+    const typename EK::Vector_3 w = da / norm(da) + db / norm(db);
+    if(!ok || m == CGAL::NULL_VECTOR || CGAL::cross_product(m, w) == CGAL::NULL_VECTOR) return false;
+    // T's half-plane in the concave rest must lie beyond both cuts (strictly): then the
+    // three sectors around M are each an intersection of two half-spaces
+    bool beyond = false;
+    for(const typename EK::Vector_3& t : {w, -w})
+      beyond = beyond || (ca.plane.oriented_side(p + t) == ON_POSITIVE_SIDE && cb.plane.oriented_side(p + t) == ON_POSITIVE_SIDE);
+    if(!beyond) return false;
+    Plane_label l;
+    l.kind = Plane_label::CUT;
+    l.id = 2 * std::int64_t(d_.edges.size() + v);     // the third cut: named by the vertex
+    Constraint<EK> ta{typename EK::Plane_3(p, p + m, p + w), l};
+    if(ta.plane.oriented_side(p + da) == ON_POSITIVE_SIDE) ta = Constraint<EK>{ta.plane.opposite(), l};
+    if(ta.plane.oriented_side(p + da) != ON_NEGATIVE_SIDE || ta.plane.oriented_side(p + db) != ON_POSITIVE_SIDE) return false;
+    add_piece(v, {ca, cb}, pieces);
+    add_piece(v, {flipped(ca), ta}, pieces);
+    add_piece(v, {flipped(cb), flipped(ta)}, pieces);
+    return !pieces.empty();
+  }
+
+  void add_piece(std::size_t v, const Cone<EK>& wedge, std::vector<Piece>& pieces) const
+  {
     Polytope P = local_box(v);
     if(!clip_all(P, wedge)) return;
     std::vector<int> S;
