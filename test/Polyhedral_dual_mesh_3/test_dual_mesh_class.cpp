@@ -493,6 +493,36 @@ void test_named_parameters()
   PDM3_CHECK(given.sites > given.boundary_sites && m.number_of_cells() == given.cells);
 }
 
+// The conical decomposition through the class, then a clip: the cellZone `cones` follows
+// the cells (the cones along cavityClipped's concave edge x = 0.6, y = 0.4 below z = 0.5).
+void test_clip_keeps_cell_zones()
+{
+  typedef CGAL::Polyhedral_dual_mesh_3<Epick> Mesh;
+  Mesh m(surface("cavityClipped"), CGAL::parameters::concave_edge_method(PDM::Concave_method::CONE));
+  const std::vector<PDM::Polyhedral_mesh_3::Cell_zone> before = m.openfoam_arrays().cell_zones;
+  PDM3_CHECK(before.size() == 1 && before[0].name == "cones" && !before[0].cells.empty());
+  m.clip(Epick::Plane_3(0, 0, 1, -0.5));
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m.openfoam_arrays());     // convex to rounding, closed
+  PDM3_CHECK(q.concave_cells == 0 && q.non_closed_cells == 0 && q.negative_volume_cells == 0 && near(q.total_volume, 0.42, 1e-12));
+  const PDM::Polyhedral_mesh_3& a = m.openfoam_arrays();
+  PDM3_CHECK(a.cell_zones.size() == 1 && a.cell_zones[0].name == "cones");
+  const std::vector<std::size_t>& kept = a.cell_zones[0].cells;
+  PDM3_CHECK(!kept.empty() && kept.size() < before[0].cells.size() && kept.back() < a.number_of_cells);
+  std::size_t near_edge = 0;     // a kept cone has a point on the concave edge or near it
+  for(std::size_t c : kept) {
+    bool close = false;
+    for(std::size_t f = 0; f < a.faces.size() && !close; ++f) {
+      if(a.owner[f] != c && (f >= a.neighbour.size() || a.neighbour[f] != c)) continue;
+      for(std::size_t id : a.faces[f])
+        close = close || std::hypot(a.points[id][0] - 0.6, a.points[id][1] - 0.4) < 0.1;
+    }
+    near_edge += close;
+  }
+  PDM3_CHECK(near_edge == kept.size());
+  std::cout << "cavityClipped CONE clipped at z = 0.5: " << kept.size() << " of " << before[0].cells.size()
+            << " cones kept in their zone\n";
+}
+
 int main(int argc, char** argv)
 {
   if(argc > 1) geometry = argv[1];
@@ -509,6 +539,7 @@ int main(int argc, char** argv)
   test_from_triangulation<Epeck>();
   test_from_mesh_3();
   test_named_parameters();
+  test_clip_keeps_cell_zones();
   std::cout << "test_dual_mesh_class: all checks passed\n";
   return EXIT_SUCCESS;
 }

@@ -95,10 +95,12 @@ public:
 
     std::vector<std::size_t> new_cell(mesh_.number_of_cells, no_index);
     std::vector<int> region;
+    origin_.clear();
     for(std::size_t c = 0; c < mesh_.number_of_cells; ++c)
       if(cell_kept_[c]) {
         new_cell[c] = region.size();
         region.push_back(c < mesh_.cell_region.size() ? mesh_.cell_region[c] : 0);
+        origin_.emplace_back(c, new_cell[c]);
       }
     stats.kept_cells = region.size();
     stats.removed_cells = mesh_.number_of_cells - region.size();
@@ -165,7 +167,9 @@ public:
         }
         stats.split_cells += split_cell(c, region);
       }
-    return assemble_mesh(points_, records, patches, zones.names, region.size(), region, mesh_.region_names, true);
+    Polyhedral_mesh_3 out = assemble_mesh(points_, records, patches, zones.names, region.size(), region, mesh_.region_names, true);
+    out.cell_zones = renumbered_cell_zones(mesh_.cell_zones, mesh_.number_of_cells, origin_);
+    return out;
   }
 
 private:
@@ -292,7 +296,11 @@ private:
     const Cell_face& first = cell_faces_[c][0];     // piece 0 keeps the cell's number
     std::vector<std::size_t> cell_of_piece(n, first.as_owner ? records_[first.record].owner : records_[first.record].neighbour);
     for(std::size_t i = 0; i < n; ++i)
-      if(i != 0) { cell_of_piece[i] = region.size(); region.push_back(region[cell_of_piece[0]]); }
+      if(i != 0) {
+        cell_of_piece[i] = region.size();
+        region.push_back(region[cell_of_piece[0]]);
+        origin_.emplace_back(c, cell_of_piece[i]);
+      }
     for(std::size_t k = 0; k < cell_faces_[c].size(); ++k) {
       const Cell_face& f = cell_faces_[c][k];
       (f.as_owner ? records_[f.record].owner : records_[f.record].neighbour) = cell_of_piece[piece[k]];
@@ -396,6 +404,7 @@ private:
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> crossings_;
   std::vector<std::vector<Cell_face> > cell_faces_;
   std::vector<Mesh_face_record> records_;
+  std::vector<std::pair<std::size_t, std::size_t> > origin_;   // (old cell, new cell): what the zones follow
 };
 
 } // namespace internal

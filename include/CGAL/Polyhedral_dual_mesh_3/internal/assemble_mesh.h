@@ -87,6 +87,32 @@ struct Face_zones_of_faces
   }
 };
 
+/// The cell zones of a mesh after its cells were renumbered, split, merged or removed:
+/// `old_to_new` lists (old cell, new cell) pairs. A zone takes every new cell one of its old
+/// cells became, once, in increasing order; zones left without a cell are dropped.
+inline std::vector<Polyhedral_mesh_3::Cell_zone>
+renumbered_cell_zones(const std::vector<Polyhedral_mesh_3::Cell_zone>& zones, std::size_t old_cells,
+                      const std::vector<std::pair<std::size_t, std::size_t> >& old_to_new)
+{
+  std::vector<Polyhedral_mesh_3::Cell_zone> out;
+  if(zones.empty()) return out;
+  std::vector<std::size_t> begin(old_cells + 1, 0), news(old_to_new.size());
+  for(const auto& p : old_to_new) ++begin[p.first + 1];
+  for(std::size_t c = 0; c < old_cells; ++c) begin[c + 1] += begin[c];
+  std::vector<std::size_t> at(begin.begin(), begin.end() - 1);
+  for(const auto& p : old_to_new) news[at[p.first]++] = p.second;
+  for(const Polyhedral_mesh_3::Cell_zone& z : zones) {
+    Polyhedral_mesh_3::Cell_zone nz;
+    nz.name = z.name;
+    for(std::size_t c : z.cells)
+      if(c < old_cells) nz.cells.insert(nz.cells.end(), news.begin() + std::ptrdiff_t(begin[c]), news.begin() + std::ptrdiff_t(begin[c + 1]));
+    std::sort(nz.cells.begin(), nz.cells.end());
+    nz.cells.erase(std::unique(nz.cells.begin(), nz.cells.end()), nz.cells.end());
+    if(!nz.cells.empty()) out.push_back(std::move(nz));
+  }
+  return out;
+}
+
 /// Builds a `Polyhedral_mesh_3` from `records`: an internal face with owner > neighbour is
 /// reversed (its flip toggled); internal faces are ordered upper-triangular and boundary
 /// faces grouped in the order of `patches`, both keeping the order of `records` among

@@ -98,13 +98,10 @@ public:
       for(std::size_t k = first_[c]; k < first_[c + 1]; ++k) region[k] = c < m_.cell_region.size() ? m_.cell_region[c] : 0;
     Polyhedral_mesh_3 out = assemble_mesh(m_.points, std::move(records), m_.patches, zones_.names, next_id_, region,
                                           m_.region_names, false);
-    for(const Polyhedral_mesh_3::Cell_zone& z : m_.cell_zones) {
-      Polyhedral_mesh_3::Cell_zone nz;
-      nz.name = z.name;
-      for(std::size_t c : z.cells)
-        for(std::size_t k = first_[c]; k < first_[c + 1]; ++k) nz.cells.push_back(k);
-      out.cell_zones.push_back(nz);
-    }
+    std::vector<std::pair<std::size_t, std::size_t> > old_to_new;
+    for(std::size_t c = 0; c < apex_.size(); ++c)
+      for(std::size_t k = first_[c]; k < first_[c + 1]; ++k) old_to_new.emplace_back(c, k);
+    out.cell_zones = renumbered_cell_zones(m_.cell_zones, apex_.size(), old_to_new);
     Polyhedral_mesh_3::Cell_zone cones;     // to see them (ParaView) and measure them
     cones.name = "cones";
     for(std::size_t c = 0; c < apex_.size(); ++c)

@@ -236,8 +236,12 @@ private:
       r.points = m_.faces[f];
       records.push_back(std::move(r));
     }
+    std::vector<std::pair<std::size_t, std::size_t> > old_to_new;
+    for(std::size_t c = 0; c < m_.number_of_cells; ++c) old_to_new.emplace_back(c, group[c]);
+    std::vector<Polyhedral_mesh_3::Cell_zone> cell_zones = renumbered_cell_zones(m_.cell_zones, m_.number_of_cells, old_to_new);
     m_ = assemble_mesh(m_.points, std::move(records), m_.patches, zones.names, regions.size(),
                        m_.cell_region.empty() ? std::vector<int>() : regions, m_.region_names, false);
+    m_.cell_zones = std::move(cell_zones);
     candidate_ = std::move(candidate);
   }
 
