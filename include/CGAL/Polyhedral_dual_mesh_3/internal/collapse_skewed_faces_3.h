@@ -101,12 +101,7 @@ private:
     return foam_cell_centre(g, owned);
   }
 
-  bool face_ok(std::size_t f) const
-  {
-    const Vec& own = centre_[m_.owner[f]];
-    return internal(f) ? foam_internal_face_ok(m_.points, m_.faces[f], own, centre_[m_.neighbour[f]], max_skewness_)
-                       : foam_boundary_face_ok(m_.points, m_.faces[f], own, max_skewness_);
-  }
+  bool face_ok(std::size_t f) const { return foam_face_ok(m_, f, centre_, max_skewness_); }
 
   // The faces of the cells that fail, in increasing order.
   Loop failures(const Loop& cells) const

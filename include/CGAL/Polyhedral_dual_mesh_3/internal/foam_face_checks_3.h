@@ -174,6 +174,16 @@ bool foam_internal_face_ok(const Points& points, const Indices& face, const Foam
   return offset <= max_skewness * foam_reach(points, face, g.centre, sv, 0.2 * std::sqrt(foam_dot(d, d)));
 }
 
+/// Whether face f of `mesh` (a `Polyhedral_mesh_3`) passes checkMesh's face tests with the
+/// cell centres `centre` (indexed by cell): internal or boundary as it is.
+template <class Mesh, class Centres>
+bool foam_face_ok(const Mesh& mesh, std::size_t f, const Centres& centre, double max_skewness)
+{
+  const Foam_vec& own = centre[mesh.owner[f]];
+  return f < mesh.neighbour.size() ? foam_internal_face_ok(mesh.points, mesh.faces[f], own, centre[mesh.neighbour[f]], max_skewness)
+                                   : foam_boundary_face_ok(mesh.points, mesh.faces[f], own, max_skewness);
+}
+
 } // namespace internal
 } // namespace Polyhedral_dual_meshes_3
 } // namespace CGAL

@@ -80,12 +80,7 @@ private:
     for(const Polyhedral_mesh_3::Face_zone& z : m_.face_zones) for(std::size_t f : z.faces) zoned_[f] = 1;
   }
 
-  bool face_ok(std::size_t f) const
-  {
-    const Foam_vec& own = centre_[m_.owner[f]];
-    return internal(f) ? foam_internal_face_ok(m_.points, m_.faces[f], own, centre_[m_.neighbour[f]], max_skewness_)
-                       : foam_boundary_face_ok(m_.points, m_.faces[f], own, max_skewness_);
-  }
+  bool face_ok(std::size_t f) const { return foam_face_ok(m_, f, centre_, max_skewness_); }
 
   int region(std::size_t c) const { return c < m_.cell_region.size() ? m_.cell_region[c] : 0; }
 
