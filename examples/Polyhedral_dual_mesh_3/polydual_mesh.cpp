@@ -641,7 +641,9 @@ int run(int argc, char** argv)
   if(status != 0) return status;
   clock.reset();
   std::string problem;
-  bool valid = PDM::check_mesh_topology(mesh, problem, a.options.threads);
+  // the guarantee for every pipeline; the crust pipeline and the tetrahedral dual have
+  // checked the very mesh they returned (not so a layered one: the layers come after)
+  bool valid = (report.topology_checked && a.layers.layers == 0) || PDM::check_mesh_topology(mesh, problem, a.options.threads);
   if(!valid && !tet_input && report.planar_pipeline && a.options.pipeline == PDM::Pipeline::AUTOMATIC) {
     // a known defect of the planar pipeline (nearly coplanar vertices of a non-convex
     // model face): the crust pipeline takes any surface, and its mesh is checked the same

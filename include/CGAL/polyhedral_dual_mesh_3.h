@@ -66,6 +66,9 @@ struct Report
   std::size_t uncovered_points = 0; ///< crust pipeline: surface candidates no ball covers
   std::size_t removed_sites = 0;    ///< crust pipeline: sites removed to mend faces OpenFOAM would reject
   bool unmerged_assembly = false;   ///< crust pipeline: merging the vertices within rounding of each other broke a cell, so only equal ones were
+  /// the pipeline checked the topology of the mesh it returns (`check_mesh_topology()`, as
+  /// the crust pipeline and the dual of a tetrahedral mesh do): a caller need not again
+  bool topology_checked = false;
   double domain_volume = 0;         ///< the volume of the meshed regions, from the input triangles
   bool general_pipeline = false;
   bool planar_pipeline = false;     ///< the cells were cut from the local cones at the sites (planar faces)
@@ -598,6 +601,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
     }
     r.time_mending += timer.time(); timer.reset();
   }
+  r.topology_checked = !r.unmerged_assembly;     // the last check passed on the mesh given out
   r.removed_sites = builder.number_of_removed_sites();
   r.tetrahedra = builder.triangulation().number_of_finite_cells();
   r.sites = builder.triangulation().number_of_vertices();
@@ -852,6 +856,7 @@ inline Polyhedral_mesh_3 tetrahedral_dual_mesh(const Tetrahedral_mesh_3& tets, c
   if(!check_mesh_topology(mesh, problem, options.threads))
     throw std::runtime_error("the dual of this mesh is not valid (" + problem
                              + "): a region or the boundary may touch itself along an edge");
+  r.topology_checked = true;
   progress("cells", 1);
   r.time_cells = timer.time();
   r.model_faces = mesh.patches.size() + mesh.face_zones.size();
