@@ -21,7 +21,8 @@
 #   * every shared model, meshed with --threads 1, 2 and 4 --binary: byte-identical cases
 #     (box and cavityClipped also with more than 20,000 sites: a parallel Delaunay);
 #   * --points (a lattice: its boxes), --region (the cellZone's name), --pipeline general,
-#     --concave none (concave cells), --min-size and --feature-angle each change what
+#     --concave none (concave cells), --concave cone (cones in a cellZone; refused for
+#     tetrahedra), --min-size and --feature-angle each change what
 #     they should; exit codes 1 (bad input), 2 (bad usage), 3 (meshing failed) told apart.
 # The OpenFOAM parts print SKIP when checkMesh is not on PATH (FAIL with CI=true).
 # Prints "N passed, M failed" last; exits non-zero if any check failed.
@@ -365,6 +366,26 @@ if [ $rc -eq 0 ] && [ "$(summary concave concaveCells)" -gt 0 ]; then
     pass "--concave none: $(summary concave concaveCells) concave cells (0 with the cut)"
 else
     fail "--concave none: exit $rc, concave cells '$(summary concave concaveCells)'"; show "$tmp/concave.log"
+fi
+
+# --concave cone: the cut cells split into cones (cellZone cones), none concave, Mesh OK;
+# refused by name for a tetrahedral mesh (exit 1, nothing written)
+run cone "$SHARED/geometry/cavityClipped/cavityClipped.stl" -o "$tmp/cone" --size 0.1 --concave cone
+cone_ok() {
+    [ $have_foam = 0 ] && return 0
+    "$SHARED/tools/foam-check.sh" --quick "$tmp/cone" >"$tmp/cone.check" 2>&1 && grep -q 'Mesh OK' "$tmp/cone.check"
+}
+if [ $rc -eq 0 ] && [ "$(summary cone concaveCells)" = 0 ] && grep -q "cut cells split into" "$tmp/cone.log" \
+   && grep -q "^cones" "$tmp/cone/constant/polyMesh/cellZones" && cone_ok; then
+    pass "--concave cone: $(grep -o '[0-9]* cut cells split into [0-9]* cones' "$tmp/cone.log"), cellZone cones$([ $have_foam = 1 ] && echo ', Mesh OK')"
+else
+    fail "--concave cone: exit $rc"; show "$tmp/cone.log"
+fi
+run cone-tets "$SHARED/geometry/cavityClipped/cavityClipped.msh" -o "$tmp/cone-tets" --concave cone
+if [ $rc -eq 1 ] && grep -q "conical decomposition" "$tmp/cone-tets.log" && [ ! -e "$tmp/cone-tets" ]; then
+    pass "--concave cone on a tetrahedral mesh refused (exit 1)"
+else
+    fail "--concave cone on a tetrahedral mesh: exit $rc"; show "$tmp/cone-tets.log"
 fi
 
 # --min-size: uniform spacing (--min-size H) gives fewer cells than the graded default
