@@ -80,7 +80,7 @@ public:
   std::vector<Split_site> split_sites() const
   {
     const std::vector<char> used = this->used_cells();
-    const std::vector<std::size_t> map = this->dense_cells();
+    const std::vector<std::size_t> map = Base::dense_cells(used);
     std::vector<Split_site> out;
     for(std::size_t s = 0; s < sites_.size() && !merge_pieces; ++s) {
       if(pieces_[s].size() < 2) continue;

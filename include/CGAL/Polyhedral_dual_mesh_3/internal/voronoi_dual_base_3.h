@@ -735,9 +735,11 @@ public:
   }
 
   /// The cells' numbers in the assembled mesh: the used cells, in order.
-  std::vector<std::size_t> dense_cells() const
+  std::vector<std::size_t> dense_cells() const { return dense_cells(used_cells()); }
+
+  /// The same, from the used cells.
+  static std::vector<std::size_t> dense_cells(const std::vector<char>& used)
   {
-    const std::vector<char> used = used_cells();
     std::vector<std::size_t> map(used.size(), 0);
     std::size_t n = 0;
     for(std::size_t c = 0; c < used.size(); ++c) { map[c] = n; n += used[c]; }
