@@ -30,6 +30,10 @@ paper's Algorithm I, as Medit `.mesh`, gmsh `.msh` and TetGen `.ele` files give 
   of the mesh's boundary and faces between two regions that the file does not list
   are classified too: in the patch `defaultFaces` (boundary) or `REGION1_REGION2`
   (interface).
+- `fin_triangles`: faces of two tetrahedra of one region, the inserted strips of the
+  paper's Algorithm II (or a user's own internal fins): the dual's cells are cut along
+  them where they separate a vertex's tetrahedra, and stay whole (healed) at the
+  vertices of their free edges. They are no patch and no faceZone.
 - `point_weights`, empty or one per point: the weights (squared radii) of a regular
   (weighted Delaunay) triangulation, as Mesh_3 gives them. With them the dual is the
   power diagram wherever it fits in the mesh (see `polyhedral_dual_mesh_3()`); without
@@ -46,6 +50,7 @@ struct Tetrahedral_mesh_3
   std::vector<std::array<std::size_t, 3> > triangles;
   std::vector<std::size_t> triangle_patch;
   std::vector<std::string> patch_names;
+  std::vector<std::array<std::size_t, 3> > fin_triangles;
   std::vector<double> point_weights;
 };
 

@@ -61,7 +61,9 @@ public:
     build_edges();
     classify_edges(feature_angle_degrees);
     cut_mask.assign(neighbour.size(), 0);
+    cut_along_fins();
     if(cut_concave) cut_concave_vertices();
+    collect_cut_faces();
     build_cells();
     check_surface_sides();
   }
@@ -92,6 +94,10 @@ public:
   std::vector<std::size_t> cut_faces;              ///< one tet face of each cut face
   std::vector<std::size_t> cut_of;                 ///< tet face -> index into cut_faces, or none
   std::size_t cut_vertices = 0;
+  // --- fins (Tetrahedral_mesh_3::fin_triangles) ------------------------------
+  std::vector<char> fin_face;                      ///< tet face 4t+i -> on a fin
+  std::size_t fin_cut_vertices = 0;                ///< vertices whose cells the fins cut
+  std::size_t healed_vertices = 0;                 ///< vertices of fins they do not separate (free edges)
 
   /// Whether face tf separates the cells of its vertex v: on the surface, or cut there.
   bool blocks(std::size_t tf, std::size_t v) const
@@ -239,6 +245,7 @@ private:
             + " " + std::to_string(tri[2] + 1) + ") is not a face of any tetrahedron");
       if(surface_of[it->second] == none) add(it->second, tri, mesh_.triangle_patch[k]);   // a repeated triangle counts once
     }
+    find_fins();
     face_keys_.clear();
     face_keys_.shrink_to_fit();
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> interface_patch;
@@ -254,6 +261,24 @@ private:
       if(found == interface_patch.end())
         found = interface_patch.emplace(key, named_patch(region_names[r0] + "_" + region_names[r1])).first;
       add(tf, outward_face(tf), found->second);
+    }
+  }
+
+  // fin_face[] from the fin triangles: faces between two tetrahedra of one region
+  void find_fins()
+  {
+    fin_face.assign(neighbour.size(), 0);
+    for(std::size_t k = 0; k < mesh_.fin_triangles.size(); ++k) {
+      const std::array<std::size_t, 3>& tri = mesh_.fin_triangles[k];
+      auto it = std::lower_bound(face_keys_.begin(), face_keys_.end(), std::make_pair(sorted(tri), std::size_t(0)));
+      const std::string name = "fin triangle " + std::to_string(k + 1) + " (points " + std::to_string(tri[0] + 1) + " "
+                               + std::to_string(tri[1] + 1) + " " + std::to_string(tri[2] + 1) + ")";
+      if(it == face_keys_.end() || it->first != sorted(tri)) bad(name + " is not a face of any tetrahedron");
+      const std::size_t tf = it->second, other = neighbour[tf];
+      if(other == none || surface_of[tf] != none
+         || mesh_.tetrahedron_region[tf / 4] != mesh_.tetrahedron_region[other / 4])
+        bad(name + " is not a face between two tetrahedra of one region");
+      fin_face[tf] = fin_face[other] = 1;
     }
   }
 
@@ -442,13 +467,67 @@ private:
   // their other vertices stay whole, the paper's healing). Where a cut meets the surface
   // (the end of a concave edge on a convex face), it splits v's fan of that face. A
   // vertex is left uncut when a piece's tetrahedra are not connected.
+  // Vertices whose cells the fins already cut are left as they are.
   void cut_concave_vertices()
   {
     std::vector<std::vector<std::size_t> > at(points.size());
     for(std::size_t k = 0; k < surface.size(); ++k)
       for(std::size_t v : outward_face(surface[k].side[0])) at[v].push_back(k);
     for(std::size_t v = 0; v < points.size(); ++v)
-      if(!at[v].empty() && cut_vertex(v, at[v])) ++cut_vertices;
+      if(!at[v].empty() && !fin_cut_[v] && cut_vertex(v, at[v])) ++cut_vertices;
+  }
+
+  // The paper's Algorithm II on the tetrahedra: at each vertex v of a fin, v's tetrahedra
+  // joined across the faces that are neither on the surface nor on a fin; a fin face
+  // between two such sets separates v's cells (as a cut, for v only), one within a set is
+  // healed for v (v is on the fin's free edge there: its cell stays whole, and the face's
+  // point is on the dual edge through it, as for a cut made for another vertex).
+  void cut_along_fins()
+  {
+    fin_cut_.assign(points.size(), 0);
+    std::vector<char> on_fin(points.size(), 0);
+    for(std::size_t tf = 0; tf < fin_face.size(); ++tf)
+      if(fin_face[tf]) for(std::size_t v : outward_face(tf)) on_fin[v] = 1;
+    std::vector<std::size_t> parent;
+    for(std::size_t v = 0; v < points.size(); ++v) {
+      if(!on_fin[v]) continue;
+      const std::size_t first = corner_begin_[v], n = corner_begin_[v + 1] - first;
+      // v's corners are sorted by tetrahedron: local index k <-> corners_[first + k]
+      auto local = [&](std::size_t t) {
+        auto b = corners_.begin() + std::ptrdiff_t(first);
+        return std::size_t(std::lower_bound(b, b + std::ptrdiff_t(n), 4 * t) - b);
+      };
+      parent.resize(n);
+      for(std::size_t k = 0; k < n; ++k) parent[k] = k;
+      for(std::size_t k = 0; k < n; ++k) {
+        const std::size_t t = corners_[first + k] / 4, lv = corners_[first + k] % 4;
+        for(std::size_t f = 0; f < 4; ++f) {
+          const std::size_t tf = 4 * t + f, other = neighbour[tf];
+          if(f == lv || other == none || surface_of[tf] != none || fin_face[tf]) continue;
+          const std::size_t a = find(parent, k), b = find(parent, local(other / 4));
+          if(a != b) parent[std::max(a, b)] = std::min(a, b);
+        }
+      }
+      bool cut = false;
+      for(std::size_t k = 0; k < n; ++k) {
+        const std::size_t t = corners_[first + k] / 4, lv = corners_[first + k] % 4;
+        for(std::size_t f = 0; f < 4; ++f) {
+          const std::size_t tf = 4 * t + f, other = neighbour[tf];
+          if(f == lv || !fin_face[tf] || find(parent, k) == find(parent, local(other / 4))) continue;
+          cut_mask[tf] |= (unsigned char)(1u << lv);
+          cut = true;
+        }
+      }
+      fin_cut_[v] = char(cut);
+      if(cut) ++fin_cut_vertices; else ++healed_vertices;
+    }
+  }
+  std::vector<char> fin_cut_;
+
+  // cut_faces and cut_of from cut_mask, and a midpoint on every edge of a cut face at
+  // a vertex it cuts
+  void collect_cut_faces()
+  {
     cut_of.assign(neighbour.size(), none);
     for(std::size_t tf = 0; tf < neighbour.size(); ++tf) {
       if(cut_mask[tf] == 0 || neighbour[tf] < tf) continue;
