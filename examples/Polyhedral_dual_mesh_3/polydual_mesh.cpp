@@ -61,16 +61,22 @@ const char* usage =
   "                          of a gap, down to HMIN (default H/16)\n"
   "  --feature-angle DEG     where the surface bends by more than DEG (default 30), or where\n"
   "                          patches or regions meet, there is a model edge\n"
-  "  --pipeline auto|planar|crust|general   force a pipeline (default auto: planar, else\n"
-  "                          crust). crust: seeds in pairs across the surface at the\n"
-  "                          corners of a union of balls on it (VoroCrust); general: cells\n"
-  "                          glued from exact pieces Voronoi cell x tetrahedron of a TetGen\n"
-  "                          tetrahedralization (exact volumes on flat multi-region models)\n"
+  "  --pipeline auto|planar|crust|general|tetrahedral   force a pipeline (default auto:\n"
+  "                          planar, else crust). crust: seeds in pairs across the surface\n"
+  "                          at the corners of a union of balls on it (VoroCrust); general:\n"
+  "                          cells glued from exact pieces Voronoi cell x tetrahedron of a\n"
+  "                          TetGen tetrahedralization (exact volumes on flat multi-region\n"
+  "                          models); tetrahedral (one region): the dual of TetGen's quality\n"
+  "                          tetrahedralization of the surface (tetrahedra of edge about H),\n"
+  "                          as polyDualMesh of tetgenToFoam's mesh\n"
   "  --region NAME=x,y,z     name the region containing the point (repeatable; else .smesh\n"
   "                          region attributes, else region0, region1, ...)\n"
-  "  --concave cut|cone|none cut: cut-along-concave-edge, every cell convex (default);\n"
-  "                          cone: conical decomposition, every cut cell split into cones\n"
-  "                          from its concave vertex (planar pipeline);\n"
+  "  --concave cut|cone|insert|none   cut: cut-along-concave-edge, every cell convex\n"
+  "                          (default); cone: conical decomposition, every cut cell split\n"
+  "                          into cones from its concave vertex (planar pipeline); insert:\n"
+  "                          a strip bisecting each concave edge's fluid angle, one cell (H)\n"
+  "                          wide, inserted into TetGen's tetrahedralization, the dual cut\n"
+  "                          along it and healed at its free edge (tetrahedral pipeline);\n"
   "                          none: keep the concave cells at concave edges\n"
   "  --layers N              N polygonal prism layers on the walls (default 0): the core is\n"
   "                          meshed on the walls moved inward by the layers' thickness, its\n"
@@ -219,7 +225,8 @@ Arguments parse(int argc, char** argv)
       if(m == "cut") a.options.concave = PDM::Concave_method::CUT;
       else if(m == "none") a.options.concave = PDM::Concave_method::NONE;
       else if(m == "cone") a.options.concave = PDM::Concave_method::CONE;
-      else usage_error("--concave takes cut, cone or none (insert is not implemented yet), got '" + m + "'");
+      else if(m == "insert") a.options.concave = PDM::Concave_method::INSERT;
+      else usage_error("--concave takes cut, cone, insert or none, got '" + m + "'");
     }
     else if(s == "--pipeline") {
       const std::string m = value();
@@ -227,7 +234,8 @@ Arguments parse(int argc, char** argv)
       else if(m == "planar") a.options.pipeline = PDM::Pipeline::PLANAR;
       else if(m == "general") a.options.pipeline = PDM::Pipeline::GENERAL;
       else if(m == "crust") a.options.pipeline = PDM::Pipeline::CRUST;
-      else usage_error("--pipeline takes auto, planar, general or crust, got '" + m + "'");
+      else if(m == "tetrahedral") a.options.pipeline = PDM::Pipeline::TETRAHEDRAL;
+      else usage_error("--pipeline takes auto, planar, general, crust or tetrahedral, got '" + m + "'");
     }
     else if(s == "--layers") {
       const double n = number(s, value());
@@ -719,7 +727,7 @@ int run(int argc, char** argv)
   for(const std::string& n : notes) std::cerr << "note: " << n << "\n";
   const double v = report.domain_volume;
   if(!a.quiet) {
-    if(tet_input)
+    if(tet_input || report.tetrahedral_pipeline)
       std::cerr << report.model_faces << " patches and zones, " << report.model_edges << " model edges, "
                 << report.model_vertices << " model vertices; " << report.tetrahedra << " tetrahedra, "
                 << report.cut_sites << " vertices cut along concave edges, " << report.face_centroids
@@ -742,6 +750,16 @@ int run(int argc, char** argv)
               << ", release " << report.time_release << " s, check " << time_check << " s, write " << time_write
               << " s, quality " << time_quality << (a.options.threads == 1 ? " s" : " s (while writing)") << ", total "
               << total.time() << " s\n";
+    for(const std::string& failure : report.strip_failures)
+      std::cerr << "polydual_mesh: warning: " << failure << "; meshed again with "
+                << (&failure == &report.strip_failures.back() && report.strip_width == 0
+                      ? std::string("no strips (the concave vertices cut by Algorithm IV alone)")
+                      : std::string("strips half as wide")) << "\n";
+    if(report.strip_triangles > 0)
+      std::cerr << "strips (Algorithm II): " << report.strip_triangles << " triangles along " << report.concave_edges
+                << " concave surface edges (" << report.narrowed_strip_triangles << " narrowed, "
+                << report.dropped_strip_triangles << " left out where they would cross), " << report.cut_sites
+                << " vertices cut, " << report.healed_sites << " healed (on the strips' free edges)\n";
     if(report.decomposed_cells > 0)
       std::cerr << "conical decomposition: " << report.decomposed_cells << " cut cells split into " << report.cone_cells
                 << " cones" << (report.undecomposed_sites ? ", " + std::to_string(report.undecomposed_sites)

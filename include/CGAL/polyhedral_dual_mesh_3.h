@@ -30,6 +30,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_sampler_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/tetrahedral_dual_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/tetgen_surface_3.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Real_timer.h>
@@ -60,6 +61,15 @@ struct Report
   /// `Concave_method::CONE`: cut sites whose cells stay cut, not cones (their site is not
   /// inside every piece's faces as the decomposition needs it)
   std::size_t undecomposed_sites = 0;
+  /// `Concave_method::INSERT`: the strips' triangles as inserted (before TetGen refines them),
+  /// the strip triangles made narrower or left out where they would cross the surface or
+  /// each other, and the vertices of the strips whose cells they do not cut (on their free
+  /// edges: healed)
+  std::size_t strip_triangles = 0, narrowed_strip_triangles = 0, dropped_strip_triangles = 0, healed_sites = 0;
+  /// `Concave_method::INSERT`: the strips' width (the cell size; half of it, or 0 for no
+  /// strips, where TetGen failed with them: the failures, in order)
+  double strip_width = 0;
+  std::vector<std::string> strip_failures;
   std::size_t flattened_faces = 0;  ///< general pipeline and tetrahedral duals: rejected faces flattened onto a line
   double finest_size = 0;           ///< general and crust pipelines: the smallest spacing the sizing field asks for
   std::size_t balls = 0;            ///< crust pipeline: surface balls
@@ -72,6 +82,7 @@ struct Report
   double domain_volume = 0;         ///< the volume of the meshed regions, from the input triangles
   bool general_pipeline = false;
   bool planar_pipeline = false;     ///< the cells were cut from the local cones at the sites (planar faces)
+  bool tetrahedral_pipeline = false; ///< the dual of TetGen's tetrahedralization of the surface (Pipeline::TETRAHEDRAL)
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
   double time_mending = 0;          ///< crust pipeline: removing the sites of rejected faces (the rounds' cells and assembly are in theirs)
   double time_release = 0;          ///< freeing the triangulation and the other data of the meshing, once the mesh is made
@@ -617,6 +628,56 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
 
 namespace internal {
 
+inline Polyhedral_mesh_3 tetrahedral_dual_mesh(const Tetrahedral_mesh_3& tets, const Options& options, Report* report);
+
+// Pipeline::TETRAHEDRAL: the dual of TetGen's tetrahedralization of a closed single-region
+// surface; with Concave_method::INSERT, with the strips of Algorithm II inside it (and the
+// cut of Algorithm IV at the vertices the strips do not separate: their ends).
+inline Polyhedral_mesh_3 tetgen_dual_pipeline(const Triangle_surface_3& surface, const Options& options, double h,
+                                              Report& r)
+{
+  std::map<std::pair<std::size_t, std::size_t>, int> edge_count;
+  for(const auto& t : surface.triangles)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
+      ++edge_count[{std::min(a, b), std::max(a, b)}];
+    }
+  for(const auto& e : edge_count)
+    if(e.second != 2 || surface.region_seeds.size() > 1)
+      throw std::invalid_argument("the tetrahedral pipeline (and Concave_method::INSERT) meshes one region: "
+                                  "this model has several (internal surfaces)");
+  const std::string region = surface.region_seeds.empty() ? std::string("region0") : surface.region_seeds[0].name;
+  // TetGen may fail on the strips (near the walls of scanned models): again with strips
+  // half as wide, then without (the concave vertices cut by Algorithm IV alone)
+  Concave_strips_3 strips;
+  Tetrahedral_mesh_3 tets;
+  double used_width = 0;
+  std::vector<std::string> failures;
+  for(double width : {h, 0.5 * h, 0.0}) {
+    if(options.concave != Concave_method::INSERT && width > 0) continue;
+    strips = width > 0 ? concave_strips(surface, options.feature_angle, width) : Concave_strips_3();
+    try {
+      tets = tetrahedralize_with_strips(surface, strips, h, region);
+      used_width = width;
+      break;
+    } catch(const std::runtime_error& e) {
+      if(width == 0) throw;
+      failures.push_back(e.what());
+    }
+  }
+  Options dual = options;
+  if(dual.concave == Concave_method::INSERT) dual.concave = Concave_method::CUT;
+  Polyhedral_mesh_3 mesh = tetrahedral_dual_mesh(tets, dual, &r);
+  r.concave_edges = strips.concave_segments;
+  r.strip_triangles = strips.triangles.size();
+  r.narrowed_strip_triangles = strips.narrowed;
+  r.dropped_strip_triangles = strips.dropped;
+  r.strip_width = used_width;
+  r.strip_failures = failures;
+  r.tetrahedral_pipeline = true;
+  return mesh;
+}
+
 // polyhedral_dual_mesh_3() in the model's own coordinates
 template <class EK>
 Polyhedral_mesh_3 mesh_in_place(const Triangle_surface_3& surface, const Options& options, Report* report,
@@ -635,7 +696,15 @@ Polyhedral_mesh_3 mesh_in_place(const Triangle_surface_3& surface, const Options
   timer.start();
   progress("classify", 0);
   Polyhedral_mesh_3 mesh;
-  bool planar = options.pipeline == Pipeline::AUTOMATIC || options.pipeline == Pipeline::PLANAR;
+  if(options.concave == Concave_method::INSERT && options.pipeline != Pipeline::AUTOMATIC
+     && options.pipeline != Pipeline::TETRAHEDRAL)
+    throw std::invalid_argument("the strips of Concave_method::INSERT are inserted into a TetGen tetrahedralization "
+                                "(Pipeline::TETRAHEDRAL), not into the sample of another pipeline");
+  if(options.concave == Concave_method::CONE && options.pipeline == Pipeline::TETRAHEDRAL)
+    throw std::invalid_argument("the conical decomposition (Concave_method::CONE) is made in the planar pipeline: "
+                                "the dual of a tetrahedral mesh cuts its concave cells (CUT) or keeps them (NONE)");
+  bool planar = options.concave != Concave_method::INSERT
+                && (options.pipeline == Pipeline::AUTOMATIC || options.pipeline == Pipeline::PLANAR);
   if(planar) {
     Domain_3<EK> domain(surface);
     domain.feature_angle = options.feature_angle;
@@ -646,6 +715,11 @@ Polyhedral_mesh_3 mesh_in_place(const Triangle_surface_3& surface, const Options
       planar = false;
     }
     if(planar) mesh = planar_pipeline<EK>(surface, options, h, domain, r, timer, given);
+  }
+  if(options.concave == Concave_method::INSERT || options.pipeline == Pipeline::TETRAHEDRAL) {
+    mesh = tetgen_dual_pipeline(surface, options, h, r);
+    if(report) *report = r;
+    return mesh;
   }
   if(!planar && options.pipeline == Pipeline::GENERAL && options.concave == Concave_method::CONE)
     throw std::invalid_argument("the conical decomposition (Concave_method::CONE) is made in the planar pipeline: "
@@ -840,6 +914,9 @@ inline Polyhedral_mesh_3 tetrahedral_dual_mesh(const Tetrahedral_mesh_3& tets, c
   if(options.concave == Concave_method::CONE)
     throw std::invalid_argument("the conical decomposition (Concave_method::CONE) is made in the planar pipeline: "
                                 "the dual of a tetrahedral mesh cuts its concave cells (CUT) or keeps them (NONE)");
+  if(options.concave == Concave_method::INSERT)
+    throw std::invalid_argument("the strips of Concave_method::INSERT are inserted into TetGen's tetrahedralization of "
+                                "a surface: mesh the surface, or give the strips as the mesh's fin triangles");
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
   progress("classify", 0);
   const internal::Tetrahedral_mesh_topology_3 topology(tets, options.feature_angle, options.concave == Concave_method::CUT);
@@ -869,7 +946,8 @@ inline Polyhedral_mesh_3 tetrahedral_dual_mesh(const Tetrahedral_mesh_3& tets, c
   r.cells = mesh.number_of_cells;
   r.face_centroids = dual.face_centroids;
   r.orthocentres = dual.orthocentres;
-  r.cut_sites = topology.cut_vertices;
+  r.cut_sites = topology.cut_vertices + topology.fin_cut_vertices;
+  r.healed_sites = topology.healed_vertices;
   if(report) *report = r;
   return mesh;
 }

@@ -587,6 +587,48 @@ bool in_ci()
 }
 
 /// Writes `m` as an OpenFOAM case, runs checkMesh on it and requires "Mesh OK".
+/// Internal faces of `m` that lie on a strip triangle (every point within 1e-9 of the
+/// diagonal of its plane, the face's centre inside it): their area, the strips' area, and
+/// how many of them have both cells' centres on one side of it.
+struct Strip_faces { double area = 0, strip_area = 0; std::size_t wrong_sides = 0; };
+
+Strip_faces faces_on_strips(const PDM::Polyhedral_mesh_3& m, const PDM::Triangle_surface_3& s,
+                            const PDM::internal::Concave_strips_3& strips)
+{
+  auto point = [&](std::size_t i) { return i < s.points.size() ? s.points[i] : strips.tips[i - s.points.size()]; };
+  const double tol = 1e-9 * bbox_diagonal(m.points);
+  std::vector<Vec> centre(m.number_of_cells, Vec{{0, 0, 0}});
+  std::vector<double> count(m.number_of_cells, 0);
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+    for(std::size_t c : {m.owner[f], f < m.neighbour.size() ? m.neighbour[f] : m.owner[f]})
+      for(std::size_t p : m.faces[f]) { centre[c] = add(centre[c], m.points[p]); ++count[c]; }
+  for(std::size_t c = 0; c < m.number_of_cells; ++c) centre[c] = mul(1.0 / count[c], centre[c]);
+  Strip_faces out;
+  struct Plane { Vec a, n; std::array<Vec, 3> corner; };
+  std::vector<Plane> planes;
+  for(const auto& t : strips.triangles) {
+    const Vec a = point(t[0]), b = point(t[1]), c = point(t[2]);
+    const Vec n = cross(sub(b, a), sub(c, a));
+    out.strip_area += 0.5 * norm(n);
+    planes.push_back({a, mul(1.0 / norm(n), n), {{a, b, c}}});
+  }
+  for(std::size_t f = 0; f < m.neighbour.size(); ++f) {
+    Vec fc, fa;
+    face_geometry(m, m.faces[f], fc, fa);
+    for(const Plane& P : planes) {
+      bool on = true;
+      for(std::size_t p : m.faces[f]) on = on && std::abs(dot(P.n, sub(m.points[p], P.a))) <= tol;
+      for(int k = 0; k < 3 && on; ++k)   // the centre on the inner side of each edge
+        on = dot(cross(sub(P.corner[std::size_t((k + 1) % 3)], P.corner[std::size_t(k)]), sub(fc, P.corner[std::size_t(k)])), P.n) >= -tol * tol;
+      if(!on) continue;
+      out.area += norm(fa);
+      if(dot(P.n, sub(centre[m.owner[f]], P.a)) * dot(P.n, sub(centre[m.neighbour[f]], P.a)) >= 0) ++out.wrong_sides;
+      break;
+    }
+  }
+  return out;
+}
+
 void check_with_openfoam(const PDM::Polyhedral_mesh_3& m, const std::string& name)
 {
   if(!have_check_mesh()) {
@@ -1368,6 +1410,38 @@ int main(int argc, char** argv)
       return require(st, describe(st) + ", " + std::to_string(cone.decomposed_cells) + " cut cells into "
                            + std::to_string(cone.cone_cells) + " cones, smallest cell over its neighbours' median "
                            + str(q.min_relative_volume));
+    });
+
+  // (5a') non-manifold surface insertion and healing (Algorithm II): the strips along the
+  // concave edges inserted into TetGen's tetrahedralization, the dual cut along them and
+  // healed at their free edges. The mesh closed and conforming, the model's volume and
+  // patch areas (the tetrahedral dual's cells need not be convex); internal faces on the
+  // strips separate cells on their two sides and cover much of them; Mesh OK.
+  std::vector<Built> insert_models = cone_models;
+  const PDM::Triangle_surface_3 sphere_for_strips = have_model("octantCutSphere/octantCutSphere.stl") ? read("octantCutSphere")
+                                                                                                     : PDM::Triangle_surface_3();
+  if(!sphere_for_strips.points.empty()) insert_models.push_back(Built{"octantCutSphere", &sphere_for_strips, 0.1, 3});
+  for(const Built& b : insert_models)
+    run_case(b.name + " size " + str(b.size) + " INSERT", [&b]() {
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(*b.surface, b.size, PDM::Concave_method::INSERT, &r);
+      Mesh_stats st = check_mesh(m, *b.surface, false);
+      const PDM::internal::Concave_strips_3 strips = PDM::internal::concave_strips(*b.surface, 30, b.size);
+      const Strip_faces on = faces_on_strips(m, *b.surface, strips);
+      also(st, [&]() {
+        PDM3_CHECK_MSG(r.strip_triangles == strips.triangles.size() && r.strip_triangles > 0 && r.dropped_strip_triangles == 0,
+                       std::to_string(r.strip_triangles) + " strip triangles, " + std::to_string(r.dropped_strip_triangles) + " left out");
+        PDM3_CHECK_MSG(r.cut_sites > 0 && r.healed_sites > 0,
+                       std::to_string(r.cut_sites) + " vertices cut, " + std::to_string(r.healed_sites) + " healed");
+        PDM3_CHECK_MSG(on.wrong_sides == 0, std::to_string(on.wrong_sides) + " faces on a strip with both cells on one side");
+        PDM3_CHECK_MSG(on.area > 0.3 * on.strip_area, "faces on the strips: " + str(on.area) + " of " + str(on.strip_area));
+      });
+      also(st, [&]() { check_with_openfoam(m, b.name + "_insert"); });
+      const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+      return require(st, describe(st) + ", " + std::to_string(r.strip_triangles) + " strip triangles, "
+                           + std::to_string(r.cut_sites) + " vertices cut, " + std::to_string(r.healed_sites)
+                           + " healed, faces on the strips " + str(on.area / on.strip_area) + " of their area, max non-orthogonality "
+                           + str(q.max_non_orthogonality));
     });
 
   // (5b) above 20,000 sites the sites are inserted on threads (CGAL's parallel

@@ -5,6 +5,7 @@
 #include <CGAL/polyhedral_dual_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/openfoam.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_tetrahedral_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
@@ -372,6 +373,63 @@ void test_bad_input(const fs::path& dir)
   expect_dual_failure(t, "not a finite number");
 }
 
+// A fin floating in the box (the square x = 0.5, 0.25 <= y, z <= 0.75), inserted into
+// TetGen's tetrahedralization as an internal facet: the cells of the vertices inside it
+// are cut in two along it, those of its free edges healed (whole). The faces on the plane
+// x = 0.5 separate cells on its two sides and cover at most the fin; a fin triangle that is
+// no face of two tetrahedra of one region is refused by name.
+void test_floating_fin(const fs::path& geometry, const fs::path& dir)
+{
+  PDM::Triangle_surface_3 box;
+  std::string error;
+  PDM3_CHECK(PDM::IO::read_triangle_surface((geometry / "box" / "box.off").string(), box, error));
+  const std::size_t S = box.points.size();
+  PDM::internal::Concave_strips_3 fin;
+  fin.tips = {{{0.5, 0.25, 0.25}}, {{0.5, 0.75, 0.25}}, {{0.5, 0.75, 0.75}}, {{0.5, 0.25, 0.75}}};
+  fin.triangles = {{{S, S + 1, S + 2}}, {{S, S + 2, S + 3}}};
+  const PDM::Tetrahedral_mesh_3 t = PDM::internal::tetrahedralize_with_strips(box, fin, 0.08, "fluid");
+  PDM3_CHECK(t.fin_triangles.size() > 2);   // refined by TetGen
+  PDM::Report r;
+  const PDM::Polyhedral_mesh_3 m = check_dual(t, 1.0, r);
+  PDM3_CHECK(r.cut_sites > 0 && r.healed_sites >= 4);
+  PDM3_CHECK(m.number_of_cells == t.points.size() + r.cut_sites);   // two cells per vertex inside the fin
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  std::vector<std::array<double, 3> > centre(m.number_of_cells, {{0, 0, 0}});
+  std::vector<double> count(m.number_of_cells, 0);
+  for(std::size_t f = 0; f < m.faces.size(); ++f)
+    for(std::size_t c : {m.owner[f], f < m.neighbour.size() ? m.neighbour[f] : m.owner[f]})
+      for(std::size_t p : m.faces[f]) {
+        for(int k = 0; k < 3; ++k) centre[c][std::size_t(k)] += m.points[p][std::size_t(k)];
+        ++count[c];
+      }
+  double on_fin = 0;
+  for(std::size_t f = 0; f < m.neighbour.size(); ++f) {
+    bool in_plane = true;
+    for(std::size_t p : m.faces[f]) in_plane = in_plane && m.points[p][0] == 0.5;
+    if(!in_plane) continue;
+    const double xo = centre[m.owner[f]][0] / count[m.owner[f]], xn = centre[m.neighbour[f]][0] / count[m.neighbour[f]];
+    PDM3_CHECK((xo - 0.5) * (xn - 0.5) < 0);
+    double a[3] = {0, 0, 0};   // area vector of the polygon
+    const auto& F = m.faces[f];
+    for(std::size_t i = 0; i < F.size(); ++i) {
+      const auto& u = m.points[F[i]], &w = m.points[F[(i + 1) % F.size()]];
+      a[0] += u[1] * w[2] - u[2] * w[1];
+    }
+    on_fin += 0.5 * std::abs(a[0]);
+  }
+  std::cout << "floating fin: " << m.number_of_cells << " cells, " << r.cut_sites << " vertices cut, " << r.healed_sites
+            << " healed, faces on the fin " << on_fin << " of its 0.25, max non-orthogonality " << q.max_non_orthogonality << "\n";
+  PDM3_CHECK(on_fin > 0.05 && on_fin < 0.25);
+  std::string problem;
+  PDM3_CHECK(PDM::IO::write_openfoam((dir / "floatingFin").string(), m, true, problem));
+  run_check_mesh(dir / "floatingFin", m.number_of_cells);
+  PDM::Tetrahedral_mesh_3 bad = t;
+  bad.fin_triangles.push_back(bad.triangles[0]);   // on the boundary
+  expect_dual_failure(bad, "is not a face between two tetrahedra of one region");
+  bad.fin_triangles.back() = {{0, 0, 1}};
+  expect_dual_failure(bad, "is not a face of any tetrahedron");
+}
+
 int main(int argc, char** argv)
 {
   std::random_device device;
@@ -384,6 +442,7 @@ int main(int argc, char** argv)
     test_tetgen_files(argv[1], dir);
     test_gmsh41(argv[1], dir);
     test_pinched_cell(argv[1]);
+    test_floating_fin(argv[1], dir);
   }
   else std::cout << "no geometry directory given: shared geometry tests skipped\n";
   std::error_code ec;

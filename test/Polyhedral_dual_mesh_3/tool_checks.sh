@@ -22,6 +22,7 @@
 #     (box and cavityClipped also with more than 20,000 sites: a parallel Delaunay);
 #   * --points (a lattice: its boxes), --region (the cellZone's name), --pipeline general,
 #     --concave none (concave cells), --concave cone (cones in a cellZone; refused for
+#     tetrahedra), --concave insert (strips, healed; refused with another pipeline and for
 #     tetrahedra), --min-size and --feature-angle each change what
 #     they should; exit codes 1 (bad input), 2 (bad usage), 3 (meshing failed) told apart.
 # The OpenFOAM parts print SKIP when checkMesh is not on PATH (FAIL with CI=true).
@@ -386,6 +387,30 @@ if [ $rc -eq 1 ] && grep -q "conical decomposition" "$tmp/cone-tets.log" && [ ! 
     pass "--concave cone on a tetrahedral mesh refused (exit 1)"
 else
     fail "--concave cone on a tetrahedral mesh: exit $rc"; show "$tmp/cone-tets.log"
+fi
+
+# --concave insert: strips along the concave edge inserted into TetGen's tetrahedralization,
+# the dual cut along them and healed at their free edges, Mesh OK; refused by name with
+# another pipeline and for a tetrahedral mesh (exit 1, nothing written)
+run insert "$SHARED/geometry/cavityClipped/cavityClipped.stl" -o "$tmp/insert" --size 0.1 --concave insert
+insert_ok() {
+    [ $have_foam = 0 ] && return 0
+    "$SHARED/tools/foam-check.sh" --quick "$tmp/insert" >"$tmp/insert.check" 2>&1 && grep -q 'Mesh OK' "$tmp/insert.check"
+}
+if [ $rc -eq 0 ] && grep -q "^strips (Algorithm II): [1-9]" "$tmp/insert.log" && grep -q "[1-9][0-9]* healed" "$tmp/insert.log" \
+   && [ -n "$(summary insert cells)" ] && insert_ok; then
+    pass "--concave insert: $(grep -o '[0-9]* triangles along [0-9]* concave' "$tmp/insert.log") edges, $(grep -o '[0-9]* vertices cut, [0-9]* healed' "$tmp/insert.log")$([ $have_foam = 1 ] && echo ', Mesh OK')"
+else
+    fail "--concave insert: exit $rc"; show "$tmp/insert.log"
+fi
+run insert-planar "$SHARED/geometry/cavityClipped/cavityClipped.stl" -o "$tmp/insert-planar" --concave insert --pipeline planar
+planar_rc=$rc
+run insert-tets "$SHARED/geometry/cavityClipped/cavityClipped.msh" -o "$tmp/insert-tets" --concave insert
+if [ $planar_rc -eq 1 ] && grep -q "TetGen tetrahedralization" "$tmp/insert-planar.log" \
+   && [ ! -e "$tmp/insert-planar" ] && [ $rc -eq 1 ] && grep -q "strips" "$tmp/insert-tets.log" && [ ! -e "$tmp/insert-tets" ]; then
+    pass "--concave insert refused with --pipeline planar and for a tetrahedral mesh (exit 1)"
+else
+    fail "--concave insert refusals: exit $rc"; show "$tmp/insert-planar.log"; show "$tmp/insert-tets.log"
 fi
 
 # --min-size: uniform spacing (--min-size H) gives fewer cells than the graded default

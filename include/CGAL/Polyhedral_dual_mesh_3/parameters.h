@@ -32,8 +32,12 @@ enum class Concave_method
 {
   CUT,   ///< cut-along-concave-edge (Algorithm IV): every cell convex (default)
   NONE,  ///< keep the concave cells at concave model edges (to show the problem)
-  CONE   ///< conical decomposition and bisection (Algorithm III): every cut cell split into
+  CONE,  ///< conical decomposition and bisection (Algorithm III): every cut cell split into
          ///< the cones from its concave vertex over its faces (planar pipeline)
+  INSERT ///< non-manifold surface insertion and healing (Algorithm II): a strip bisecting each
+         ///< concave edge's fluid angle, one cell wide, inserted into a TetGen tetrahedralization
+         ///< of the model; its dual cut along the strips and healed at their free edges
+         ///< (Pipeline::TETRAHEDRAL)
 };
 
 /// \ingroup PkgPolyhedralDualMesh3Functions
@@ -44,8 +48,11 @@ enum class Pipeline
   PLANAR,      ///< model faces are planes: cells cut from the local cone at each site, corners merged
   GENERAL,     ///< any triangle surface, curved or with several regions: cells glued from exact
                ///< pieces (Voronoi cell ∩ tetrahedron of a TetGen tetrahedralization of the surface)
-  CRUST        ///< any triangle surface: whole Voronoi cells of seeds in pairs across the surface
+  CRUST,       ///< any triangle surface: whole Voronoi cells of seeds in pairs across the surface
                ///< (VoroCrust): every cell convex, every face planar
+  TETRAHEDRAL  ///< a closed single-region surface: the dual (Algorithm I) of TetGen's quality
+               ///< tetrahedralization of it, as polyDualMesh of tetgenToFoam's mesh; faces through
+               ///< centroids, cells not always convex
 };
 
 struct Report;
