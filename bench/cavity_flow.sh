@@ -3,7 +3,9 @@
 # cube less the bar [0.6,1] x [0,0.4] x [0,1]) as a lid-driven cavity (lid y = 1 moving at
 # U = (1 0 0), nu = 0.01: Re = 100), solved by icoFoam to time T_END (default 15, steady)
 # on this package's planar-pipeline meshes at the default size H and at H/2 with
-# --concave none, cut and cone, and on a hexahedral blockMesh reference of the same cavity
+# --concave none, cut and cone, on the duals of TetGen's tetrahedralization at the same
+# sizes with the strips of --concave insert and without them (--pipeline tetrahedral
+# --concave cut: what the strips change), and on a hexahedral blockMesh reference of the same cavity
 # (REF_N cells per unit length, default 40). Compared: the velocity profile Ux(y) along the
 # vertical centre line x = z = 0.5 (100 points, OpenFOAM's `sets` sampling, cellPoint
 # interpolation),
@@ -94,9 +96,13 @@ read -r status co secs cells < <(solve "$work/reference" "$work/reference-flow")
 printf 'reference\tblockMesh hexahedra\t%s\t%s\t%s\t%s\t%s\n' "$cells" "$status" "$co" "$secs" "$work/reference-flow.xy" >> "$rows"
 h=$(python3 "$here/../scripts/bbox_diagonal.py" "$stl" | awk '{ printf "%.6g", $1 / 20 }')
 for s in "$h" "$(python3 -c "print($h / 2)")"; do
-  for method in none cut cone; do
+  for method in none cut cone insert tetrahedral-cut; do
     c="$work/cavity-$s-$method"
-    "$tool" "$stl" -o "$c" --size "$s" --concave "$method" > "$c.log" 2>&1
+    case "$method" in
+      tetrahedral-cut) args=(--pipeline tetrahedral --concave cut) ;;
+      *) args=(--concave "$method") ;;
+    esac
+    "$tool" "$stl" -o "$c" --size "$s" "${args[@]}" > "$c.log" 2>&1
     read -r status co secs cells < <(solve "$c" "$c-flow")
     printf 'H=%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$s" "$method" "$cells" "$status" "$co" "$secs" "$c-flow.xy" >> "$rows"
   done

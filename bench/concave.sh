@@ -9,6 +9,8 @@
 #      of mergedPipes with a sharp junction, by ../shared/tools/make-meshes.sh; the shared
 #      .msh files without gmsh): this package's (--concave none and cut) and OpenFOAM's
 #      polyDualMesh 60, plain and -concaveMultiCells (after gmshToFoam);
+#   2b. the dual of TetGen's tetrahedralization of the single-region surfaces (--pipeline
+#      tetrahedral, two sizes): --concave none, cut and insert (the strips of Algorithm II);
 #   3. the curved construction (crust pipeline, whole Voronoi cells) on the shared models
 #      that are curved or have several regions, at their default size.
 # Per run: cells; concave cells by the tool's exact test (its summary; n/a for OpenFOAM's
@@ -133,6 +135,26 @@ for entry in "${meshes[@]}"; do
       row "$name" "$label" "polyDualMesh 60${opt:+ $opt}" "$e" "$wall" ""
     done
   fi
+done
+
+# 2b. the package's own primal: TetGen's tetrahedralization of each single-region surface
+# (--pipeline tetrahedral) at the default size and at 0.7 of it, dualized with --concave
+# none and cut, and with the strips of Algorithm II inserted (--concave insert: the same
+# TetGen settings, the tetrahedra differ by the strips). The models with several regions
+# are left out: the tetrahedral pipeline (and so insert) meshes one region.
+for stl in "$geo"/{cavityClipped,octantCutSphere,mergedPipes}/*.stl "$work/gmsh-rf0-1/mergedPipes/mergedPipes.stl" \
+           "$work/models/octantRemovedCube.off" "$work/models/barOnWall.off"; do
+  [ -f "$stl" ] || continue
+  name=$(basename "${stl%.*}")
+  case "$stl" in *gmsh-rf0*) name=mergedPipes_rf0 ;; esac
+  h=$(size_of "$stl")
+  for s in "$h" "$(python3 -c "print(round($h * 0.7, 6))")"; do
+    for method in none cut insert; do
+      c="$work/$name-tetgen-$s-$method"
+      wall=$(ours "$c" "$stl" --pipeline tetrahedral --size "$s" --concave "$method")
+      row "$name" "TetGen H=$s" "tet dual, $method" "$c" "$wall" "$(cat "$c.line")"
+    done
+  done
 done
 
 # 3. the curved construction, at the default size

@@ -755,11 +755,13 @@ int run(int argc, char** argv)
                 << (&failure == &report.strip_failures.back() && report.strip_width == 0
                       ? std::string("no strips (the concave vertices cut by Algorithm IV alone)")
                       : std::string("strips half as wide")) << "\n";
-    if(report.strip_triangles > 0)
+    if(report.strip_triangles > 0 || report.fin_triangles > 0)
       std::cerr << "strips (Algorithm II): " << report.strip_triangles << " triangles along " << report.concave_edges
                 << " concave surface edges (" << report.narrowed_strip_triangles << " narrowed, "
-                << report.dropped_strip_triangles << " left out where they would cross), " << report.cut_sites
-                << " vertices cut, " << report.healed_sites << " healed (on the strips' free edges)\n";
+                << report.dropped_strip_triangles << " left out where they would cross)"
+                << (report.fin_triangles ? ", and the input's " + std::to_string(report.fin_triangles) + " fin triangles"
+                                         : std::string())
+                << "; " << report.cut_sites << " vertices cut, " << report.healed_sites << " healed (on free edges)\n";
     if(report.decomposed_cells > 0)
       std::cerr << "conical decomposition: " << report.decomposed_cells << " cut cells split into " << report.cone_cells
                 << " cones" << (report.undecomposed_sites ? ", " + std::to_string(report.undecomposed_sites)

@@ -70,6 +70,7 @@ struct Report
   /// strips, where TetGen failed with them: the failures, in order)
   double strip_width = 0;
   std::vector<std::string> strip_failures;
+  std::size_t fin_triangles = 0;     ///< tetrahedral pipeline: triangles of the input's own internal fins, inserted with the strips
   std::size_t flattened_faces = 0;  ///< general pipeline and tetrahedral duals: rejected faces flattened onto a line
   double finest_size = 0;           ///< general and crust pipelines: the smallest spacing the sizing field asks for
   std::size_t balls = 0;            ///< crust pipeline: surface balls
@@ -656,6 +657,7 @@ inline Polyhedral_mesh_3 tetgen_dual_pipeline(const Triangle_surface_3& surface,
   for(double width : {h, 0.5 * h, 0.0}) {
     if(options.concave != Concave_method::INSERT && width > 0) continue;
     strips = width > 0 ? concave_strips(surface, options.feature_angle, width) : Concave_strips_3();
+    strips.triangles.insert(strips.triangles.end(), surface.fin_triangles.begin(), surface.fin_triangles.end());
     try {
       tets = tetrahedralize_with_strips(surface, strips, h, region);
       used_width = width;
@@ -669,7 +671,8 @@ inline Polyhedral_mesh_3 tetgen_dual_pipeline(const Triangle_surface_3& surface,
   if(dual.concave == Concave_method::INSERT) dual.concave = Concave_method::CUT;
   Polyhedral_mesh_3 mesh = tetrahedral_dual_mesh(tets, dual, &r);
   r.concave_edges = strips.concave_segments;
-  r.strip_triangles = strips.triangles.size();
+  r.strip_triangles = strips.triangles.size() - surface.fin_triangles.size();
+  r.fin_triangles = surface.fin_triangles.size();
   r.narrowed_strip_triangles = strips.narrowed;
   r.dropped_strip_triangles = strips.dropped;
   r.strip_width = used_width;
@@ -703,6 +706,10 @@ Polyhedral_mesh_3 mesh_in_place(const Triangle_surface_3& surface, const Options
   if(options.concave == Concave_method::CONE && options.pipeline == Pipeline::TETRAHEDRAL)
     throw std::invalid_argument("the conical decomposition (Concave_method::CONE) is made in the planar pipeline: "
                                 "the dual of a tetrahedral mesh cuts its concave cells (CUT) or keeps them (NONE)");
+  if(!surface.fin_triangles.empty() && options.concave != Concave_method::INSERT && options.pipeline != Pipeline::TETRAHEDRAL)
+    throw std::invalid_argument("the surface has " + std::to_string(surface.fin_triangles.size())
+                                + " triangles of internal fins (open pieces inside the solid): only the tetrahedral "
+                                "pipeline heals them (Concave_method::INSERT, --concave insert)");
   bool planar = options.concave != Concave_method::INSERT
                 && (options.pipeline == Pipeline::AUTOMATIC || options.pipeline == Pipeline::PLANAR);
   if(planar) {
@@ -758,11 +765,15 @@ concave model edges (Algorithm IV).
 
 Models with planar faces and one region take the planar pipeline (cells cut
 from the local cone of the model at each site; every cell convex). Curved
-surfaces and models with several regions (internal surfaces) take the general
-pipeline: TetGen tetrahedralizes the surface as it is, and each cell is glued
-from the exact convex pieces (Voronoi cell ∩ tetrahedron) of one site, region
-and connected component; cells at concave feature edges are cut by the edge's
-bisecting plane.
+surfaces and models with several regions (internal surfaces) take the crust
+pipeline (whole Voronoi cells of seeds in pairs across the surface; every cell
+convex). `meshing_pipeline(Pipeline::GENERAL)`: TetGen tetrahedralizes the surface
+as it is, and each cell is glued from the exact convex pieces (Voronoi cell ∩
+tetrahedron) of one site, region and connected component; cells at concave
+feature edges are cut by the edge's bisecting plane.
+`meshing_pipeline(Pipeline::TETRAHEDRAL)`, or `concave_edge_method(Concave_method::INSERT)`:
+the dual of TetGen's quality tetrahedralization of a single-region surface, with
+INSERT the strips of the paper's Algorithm II inside it (see the user manual).
 
 A model far from the origin (where its bounding box is nearer its centre than
 the origin on some axis) is meshed in a local frame, moved exactly by a round
@@ -777,8 +788,9 @@ depend on the model's size, not on its place.
 `visitor` (a model of `PolyhedralDualMeshVisitor_3`, default `Default_visitor`)
 \pre `surface` is closed, free of self-intersections, and outward oriented
 where it bounds the outside (as `IO::read_triangle_surface()` guarantees).
-\throws std::invalid_argument for an impossible size, std::runtime_error when the
-model cannot be meshed (the message says why).
+\throws std::invalid_argument for an impossible size or a method the pipeline does not
+make (CONE outside the planar pipeline, INSERT outside the tetrahedral one or with
+several regions), std::runtime_error when the model cannot be meshed (the message says why).
 */
 template <class EK = Exact_predicates_exact_constructions_kernel, class T, class Tag, class Base>
 Polyhedral_mesh_3 polyhedral_dual_mesh_3(const Triangle_surface_3& surface, const Named_function_parameters<T, Tag, Base>& np)

@@ -1444,6 +1444,54 @@ int main(int argc, char** argv)
                            + str(q.max_non_orthogonality));
     });
 
+  // (5a'') a user's own internal fin: a square floating in the unit cube, read from one OFF
+  // file with the cube (an open piece inside a closed one), cut along and healed by the
+  // tetrahedral pipeline; refused by the others, and where it is not inside the solid
+  run_case("internal fin read from the input, INSERT", []() {
+    const PDM::Triangle_surface_3 cube = voxel_solid({{{0, 0, 0}}}, 1.0);
+    auto with_fin = [&](double x, double y0, double y1, const std::string& name) {
+      const fs::path path = fs::temp_directory_path() / ("pdm3_test_dual_mesh_" + std::to_string(getpid()) + "_" + name + ".off");
+      std::ofstream out(path);
+      out << std::setprecision(17) << "OFF\n" << cube.points.size() + 4 << " " << cube.triangles.size() + 2 << " 0\n";
+      for(const auto& p : cube.points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
+      out << x << " " << y0 << " 0.25\n" << x << " " << y1 << " 0.25\n" << x << " " << y1 << " 0.75\n" << x << " " << y0 << " 0.75\n";
+      for(const auto& t : cube.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+      const std::size_t n = cube.points.size();
+      out << "3 " << n << " " << n + 1 << " " << n + 2 << "\n3 " << n << " " << n + 2 << " " << n + 3 << "\n";
+      return path.string();
+    };
+    PDM::Triangle_surface_3 s;
+    std::string error;
+    PDM3_CHECK_MSG(PDM::IO::read_triangle_surface(with_fin(0.5, 0.25, 0.75, "fin"), s, error), error);
+    PDM3_CHECK(s.fin_triangles.size() == 2 && s.triangles.size() == cube.triangles.size());
+    PDM::Report r;
+    const PDM::Polyhedral_mesh_3 m = mesh(s, 0.1, PDM::Concave_method::INSERT, &r);
+    Mesh_stats st = check_mesh(m, s, false);
+    PDM::internal::Concave_strips_3 fin;
+    fin.triangles = s.fin_triangles;
+    const Strip_faces on = faces_on_strips(m, s, fin);
+    also(st, [&]() {
+      PDM3_CHECK_MSG(r.fin_triangles == 2 && r.strip_triangles == 0 && r.cut_sites > 0 && r.healed_sites >= 4,
+                     std::to_string(r.cut_sites) + " vertices cut, " + std::to_string(r.healed_sites) + " healed");
+      PDM3_CHECK_MSG(on.wrong_sides == 0 && on.area > 0.3 * on.strip_area && on.area < on.strip_area,
+                     "faces on the fin: " + str(on.area) + " of " + str(on.strip_area));
+    });
+    also(st, [&]() { check_with_openfoam(m, "internal_fin"); });
+    bool refused = false;
+    try { mesh(s, 0.1, PDM::Concave_method::CUT); }
+    catch(const std::invalid_argument& e) { refused = std::string(e.what()).find("internal fins") != std::string::npos; }
+    also(st, [&]() { PDM3_CHECK_MSG(refused, "the planar pipeline did not refuse the fin by name"); });
+    PDM::Triangle_surface_3 bad;
+    also(st, [&]() {
+      PDM3_CHECK(!PDM::IO::read_triangle_surface(with_fin(0.5, 0.25, 1.25, "fin_through"), bad, error));
+      PDM3_CHECK_MSG(error.find("crosses the surface") != std::string::npos, error);
+      PDM3_CHECK(!PDM::IO::read_triangle_surface(with_fin(2.0, 0.25, 0.75, "fin_outside"), bad, error));
+      PDM3_CHECK_MSG(error.find("not inside the solid") != std::string::npos, error);
+    });
+    return require(st, describe(st) + ", " + std::to_string(r.cut_sites) + " vertices cut, " + std::to_string(r.healed_sites)
+                         + " healed, faces on the fin " + str(on.area / on.strip_area) + " of its area");
+  });
+
   // (5b) above 20,000 sites the sites are inserted on threads (CGAL's parallel
   // triangulation, stored in another order run after run): the same mesh as on one
   // thread, and a right one (cut pieces at three concave edges, sites on model planes)

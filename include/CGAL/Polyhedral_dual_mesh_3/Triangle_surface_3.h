@@ -24,8 +24,8 @@ namespace Polyhedral_dual_meshes_3 {
 \brief An indexed triangle surface with one patch index per triangle: the solid
 model the mesher takes.
 
-After `IO::read_triangle_surface()` it is closed, free of self-intersections and
-degenerate triangles, and its duplicate vertices are merged. A single solid is
+After `IO::read_triangle_surface()` it is closed (but for its internal fins), free of
+self-intersections and degenerate triangles, and its duplicate vertices are merged. A single solid is
 2-manifold and outward oriented; several regions share triangles (an internal
 surface, edges with more than two triangles), each region closed.
 */
@@ -43,6 +43,11 @@ struct Triangle_surface_3
   std::vector<std::size_t> triangle_patch;   ///< index into `patch_names`, one per triangle
   std::vector<std::string> patch_names;
   std::vector<Region_seed> region_seeds;     ///< optional: names the regions containing the points
+  /// A user's internal fins: open pieces (with free edges) inside the solid that share no
+  /// point with the rest, indices into `points`. The tetrahedral pipeline (with
+  /// `Concave_method::INSERT`) cuts the cells along them and heals them at their free
+  /// edges; the other pipelines refuse them.
+  std::vector<std::array<std::size_t, 3> > fin_triangles;
 };
 
 namespace internal {

@@ -60,8 +60,8 @@ model face).
 exact predicates, the new points rounded); the triangles split by the plane keep their
 patch. Points nearer the plane than 1e-12 of the bounding-box diagonal are first moved onto
 it (a symmetric model's rounding on its symmetry plane would otherwise leave needles). Region seeds on the kept side are kept. Returns false with `error` set if the
-surface is not a closed 2-manifold (several regions, internal surfaces) or the plane leaves
-nothing of it.
+surface is not a closed 2-manifold (several regions, internal surfaces or fins) or the plane
+leaves nothing of it.
 */
 inline bool clip_surface(const Triangle_surface_3& surface, const std::array<double, 4>& plane,
                          const std::string& patch_name, Triangle_surface_3& half, std::string& error)
@@ -75,6 +75,7 @@ inline bool clip_surface(const Triangle_surface_3& surface, const std::array<dou
   // beside them would leave needles of that width
   const double nn = plane[0] * plane[0] + plane[1] * plane[1] + plane[2] * plane[2];
   if(!(nn > 0)) { error = "the plane has no normal"; return false; }
+  if(!surface.fin_triangles.empty()) { error = "a surface with internal fins is not clipped (clip the mesh instead)"; return false; }
   std::array<double, 3> lo{{0, 0, 0}}, hi{{0, 0, 0}};
   for(std::size_t i = 0; i < surface.points.size(); ++i)
     for(std::size_t k = 0; k < 3; ++k) {

@@ -17,6 +17,7 @@
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 
 #include <algorithm>
 #include <array>
@@ -27,7 +28,9 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -1126,6 +1129,82 @@ inline bool validate_and_orient(Triangle_surface_3& s, bool& flipped, std::strin
   return problems.empty();
 }
 
+// ---------------------------------------------------------------------------
+// Internal fins: open pieces inside a closed one
+// ---------------------------------------------------------------------------
+
+/// Moves the pieces (sets of triangles joined through their points) with free edges into
+/// `s.fin_triangles` when some other piece has none: a user's internal fins. A surface with
+/// no closed piece keeps them (and is refused as open).
+inline void split_off_fins(Triangle_surface_3& s)
+{
+  std::vector<std::size_t> parent(s.points.size());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  for(const auto& t : s.triangles)
+    for(int k = 1; k < 3; ++k) {
+      const std::size_t a = find(t[0]), b = find(t[std::size_t(k)]);
+      if(a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  std::map<std::pair<std::size_t, std::size_t>, int> uses;
+  for(const auto& t : s.triangles)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::set<std::size_t> open, pieces;
+  for(const auto& t : s.triangles) pieces.insert(find(t[0]));
+  for(const auto& e : uses) if(e.second == 1) open.insert(find(e.first.first));
+  if(open.empty() || open.size() == pieces.size()) return;
+  Triangle_surface_3 kept = s;
+  kept.triangles.clear();
+  kept.triangle_patch.clear();
+  for(std::size_t t = 0; t < s.triangles.size(); ++t) {
+    if(open.count(find(s.triangles[t][0]))) { kept.fin_triangles.push_back(s.triangles[t]); continue; }
+    kept.triangles.push_back(s.triangles[t]);
+    kept.triangle_patch.push_back(s.triangle_patch[t]);
+  }
+  std::swap(s, kept);
+}
+
+/// The fins of `s` (oriented, closed part checked): not degenerate, each edge of at most two
+/// of them, crossing neither the surface nor each other, inside the solid.
+inline bool validate_fins(const Triangle_surface_3& s, std::string& problem)
+{
+  if(s.fin_triangles.empty()) return true;
+  Triangle_surface_3 fins = s;
+  fins.triangles = s.fin_triangles;
+  fins.triangle_patch.assign(fins.triangles.size(), 0);
+  fins.patch_names = {"fins"};
+  std::vector<std::string> problems;
+  check_degenerate_triangles(fins, problems);
+  check_duplicate_triangles(fins, problems);
+  std::map<std::pair<std::size_t, std::size_t>, int> uses;
+  for(const auto& t : fins.triangles)
+    for(int k = 0; k < 3; ++k) {
+      const std::size_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
+      if(++uses[{std::min(a, b), std::max(a, b)}] == 3) problems.push_back("an edge of an internal fin has three triangles");
+    }
+  if(problems.empty()) {
+    Triangle_surface_3 all = s;
+    all.triangles.insert(all.triangles.end(), s.fin_triangles.begin(), s.fin_triangles.end());
+    const std::size_t pairs = count_self_intersections(all);
+    if(pairs > 0) problems.push_back("an internal fin crosses the surface or another fin: " + std::to_string(pairs) + " pairs of triangles");
+  }
+  if(problems.empty()) {
+    Epick_surface_mesh sm;
+    if(build_surface_mesh(s, sm)) {
+      const CGAL::Side_of_triangle_mesh<Epick_surface_mesh, CGAL::Exact_predicates_inexact_constructions_kernel> inside(sm);
+      bool outside = false;
+      for(const auto& t : s.fin_triangles)
+        for(std::size_t v : t) outside = outside || inside(to_epick(s.points[v])) != CGAL::ON_BOUNDED_SIDE;
+      if(outside) problems.push_back("an open piece of the surface (an internal fin?) is not inside the solid");
+    }
+  }
+  for(std::size_t i = 0; i < problems.size(); ++i) problem += (i ? "; " : "") + problems[i];
+  return problems.empty();
+}
+
 inline std::string describe_inputs(const std::vector<std::string>& paths)
 {
   if(paths.size() == 1) return paths.front();
@@ -1147,7 +1226,9 @@ differently in two facets) are welded; `*welded` (if not null) tells how many.
 
 The result is checked: not empty, no degenerate or duplicated triangles, closed, edge-
 and vertex-manifold (no pinched vertex where solids touch at a point), consistently
-oriented and free of self-intersections. It is then
+oriented and free of self-intersections. Open pieces inside a closed one that share no
+point with it (a user's internal fins) go to `Triangle_surface_3::fin_triangles`, checked
+the same way and inside the solid. The surface is then
 oriented outward (enclosed volume positive), pieces nested in another without
 sharing triangles as cavities (the meshes leave them out); `*flipped` (if not null)
 tells whether triangles were reversed. On failure `out` is left unchanged and `error` names the
@@ -1168,11 +1249,12 @@ inline bool read_triangle_surfaces(const std::vector<std::string>& paths, Triang
   surface.patch_names.swap(soup.surface.patch_names);
   surface.region_seeds.swap(soup.surface.region_seeds);
   const std::size_t welded_points = internal::merge_duplicate_points(surface);
+  internal::split_off_fins(surface);
   internal::remove_empty_patches(surface);
 
   bool was_flipped = false;
   std::string problem;
-  if(!internal::validate_and_orient(surface, was_flipped, problem))
+  if(!internal::validate_and_orient(surface, was_flipped, problem) || !internal::validate_fins(surface, problem))
   {
     error = internal::describe_inputs(paths) + ": " + problem;
     return false;
