@@ -287,6 +287,10 @@ Arguments parse(int argc, char** argv)
   if(a.options.size < 0) usage_error("--size must be positive");
   if(a.layers.layers > 0 && !a.points.empty())
     usage_error("--layers and --points: the core is meshed on the walls moved inward, where given points do not fit");
+  if(a.layers.layers > 0 && a.options.concave == PDM::Concave_method::INSERT)
+    usage_error("--layers and --concave insert: the core under the layers is cut (--concave cut) or not (none)");
+  if(!a.points.empty() && (a.options.concave == PDM::Concave_method::INSERT || a.options.pipeline == PDM::Pipeline::TETRAHEDRAL))
+    usage_error("--points and the tetrahedral pipeline (--concave insert): TetGen makes the points");
   return a;
 }
 

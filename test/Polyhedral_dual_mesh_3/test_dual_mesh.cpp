@@ -1481,6 +1481,10 @@ int main(int argc, char** argv)
     try { mesh(s, 0.1, PDM::Concave_method::CUT); }
     catch(const std::invalid_argument& e) { refused = std::string(e.what()).find("internal fins") != std::string::npos; }
     also(st, [&]() { PDM3_CHECK_MSG(refused, "the planar pipeline did not refuse the fin by name"); });
+    refused = false;   // TetGen makes the points: given ones are refused, not dropped
+    try { mesh(s, 0.1, PDM::Concave_method::INSERT, nullptr, {{{0.5, 0.5, 0.4}}}); }
+    catch(const std::invalid_argument& e) { refused = std::string(e.what()).find("interior points") != std::string::npos; }
+    also(st, [&]() { PDM3_CHECK_MSG(refused, "INSERT with interior points not refused"); });
     PDM::Triangle_surface_3 bad;
     also(st, [&]() {
       PDM3_CHECK(!PDM::IO::read_triangle_surface(with_fin(0.5, 0.25, 1.25, "fin_through"), bad, error));

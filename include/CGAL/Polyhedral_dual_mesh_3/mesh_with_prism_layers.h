@@ -44,6 +44,9 @@ Polyhedral_mesh_3 mesh_with_layers(const Triangle_surface_3& surface, Prism_laye
   const double h = options.size > 0 ? options.size : default_size(surface);
   if(!(p.first_thickness > 0)) p.first_thickness = default_first_thickness(p, h);
   check_layer_parameters(p);
+  if(options.concave == Concave_method::INSERT)
+    throw std::invalid_argument("prism layers: the core is cut along its concave edges (Concave_method::CUT) or not "
+                                "(NONE); the strips of INSERT are not made under layers");
   check_single_region(surface);
   layered_patches(surface, p);   // a patch name the model lacks is refused here, not taken for a non-planar model
   Prism_layer_statistics s;
