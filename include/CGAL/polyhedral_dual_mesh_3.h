@@ -61,9 +61,10 @@ struct Report
   /// `Concave_method::CONE`: cut sites whose cells stay cut, not cones (their site is not
   /// inside every piece's faces as the decomposition needs it)
   std::size_t undecomposed_sites = 0;
-  /// `Concave_method::INSERT`: the strips' triangles as inserted (before TetGen refines them),
-  /// the strip triangles made narrower or left out where they would cross the surface or
-  /// each other, and the vertices of the strips whose cells they do not cut (on their free
+  /// `Concave_method::INSERT`: the strips' triangles as inserted (before TetGen refines them);
+  /// the halvings of a concave surface edge's strip where it would cross or come near the
+  /// surface or another strip (each halving counts), and the edges whose strip was left out
+  /// after four; the vertices of the strips whose cells they do not cut (on their free
   /// edges: healed)
   std::size_t strip_triangles = 0, narrowed_strip_triangles = 0, dropped_strip_triangles = 0, healed_sites = 0;
   /// `Concave_method::INSERT`: the strips' width (the cell size; half of it, or 0 for no

@@ -42,8 +42,8 @@ struct Concave_strips_3
   std::vector<std::array<double, 3> > tips;
   std::vector<std::array<std::size_t, 3> > triangles;
   std::size_t concave_segments = 0;   ///< surface edges on concave model edges
-  std::size_t narrowed = 0;           ///< strip triangles made narrower so as not to cross the surface or each other
-  std::size_t dropped = 0;            ///< strip triangles left out (still crossing at 1/16 of the width)
+  std::size_t narrowed = 0;           ///< halvings of a segment's strip so as not to cross or come near the surface or another strip
+  std::size_t dropped = 0;            ///< segments whose strip was left out (still too near at 1/16 of the width)
   std::size_t short_segments = 0;     ///< concave segments on concave edges shorter than the width: no strip
 };
 
