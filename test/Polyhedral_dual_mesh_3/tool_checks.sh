@@ -372,12 +372,13 @@ fi
 # --concave cone: the cut cells split into cones (cellZone cones), none concave, Mesh OK;
 # refused by name for a tetrahedral mesh (exit 1, nothing written)
 run cone "$SHARED/geometry/cavityClipped/cavityClipped.stl" -o "$tmp/cone" --size 0.1 --concave cone
-cone_ok() {
+# Mesh OK for case $1 (true without OpenFOAM: that is told as SKIP elsewhere)
+mesh_ok_if_foam() {
     [ $have_foam = 0 ] && return 0
-    "$SHARED/tools/foam-check.sh" --quick "$tmp/cone" >"$tmp/cone.check" 2>&1 && grep -q 'Mesh OK' "$tmp/cone.check"
+    "$SHARED/tools/foam-check.sh" --quick "$1" >"$1.check" 2>&1 && grep -q 'Mesh OK' "$1.check"
 }
 if [ $rc -eq 0 ] && [ "$(summary cone concaveCells)" = 0 ] && grep -q "cut cells split into" "$tmp/cone.log" \
-   && grep -q "^cones" "$tmp/cone/constant/polyMesh/cellZones" && cone_ok; then
+   && grep -q "^cones" "$tmp/cone/constant/polyMesh/cellZones" && mesh_ok_if_foam "$tmp/cone"; then
     pass "--concave cone: $(grep -o '[0-9]* cut cells split into [0-9]* cones' "$tmp/cone.log"), cellZone cones$([ $have_foam = 1 ] && echo ', Mesh OK')"
 else
     fail "--concave cone: exit $rc"; show "$tmp/cone.log"
@@ -393,12 +394,8 @@ fi
 # the dual cut along them and healed at their free edges, Mesh OK; refused by name with
 # another pipeline and for a tetrahedral mesh (exit 1, nothing written)
 run insert "$SHARED/geometry/cavityClipped/cavityClipped.stl" -o "$tmp/insert" --size 0.1 --concave insert
-insert_ok() {
-    [ $have_foam = 0 ] && return 0
-    "$SHARED/tools/foam-check.sh" --quick "$tmp/insert" >"$tmp/insert.check" 2>&1 && grep -q 'Mesh OK' "$tmp/insert.check"
-}
 if [ $rc -eq 0 ] && grep -q "^strips (Algorithm II): [1-9]" "$tmp/insert.log" && grep -q "[1-9][0-9]* healed" "$tmp/insert.log" \
-   && [ -n "$(summary insert cells)" ] && insert_ok; then
+   && [ -n "$(summary insert cells)" ] && mesh_ok_if_foam "$tmp/insert"; then
     pass "--concave insert: $(grep -o '[0-9]* triangles along [0-9]* concave' "$tmp/insert.log") edges, $(grep -o '[0-9]* vertices cut, [0-9]* healed' "$tmp/insert.log")$([ $have_foam = 1 ] && echo ', Mesh OK')"
 else
     fail "--concave insert: exit $rc"; show "$tmp/insert.log"
