@@ -638,16 +638,10 @@ inline Polyhedral_mesh_3 tetrahedral_dual_mesh(const Tetrahedral_mesh_3& tets, c
 inline Polyhedral_mesh_3 tetgen_dual_pipeline(const Triangle_surface_3& surface, const Options& options, double h,
                                               Report& r)
 {
-  std::map<std::pair<std::size_t, std::size_t>, int> edge_count;
-  for(const auto& t : surface.triangles)
-    for(int k = 0; k < 3; ++k) {
-      const std::size_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
-      ++edge_count[{std::min(a, b), std::max(a, b)}];
-    }
   if(!options.points.empty())
     throw std::invalid_argument("the tetrahedral pipeline (and Concave_method::INSERT) meshes TetGen's points: "
                                 "given interior points do not apply");
-  for(const auto& e : edge_count)
+  for(const auto& e : edge_uses(surface.triangles))
     if(e.second != 2 || surface.region_seeds.size() > 1)
       throw std::invalid_argument("the tetrahedral pipeline (and Concave_method::INSERT) meshes one region: "
                                   "this model has several (internal surfaces)");

@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -51,6 +53,18 @@ struct Triangle_surface_3
 };
 
 namespace internal {
+
+/// How many of `triangles` use each edge (its two points, smaller first).
+inline std::map<std::pair<std::size_t, std::size_t>, int> edge_uses(const std::vector<std::array<std::size_t, 3> >& triangles)
+{
+  std::map<std::pair<std::size_t, std::size_t>, int> uses;
+  for(const auto& t : triangles)
+    for(std::size_t k = 0; k < 3; ++k) {
+      const std::size_t a = t[k], b = t[(k + 1) % 3];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  return uses;
+}
 
 // The signed volume of the tetrahedron (o, triangle t of s). Summed over a closed
 // surface with o near it (its first point), the products of coordinates stay of the

@@ -1146,12 +1146,7 @@ inline void split_off_fins(Triangle_surface_3& s)
       const std::size_t a = find(t[0]), b = find(t[std::size_t(k)]);
       if(a != b) parent[std::max(a, b)] = std::min(a, b);
     }
-  std::map<std::pair<std::size_t, std::size_t>, int> uses;
-  for(const auto& t : s.triangles)
-    for(int k = 0; k < 3; ++k) {
-      const std::size_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
-      ++uses[{std::min(a, b), std::max(a, b)}];
-    }
+  const std::map<std::pair<std::size_t, std::size_t>, int> uses = Polyhedral_dual_meshes_3::internal::edge_uses(s.triangles);
   std::set<std::size_t> open, pieces;
   for(const auto& t : s.triangles) pieces.insert(find(t[0]));
   for(const auto& e : uses) if(e.second == 1) open.insert(find(e.first.first));
@@ -1179,12 +1174,8 @@ inline bool validate_fins(const Triangle_surface_3& s, std::string& problem)
   std::vector<std::string> problems;
   check_degenerate_triangles(fins, problems);
   check_duplicate_triangles(fins, problems);
-  std::map<std::pair<std::size_t, std::size_t>, int> uses;
-  for(const auto& t : fins.triangles)
-    for(int k = 0; k < 3; ++k) {
-      const std::size_t a = t[std::size_t(k)], b = t[std::size_t((k + 1) % 3)];
-      if(++uses[{std::min(a, b), std::max(a, b)}] == 3) problems.push_back("an edge of an internal fin has three triangles");
-    }
+  for(const auto& e : Polyhedral_dual_meshes_3::internal::edge_uses(fins.triangles))
+    if(e.second >= 3) { problems.push_back("an edge of an internal fin has three triangles"); break; }
   if(problems.empty()) {
     Triangle_surface_3 all = s;
     all.triangles.insert(all.triangles.end(), s.fin_triangles.begin(), s.fin_triangles.end());
