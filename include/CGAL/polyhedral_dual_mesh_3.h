@@ -239,7 +239,7 @@ inline void check_user_sample_conforms(const Polyhedral_mesh_3& mesh, const Tria
 /// of the local frame its points are moved by.
 struct Given_triangulation
 {
-  typedef Site_triangulation_types_3<Dual_builder_concurrency_tag> Types;
+  typedef Site_triangulation_types_3<Site_concurrency_tag> Types;
   typename Types::Copy copy;
   std::array<double, 3> offset{{0, 0, 0}};
 };
@@ -406,7 +406,7 @@ struct Curved_model
     features.build();
     const double h_min = options.min_size > 0 ? options.min_size : h / 2;
     const double h_thin = !thin_walls ? 0 : options.min_size > 0 ? h_min : h / 16;
-    sizing.reset(new Sizing_field_3(s, features, h, h_min, h_thin));
+    sizing.reset(new Sizing_field_3(s, features, h, h_min, h_thin, options.threads));
   }
 
   /// The model's part of the report: features, background, regions and their volume.

@@ -38,9 +38,9 @@ namespace internal {
 /// triangle. Every cell is convex and closed, and every face planar, by
 /// construction.
 template <class EK>
-class Crust_dual_3 : public Voronoi_dual_base_3<EK>
+class Crust_dual_3 : public Voronoi_dual_base_3<EK, Site_concurrency_tag>
 {
-  typedef Voronoi_dual_base_3<EK> Base;
+  typedef Voronoi_dual_base_3<EK, Site_concurrency_tag> Base;
 public:
   typedef typename Base::DT DT;
   typedef typename Base::Vertex_handle Vertex_handle;
@@ -78,7 +78,9 @@ public:
   {
     this->triangulate_sites();
     this->spacing_ = h_;
-    this->canonical_cell_order = true;     // vertices are removed between rounds
+    // vertices are removed between rounds, and a parallel insertion stores the
+    // triangulation in an order of its own: cells numbered and stars read by sites
+    this->canonical_cell_order = this->canonical_stars = true;
     // The cells are whole convex Voronoi cells: their vertices within the rounding
     // tolerance merge only along the cells' edges (an edge contracts), never across.
     this->merge_mode = Base::Merge::EDGES;
@@ -92,17 +94,18 @@ public:
   std::vector<std::size_t> remove_sites(const std::vector<char>& remove)
   {
     std::vector<char> changed(sites_.size(), 0);
-    std::vector<Vertex_handle> nbs;
+    std::vector<Vertex_handle> nbs, gone;
     for(std::size_t i = 0; i < sites_.size(); ++i) {
       if(!remove[i] || removed_[i]) continue;
       nbs.clear();
       dt_.finite_adjacent_vertices(handle_[i], std::back_inserter(nbs));
       for(Vertex_handle w : nbs) changed[w->info()] = 1;
-      dt_.remove(handle_[i]);
+      gone.push_back(handle_[i]);
       handle_[i] = Vertex_handle();
       removed_[i] = 1;
       ++removed_count_;
     }
+    this->remove_vertices(gone);     // on threads where there are many
     number_cells();
     faces_.clear();
     this->flat_.clear();

@@ -45,16 +45,11 @@ namespace internal {
 /// faces: each site's Voronoi cell (from CGAL's Delaunay triangulation, exact
 /// predicates) cut by exact planes to the convex pieces of the domain's local
 /// cone at the site.
-#ifdef CGAL_LINKED_WITH_TBB
-typedef Parallel_tag Dual_builder_concurrency_tag;
-#else
-typedef Sequential_tag Dual_builder_concurrency_tag;
-#endif
 
 template <class EK>
-class Dual_builder_3 : public Voronoi_dual_base_3<EK, Dual_builder_concurrency_tag>
+class Dual_builder_3 : public Voronoi_dual_base_3<EK, Site_concurrency_tag>
 {
-  typedef Voronoi_dual_base_3<EK, Dual_builder_concurrency_tag> Base;
+  typedef Voronoi_dual_base_3<EK, Site_concurrency_tag> Base;
 public:
   typedef typename Base::DT DT;
   typedef typename Base::Vertex_handle Vertex_handle;

@@ -12,6 +12,7 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
 
 #include <CGAL/AABB_traits.h>
@@ -53,13 +54,13 @@ public:
   typedef std::array<double, 3> Vec;
 
   Sizing_field_3(const Triangle_surface_3& s, const Surface_features_3& f, double h, double h_min,
-                 double h_thin = 0, double max_turn = 0.5, double grading = 0.5)
+                 double h_thin = 0, int threads = 1, double max_turn = 0.5, double grading = 0.5)
     : s_(s), f_(f), h_(h), h_min_(std::max(h / 16, std::min(h, h_min))),
       h_thin_(h_thin > 0 ? std::max(h / 16, std::min(h_min_, h_thin)) : h_min_),
       max_turn_(max_turn), grading_(grading)
   {
     vertex_sizes();
-    if(h_thin > 0) thickness_sizes();
+    if(h_thin > 0) thickness_sizes(threads);
     grade_on_surface();
     build_sources();
   }
@@ -208,7 +209,7 @@ private:
   // its normal both ways to the first other triangle at distance t, give the spacing
   // thickness_share * t (not below h_thin) where that is below H. The points are H/2
   // apart, then as far apart as the spacing found on the triangle asks.
-  void thickness_sizes()
+  void thickness_sizes(int threads)
   {
     typedef Exact_predicates_inexact_constructions_kernel K;
     typedef std::vector<K::Triangle_3>::const_iterator Tri_it;
@@ -216,11 +217,13 @@ private:
     std::vector<K::Triangle_3> tris;
     for(const auto& T : s_.triangles) tris.emplace_back(point(T[0]), point(T[1]), point(T[2]));
     if(tris.empty()) return;
-    const Tree tree(tris.begin(), tris.end());
-    for(std::size_t t = 0; t < tris.size(); ++t) {
+    Tree tree(tris.begin(), tris.end());
+    tree.build();     // now: threads query it
+    // the triangles on threads, their sources joined in triangle order
+    collect_in_order(threads, tris.size(), 16, [&](std::size_t t, std::vector<std::pair<Vec, double> >& out) {
       Vec n = normal(int(t));
       const double l = norm(n);
-      if(!(l > 0)) continue;
+      if(!(l > 0)) return;
       for(double& x : n) x /= l;
       auto shoot = [&](const Vec& p) {     // the spacing the thickness asks at p, H if none
         double size = h_;
@@ -230,12 +233,12 @@ private:
           const K::Point_3* q = hit ? boost::get<K::Point_3>(&hit->first) : nullptr;
           if(q) size = std::min(size, std::max(h_thin_, thickness_share_ * std::sqrt(CGAL::squared_distance(*q, ray.source()))));
         }
-        if(size < h_) thickness_sources_.push_back({p, size});
+        if(size < h_) out.push_back({p, size});
         return size;
       };
       const double finest = sample_triangle(t, 0.5 * h_, shoot);
       if(finest < h_) sample_triangle(t, finest, shoot);
-    }
+    }, thickness_sources_);
   }
 
   // Calls f at the centroids of the sub-triangles of a split of triangle t into

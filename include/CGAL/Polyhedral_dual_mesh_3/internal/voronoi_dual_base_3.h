@@ -88,11 +88,14 @@ struct Flat_faces
   void clear() { vertices.clear(); end.clear(); owner.clear(); neighbour.clear(); }
 };
 
-/// What the dual builders share: CGAL's Delaunay triangulation of the sites,
-/// Voronoi vertices named by their class of cospherical Delaunay cells, the
-/// Voronoi polygon of a Delaunay edge, T-vertex insertion and the assembly of
-/// the raw faces into an OpenFOAM-ordered `Polyhedral_mesh_3`.
-///
+/// The triangulation of the sites of the planar and crust pipelines: CGAL's parallel one
+/// where TBB is there (inserted on threads from `min_sites_for_parallel_insertion` sites).
+#ifdef CGAL_LINKED_WITH_TBB
+typedef Parallel_tag Site_concurrency_tag;
+#else
+typedef Sequential_tag Site_concurrency_tag;
+#endif
+
 /// The Delaunay triangulation of the sites (vertex info: the site; cell info: the cell's
 /// number), whatever the exact kernel of the cuts.
 template <class ConcurrencyTag>
@@ -109,6 +112,11 @@ struct Site_triangulation_types_3
   typedef std::function<Vertex_handle(Tds&)> Copy;
 };
 
+/// What the dual builders share: CGAL's Delaunay triangulation of the sites,
+/// Voronoi vertices named by their class of cospherical Delaunay cells, the
+/// Voronoi polygon of a Delaunay edge, T-vertex insertion and the assembly of
+/// the raw faces into an OpenFOAM-ordered `Polyhedral_mesh_3`.
+///
 /// With `ConcurrencyTag` = `Parallel_tag` the sites are inserted on `threads` threads
 /// (CGAL's parallel triangulation, a grid of locks). The triangulation is the same
 /// as the sequential one (CGAL's symbolic perturbation makes it unique even where
