@@ -14,7 +14,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -68,7 +67,53 @@ public:
 
 private:
   static constexpr int levels = 8;
-  typedef std::unordered_map<std::uint64_t, std::vector<int> > Cells;
+
+  // The balls of each occupied cell, by the cell's key: open addressing (linear
+  // probing, at most half full) into lists of ids, the queries' inner loop.
+  class Cells
+  {
+  public:
+    bool empty() const { return lists_.empty(); }
+    std::vector<int>& operator[](std::uint64_t key)
+    {
+      if(2 * (lists_.size() + 1) > slots_.size()) grow();
+      std::size_t i = home(key);
+      for(; slots_[i].list >= 0; i = (i + 1) & mask_)
+        if(slots_[i].key == key) return lists_[std::size_t(slots_[i].list)];
+      slots_[i] = {key, int(lists_.size())};
+      lists_.emplace_back();
+      return lists_.back();
+    }
+    const std::vector<int>* find(std::uint64_t key) const
+    {
+      if(slots_.empty()) return nullptr;
+      for(std::size_t i = home(key); slots_[i].list >= 0; i = (i + 1) & mask_)
+        if(slots_[i].key == key) return &lists_[std::size_t(slots_[i].list)];
+      return nullptr;
+    }
+  private:
+    struct Slot { std::uint64_t key; int list; };
+    std::vector<Slot> slots_;
+    std::vector<std::vector<int> > lists_;
+    std::size_t mask_ = 0;
+    int shift_ = 64;
+    std::size_t home(std::uint64_t key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift_); }
+    void grow()
+    {
+      const std::size_t n = std::max<std::size_t>(64, 2 * slots_.size());
+      std::vector<Slot> old(n, Slot{0, -1});
+      old.swap(slots_);
+      mask_ = n - 1;
+      shift_ = 64;
+      for(std::size_t m = n; m > 1; m >>= 1) --shift_;
+      for(const Slot& o : old) {
+        if(o.list < 0) continue;
+        std::size_t i = home(o.key);
+        while(slots_[i].list >= 0) i = (i + 1) & mask_;
+        slots_[i] = o;
+      }
+    }
+  };
   struct Class { Cells fine, coarse; bool used = false; };
   double R_;
   std::array<Class, levels> classes_;
@@ -94,8 +139,8 @@ private:
     long lo[3], hi[3];
     for(int a = 0; a < 3; ++a) { lo[a] = index(p[a] - range, cell); hi[a] = index(p[a] + range, cell); }
     for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z) {
-      auto it = cells.find(pack(x, y, z));
-      if(it != cells.end()) for(int b : it->second) if(pred(b)) return true;
+      if(const std::vector<int>* ids = cells.find(pack(x, y, z)))
+        for(int b : *ids) if(pred(b)) return true;
     }
     return false;
   }

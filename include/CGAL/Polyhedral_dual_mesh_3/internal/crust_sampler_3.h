@@ -119,34 +119,27 @@ public:
   {
     struct Corner { Vec q; std::array<int, 3> on; };
     std::vector<Corner> corners;
-    // Ball i's triples (i, a, b), i < a < b, all three overlapping: the b of each a are
-    // found among a's own neighbours (marked if they are i's), not among all of i's: a
-    // large ball among many small ones (fine features, noisy scans) has thousands of
-    // neighbours, of which a small one overlaps a few. The triples come in the same
-    // order as from the pairs of i's sorted neighbours.
+    const Ball_neighbours nb = ball_neighbours();
+    // Ball i's triples (i, a, b), i < a < b, all three overlapping: the b of each a
+    // among a's neighbours marked as i's, in the order of the sorted lists. A ball
+    // that covers a point of i's sphere overlaps i: the corners are tested against
+    // i's neighbours only.
     collect_in_order(threads, balls_.size(), 256, [&](std::size_t i, std::vector<Corner>& out) {
       thread_local std::vector<char> is_near;
-      thread_local std::vector<int> near, with_a;
       if(is_near.size() < balls_.size()) is_near.assign(balls_.size(), 0);
-      near.clear();
-      grid_.for_each_near(balls_[i].c, balls_[i].r, [&](int j) { if(std::size_t(j) > i && overlaps(int(i), j)) near.push_back(j); });
-      std::sort(near.begin(), near.end());
-      for(int j : near) is_near[std::size_t(j)] = 1;
-      for(int a : near) {
-        with_a.clear();
-        grid_.for_each_near(balls_[std::size_t(a)].c, balls_[std::size_t(a)].r, [&](int b) {
-          if(b > a && is_near[std::size_t(b)] && overlaps(a, b)) with_a.push_back(b);
-        });
-        std::sort(with_a.begin(), with_a.end());
-        for(int b : with_a) {
+      const int *first = nb.begin(i), *last = nb.end(i);
+      for(const int* j = first; j != last; ++j) is_near[std::size_t(*j)] = 1;
+      for(const int* a = std::upper_bound(first, last, int(i)); a != last; ++a)
+        for(const int* b = std::upper_bound(nb.begin(std::size_t(*a)), nb.end(std::size_t(*a)), *a);
+            b != nb.end(std::size_t(*a)); ++b) {
+          if(!is_near[std::size_t(*b)]) continue;
           Vec p[2];
-          if(!sphere_triple(balls_[i], balls_[std::size_t(a)], balls_[std::size_t(b)], p)) continue;
-          const std::array<int, 3> on{{int(i), a, b}};
+          if(!sphere_triple(balls_[i], balls_[std::size_t(*a)], balls_[std::size_t(*b)], p)) continue;
+          const std::array<int, 3> on{{int(i), *a, *b}};
           for(const Vec& q : p)
-            if(!covered(q, on)) out.push_back({q, on});
+            if(!covered(q, on, first, last)) out.push_back({q, on});
         }
-      }
-      for(int j : near) is_near[std::size_t(j)] = 0;
+      for(const int* j = first; j != last; ++j) is_near[std::size_t(*j)] = 0;
     }, corners);
     Seed_set set(seed_merge * size_.finest());
     for(const Corner& c : corners) set.insert(c.q, c.on);
@@ -183,10 +176,13 @@ public:
     Bbox_3 bb;
     for(const auto& p : s_.points) bb += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
     std::vector<Vec> lattice;
-    for_each_graded_lattice_point(bb, size_, [&](const Vec& p) { lattice.push_back(p); });
+    for_each_graded_lattice_point(bb, size_, [&](const Vec& p) { lattice.push_back(p); }, threads);
     collect_in_order(threads, lattice.size(), 4096, [&](std::size_t i, std::vector<Site>& sites) {
       const Vec& p = lattice[i];
-      if(!too_near(anchors, anchor_points, p, anchor_clearance * size_(p))) add_interior(p, sites);
+      const double local = size_(p);
+      if(too_near(anchors, anchor_points, p, anchor_clearance * local)) return;
+      const int region = admissible_region(p, local);
+      if(region >= 0) sites.push_back({p, Site::INTERIOR, region});
     }, out);
   }
 
@@ -276,13 +272,43 @@ private:
   }
 
   // Is q strictly inside a ball other than the three it lies on (up to rounding)?
-  bool covered(const Vec& q, const std::array<int, 3>& on) const
+  // `[first, last)`: the balls that may cover it (those overlapping one of the three).
+  bool covered(const Vec& q, const std::array<int, 3>& on, const int* first, const int* last) const
   {
-    return grid_.any_near(q, 0.0, [&](int m) {
-      if(m == on[0] || m == on[1] || m == on[2]) return false;
+    for(; first != last; ++first) {
+      const int m = *first;
+      if(m == on[0] || m == on[1] || m == on[2]) continue;
       const Crust_ball& b = balls_[std::size_t(m)];
-      return squared(q, b.c) < b.r * b.r * (1 - 1e-10);
-    });
+      if(squared(q, b.c) < b.r * b.r * (1 - 1e-10)) return true;
+    }
+    return false;
+  }
+
+  // Per ball, the other balls that overlap it, sorted (the lists one after another).
+  struct Ball_neighbours
+  {
+    std::vector<std::size_t> start;
+    std::vector<int> ids;
+    const int* begin(std::size_t i) const { return ids.data() + start[i]; }
+    const int* end(std::size_t i) const { return ids.data() + start[i + 1]; }
+  };
+
+  Ball_neighbours ball_neighbours() const
+  {
+    std::vector<std::vector<int> > lists(balls_.size());
+    for_each_index(threads, balls_.size(), [&](std::size_t i) {
+      std::vector<int>& l = lists[i];
+      grid_.for_each_near(balls_[i].c, balls_[i].r, [&](int j) { if(std::size_t(j) != i && overlaps(int(i), j)) l.push_back(j); });
+      std::sort(l.begin(), l.end());
+    }, 256);
+    Ball_neighbours nb;
+    nb.start.assign(1, 0);
+    for(std::vector<int>& l : lists) {
+      nb.ids.insert(nb.ids.end(), l.begin(), l.end());
+      nb.start.push_back(nb.ids.size());
+      std::vector<int>().swap(l);
+    }
+    return nb;
   }
 
   // The two points on the three spheres, false if they do not meet.
@@ -413,21 +439,27 @@ private:
   void sample_patches()
   {
     struct Candidate { Vec p; int patch; std::size_t triangle; };
+    struct Piece { std::array<Vec, 3> p; std::array<double, 3> size; };     // a triangle, the spacing at its corners
+    std::vector<double> vertex_size(s_.points.size());
+    for_each_index(threads, s_.points.size(), [&](std::size_t v) { vertex_size[v] = size_(s_.points[v]); }, 1024);
     std::vector<Candidate> cand;
     collect_in_order(threads, s_.triangles.size(), 64, [&](std::size_t t, std::vector<Candidate>& out) {
       const auto& T = s_.triangles[t];
-      std::vector<std::array<Vec, 3> > stack(1, {{s_.points[T[0]], s_.points[T[1]], s_.points[T[2]]}});
+      std::vector<Piece> stack(1, {{{s_.points[T[0]], s_.points[T[1]], s_.points[T[2]]}},
+                                   {{vertex_size[T[0]], vertex_size[T[1]], vertex_size[T[2]]}}});
       while(!stack.empty()) {
-        const std::array<Vec, 3> tri = stack.back();
+        const Piece piece = stack.back();
         stack.pop_back();
-        const Vec &a = tri[0], &b = tri[1], &c = tri[2];
+        const Vec &a = piece.p[0], &b = piece.p[1], &c = piece.p[2];
         const double longest = std::sqrt(std::max({squared(a, b), squared(b, c), squared(c, a)}));
-        if(longest > 0.4 * std::min({size_(a), size_(b), size_(c)})) {
+        if(longest > 0.4 * std::min({piece.size[0], piece.size[1], piece.size[2]})) {
           const Vec ab = lerp(a, b, 0.5), bc = lerp(b, c, 0.5), ca = lerp(c, a, 0.5);
-          stack.push_back({{a, ab, ca}});
-          stack.push_back({{ab, b, bc}});
-          stack.push_back({{ca, bc, c}});
-          stack.push_back({{ab, bc, ca}});
+          const double sa = piece.size[0], sb = piece.size[1], sc = piece.size[2];
+          const double sab = size_(ab), sbc = size_(bc), sca = size_(ca);
+          stack.push_back({{{a, ab, ca}}, {{sa, sab, sca}}});
+          stack.push_back({{{ab, b, bc}}, {{sab, sb, sbc}}});
+          stack.push_back({{{ca, bc, c}}, {{sca, sbc, sc}}});
+          stack.push_back({{{ab, bc, ca}}, {{sab, sbc, sca}}});
           continue;
         }
         out.push_back({{{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}}, f_.triangle_patch[t], t});
@@ -479,9 +511,12 @@ private:
   // The region of an interior site at p, or -1 where p may not be one: outside
   // the regions, or within `lattice_margin` local spacings of a ball (it would
   // take part of the surface from the seeds).
-  int admissible_region(const Vec& p) const
+  int admissible_region(const Vec& p) const { return admissible_region(p, size_(p)); }
+
+  // The same, with the spacing at p given.
+  int admissible_region(const Vec& p, double local) const
   {
-    const double margin = lattice_margin * size_(p);
+    const double margin = lattice_margin * local;
     const bool near = grid_.any_near(p, margin, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
       return squared(p, b.c) < (b.r + margin) * (b.r + margin);

@@ -10,6 +10,7 @@
 #ifndef CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_GRADED_LATTICE_3_H
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_GRADED_LATTICE_3_H
 
+#include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sizing_field_3.h>
 
@@ -24,10 +25,11 @@ namespace internal {
 
 // The points of the lattice 2^level times finer that the coarser ones lack, where
 // the local spacing is below 0.75 of the next coarser lattice's spacing: in the
-// lattice cubes (side a, from `origin`) around the finer parts of the field.
+// lattice cubes (side a, from `origin`) around the finer parts of the field. The
+// cubes are looked at on `threads` threads, the points given in the cubes' order.
 template <class Fn>
 void for_each_finer_lattice_point(const Sizing_field_3& size, int level, const std::array<double, 3>& origin, double a,
-                                  const Fn& fn)
+                                  const Fn& fn, int threads)
 {
   const int n = 1 << level;
   const double wanted = 0.75 * size.size() / double(n / 2);
@@ -44,7 +46,9 @@ void for_each_finer_lattice_point(const Sizing_field_3& size, int level, const s
   std::sort(cubes.begin(), cubes.end());
   cubes.erase(std::unique(cubes.begin(), cubes.end()), cubes.end());
   const double step = a / double(n);
-  for(const auto& c : cubes)
+  std::vector<std::array<double, 3> > points;
+  collect_in_order(threads, cubes.size(), 4, [&](std::size_t k, std::vector<std::array<double, 3> >& out) {
+    const std::array<long, 3>& c = cubes[k];
     for(int shift = 0; shift < 2; ++shift)
       for(int i = 0; i < n; ++i) for(int j = 0; j < n; ++j) for(int m = 0; m < n; ++m) {
         if(shift == 0 && i % 2 == j % 2 && j % 2 == m % 2) continue;   // on the coarser lattice
@@ -52,8 +56,10 @@ void for_each_finer_lattice_point(const Sizing_field_3& size, int level, const s
         const std::array<double, 3> p{{origin[0] + (double(c[0] * n + i) + d) * step,
                                        origin[1] + (double(c[1] * n + j) + d) * step,
                                        origin[2] + (double(c[2] * n + m) + d) * step}};
-        if(size(p) < wanted) fn(p);
+        if(size(p) < wanted) out.push_back(p);
       }
+  }, points);
+  for(const auto& p : points) fn(p);
 }
 
 /// The graded interior lattice over box `b`: the body-centred cubic lattice of
@@ -61,7 +67,7 @@ void for_each_finer_lattice_point(const Sizing_field_3& size, int level, const s
 /// at most) where the sizing field asks for less than 0.75 of the coarser one.
 /// Calls `fn(p)` for every point, in a fixed order.
 template <class Fn>
-void for_each_graded_lattice_point(const Bbox_3& b, const Sizing_field_3& size, const Fn& fn)
+void for_each_graded_lattice_point(const Bbox_3& b, const Sizing_field_3& size, const Fn& fn, int threads = 1)
 {
   const double h = size.size();
   for_each_bcc_column(b, h, [&](const Bcc_column& c) {
@@ -70,7 +76,7 @@ void for_each_graded_lattice_point(const Bbox_3& b, const Sizing_field_3& size, 
   const double a = std::cbrt(2.0) * h;   // the lattice's cube side, as for_each_bcc_column's
   const std::array<double, 3> origin = bcc_origin(b, a);
   for(int level = 1; level <= 4 && 0.75 * h / double(1 << (level - 1)) > size.finest(); ++level)
-    for_each_finer_lattice_point(size, level, origin, a, fn);
+    for_each_finer_lattice_point(size, level, origin, a, fn, threads);
 }
 
 } // namespace internal
