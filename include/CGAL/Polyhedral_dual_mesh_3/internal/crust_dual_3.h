@@ -174,19 +174,20 @@ public:
   /// Other cells sharing a circumsphere are one vertex, as in the base.
   void group_cospherical_cells()
   {
-    Base::group_cospherical_cells([this](Cell_handle c) { return common_ball(c) >= 0; });
-    const std::size_t n = cell_class_.size();
+    this->index_cells(this->canonical_cell_order);
+    const std::size_t n = this->cell_by_index_.size();
+    std::vector<int> ball_of_cell(n, -1);     // on threads: a few binary searches per cell
+    this->for_each_index(n, [&](std::size_t k) { ball_of_cell[k] = common_ball(this->cell_by_index_[k]); }, 4096);
+    Base::group_indexed_cospherical_cells([&](Cell_handle c) { return ball_of_cell[c->info()] >= 0; });
     std::vector<std::size_t> parent(cell_class_.begin(), cell_class_.end());
     auto find = [&](std::size_t i) {
       while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
       return i;
     };
     std::vector<std::size_t> first_of_ball(centres_.size(), n);
-    std::vector<int> ball_of_cell(n, -1);
     for(std::size_t k = 0; k < n; ++k) {
-      const int m = common_ball(this->cell_by_index_[k]);
+      const int m = ball_of_cell[k];
       if(m < 0) continue;
-      ball_of_cell[k] = m;
       std::size_t& f = first_of_ball[std::size_t(m)];
       if(f == n) { f = k; continue; }
       const std::size_t a = find(f), b = find(k);

@@ -273,6 +273,13 @@ public:
   void group_cospherical_cells(const Known& known)
   {
     index_cells(canonical_cell_order);
+    group_indexed_cospherical_cells(known);
+  }
+
+  /// The same, the cells already numbered by `index_cells(canonical_cell_order)`.
+  template <class Known>
+  void group_indexed_cospherical_cells(const Known& known)
+  {
     const std::size_t n = cell_by_index_.size();
     Big_vector<std::size_t> parent(n);        // union-find over the cells, by index
     for(std::size_t i = 0; i < n; ++i) parent[i] = i;
