@@ -608,6 +608,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
       if(build < crust_mesh_builds && r.unmerged_assembly) n = judge();
     }
     if(n == 0) break;
+    mesh = Polyhedral_mesh_3();     // judged: released before the mending and the next build (a lower peak)
     for(int round = 0; n > 0 && round < crust_mending_rounds; ++round) {
       const std::vector<std::size_t> changed = builder.remove_sites(remover.marks);
       n = mark_sites_of_rejected_faces(builder, sites, changed, limits, remover, centre, volume);
