@@ -79,8 +79,8 @@ PDM::Polyhedral_mesh_3 check_dual(const PDM::Tetrahedral_mesh_3& t, double volum
 }
 
 // The shared models' .mesh and .msh: the same dual, named as the files name it, cut
-// along the concave edges; checkMesh says Mesh OK on all but octantCutSphereBlockMerge
-// (its concave edges along the interface of its two regions are not cut yet).
+// along the concave edges (on both sides of an interface between regions, each side's
+// cells for its own concave edges); checkMesh says Mesh OK on all six.
 void test_shared_meshes(const fs::path& geometry, const fs::path& dir)
 {
   const char* models[] = {"box", "cavityClipped", "mergedChecks", "mergedPipes", "octantCutSphere", "octantCutSphereBlockMerge"};
@@ -115,7 +115,6 @@ void test_shared_meshes(const fs::path& geometry, const fs::path& dir)
     PDM3_CHECK(PDM::check_mesh_topology(uncut, why));
     if(gmsh.region_names.size() == 1) PDM3_CHECK(uncut.number_of_cells == gmsh.points.size());
     PDM3_CHECK(!concave_edges || uncut.number_of_cells < b.number_of_cells);
-    if(std::string(name) == "octantCutSphereBlockMerge") continue;   // concave edges on the interface are not cut yet
     std::string problem;
     const fs::path case_dir = dir / name;
     PDM3_CHECK(PDM::IO::write_openfoam(case_dir.string(), b, true, problem));

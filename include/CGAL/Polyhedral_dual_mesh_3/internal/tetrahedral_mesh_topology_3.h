@@ -449,15 +449,6 @@ private:
 
   std::vector<std::vector<std::size_t> > edge_surface_faces_;   // per edge: its surface faces
 
-  // A model edge of two boundary faces about which the fluid turns by more than 180 degrees.
-  bool concave_edge(std::size_t e) const
-  {
-    const std::vector<std::size_t>& fs = edge_surface_faces_[e];
-    if(fs.size() != 2 || surface[fs[0]].side[1] != none || surface[fs[1]].side[1] != none) return false;
-    const std::array<std::size_t, 3> f = outward_face(surface[fs[0]].side[0]);
-    return CGAL::orientation(points[f[0]], points[f[1]], points[f[2]], points[third(fs[1], e)]) == POSITIVE;
-  }
-
   // The paper's cut along concave edges, on the tetrahedra: at a boundary vertex v where
   // only concave model edges meet, the fluid is the union of the half-spaces below its
   // model faces (unit outward normals n_i), cut into the convex pieces where n_i.(p - v)
@@ -466,15 +457,58 @@ private:
   // the faces between tetrahedra of two pieces separate v's cells (only v's: the cells of
   // their other vertices stay whole, the paper's healing). Where a cut meets the surface
   // (the end of a concave edge on a convex face), it splits v's fan of that face. A
-  // vertex is left uncut when a piece's tetrahedra are not connected.
+  // vertex is left uncut when a piece's tetrahedra are not connected. At a vertex on an
+  // internal surface each of its cells (one per side, between regions) is cut on its own,
+  // its faces oriented out of it: a model edge is concave for the region it bounds.
   // Vertices whose cells the fins already cut are left as they are.
   void cut_concave_vertices()
   {
     std::vector<std::vector<std::size_t> > at(points.size());
     for(std::size_t k = 0; k < surface.size(); ++k)
       for(std::size_t v : outward_face(surface[k].side[0])) at[v].push_back(k);
-    for(std::size_t v = 0; v < points.size(); ++v)
-      if(!at[v].empty() && !fin_cut_[v] && cut_vertex(v, at[v])) ++cut_vertices;
+    for(std::size_t v = 0; v < points.size(); ++v) {
+      if(at[v].empty() || fin_cut_[v]) continue;
+      bool cut = false;
+      for(const std::vector<std::size_t>& set : tet_sets_at(v)) {     // one per region side
+        std::vector<std::size_t> fan;     // the set's surface faces at v, as its tets' faces (outward)
+        bool two_sided = false;
+        for(std::size_t k : at[v]) {
+          std::size_t sides = 0;
+          for(std::size_t tf : surface[k].side)
+            if(tf != none && std::binary_search(set.begin(), set.end(), tf / 4)) { fan.push_back(tf); ++sides; }
+          two_sided = two_sided || sides == 2;
+        }
+        if(!two_sided && cut_vertex(v, fan, set)) cut = true;
+      }
+      cut_vertices += cut;
+    }
+  }
+
+  // v's tetrahedra joined across the faces on no surface, sorted, one set per cell of v
+  // before any cut (several where internal surfaces meet at v).
+  std::vector<std::vector<std::size_t> > tet_sets_at(std::size_t v) const
+  {
+    const std::size_t first = corner_begin_[v], n = corner_begin_[v + 1] - first;
+    auto local = [&](std::size_t t) {     // v's corners are sorted by tetrahedron
+      auto b = corners_.begin() + std::ptrdiff_t(first);
+      return std::size_t(std::lower_bound(b, b + std::ptrdiff_t(n), 4 * t) - b);
+    };
+    std::vector<std::size_t> parent(n);
+    for(std::size_t k = 0; k < n; ++k) parent[k] = k;
+    for(std::size_t k = 0; k < n; ++k) {
+      const std::size_t t = corners_[first + k] / 4, lv = corners_[first + k] % 4;
+      for(std::size_t f = 0; f < 4; ++f) {
+        const std::size_t tf = 4 * t + f, other = neighbour[tf];
+        if(f == lv || other == none || surface_of[tf] != none) continue;
+        const std::size_t a = find(parent, k), b = find(parent, local(other / 4));
+        if(a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+    std::map<std::size_t, std::vector<std::size_t> > sets;
+    for(std::size_t k = 0; k < n; ++k) sets[find(parent, k)].push_back(corners_[first + k] / 4);
+    std::vector<std::vector<std::size_t> > out;
+    for(auto& s : sets) out.push_back(std::move(s.second));
+    return out;
   }
 
   // The paper's Algorithm II on the tetrahedra: at each vertex v of a fin, v's tetrahedra
@@ -549,61 +583,78 @@ private:
   // fans of surface faces at v between model edges if every model edge at v is concave,
   // of the two fans at the concave edge if only one is (the cut along it ends there, in
   // the convex part of the cone); nothing otherwise, or at an interface.
-  std::vector<K::Vector_3> concave_fan_normals(std::size_t v, const std::vector<std::size_t>& faces) const
+  // The face of `fan` other than fan[i] with the edge (v, x), none if there is none.
+  std::size_t other_fan_face(const std::vector<std::size_t>& fan, std::size_t i, std::size_t v, std::size_t x) const
   {
-    std::vector<std::size_t> group(faces.size());
-    for(std::size_t i = 0; i < faces.size(); ++i) group[i] = i;
+    for(std::size_t j = 0; j < fan.size(); ++j) {
+      if(j == i) continue;
+      const std::array<std::size_t, 3> f = outward_face(fan[j]);
+      if(std::find(f.begin(), f.end(), v) != f.end() && std::find(f.begin(), f.end(), x) != f.end()) return j;
+    }
+    return none;
+  }
+
+  // The unit normals of the fans of `fan` (a cell's surface faces at v, as faces of its
+  // tetrahedra: oriented out of it) to cut between, none if v is not to be cut: fans are
+  // joined across edges that are no model edges; a model edge (v, x) is concave for the
+  // cell where the fluid turns about it by more than 180 degrees (exact test).
+  std::vector<K::Vector_3> concave_fan_normals(std::size_t v, const std::vector<std::size_t>& fan) const
+  {
+    std::vector<std::size_t> group(fan.size());
+    for(std::size_t i = 0; i < fan.size(); ++i) group[i] = i;
     std::vector<std::size_t> concave;   // the concave model edges at v
+    std::vector<std::array<std::size_t, 2> > concave_faces;
     std::size_t convex = 0;
-    for(std::size_t i = 0; i < faces.size(); ++i) {
-      if(surface[faces[i]].side[1] != none) return {};
-      for(std::size_t x : outward_face(surface[faces[i]].side[0])) {
+    for(std::size_t i = 0; i < fan.size(); ++i) {
+      const std::array<std::size_t, 3> f = outward_face(fan[i]);
+      for(std::size_t x : f) {
         if(x == v) continue;
-        const std::size_t e = edge_id(v, x);
+        const std::size_t e = edge_id(v, x), j = other_fan_face(fan, i, v, x);
+        if(j == none) return {};     // not a closed fan
         if(model_edge[e]) {
-          if(!concave_edge(e)) ++convex;
-          else if(std::find(concave.begin(), concave.end(), e) == concave.end()) concave.push_back(e);
+          const std::array<std::size_t, 3> g = outward_face(fan[j]);
+          const std::size_t third = g[0] != v && g[0] != x ? g[0] : g[1] != v && g[1] != x ? g[1] : g[2];
+          if(CGAL::orientation(points[f[0]], points[f[1]], points[f[2]], points[third]) != POSITIVE) ++convex;
+          else if(std::find(concave.begin(), concave.end(), e) == concave.end()) {
+            concave.push_back(e);
+            concave_faces.push_back({{i, j}});
+          }
           continue;
         }
-        for(std::size_t j = 0; j < faces.size(); ++j)
-          if(j != i && edge_surface_faces_[e].size() == 2
-             && (edge_surface_faces_[e][0] == faces[j] || edge_surface_faces_[e][1] == faces[j])) {
-            std::size_t a = find(group, i), b = find(group, j);
-            if(a != b) group[std::max(a, b)] = std::min(a, b);
-          }
+        std::size_t a = find(group, i), b = find(group, j);
+        if(a != b) group[std::max(a, b)] = std::min(a, b);
       }
     }
     if(concave.empty() || (convex > 0 && concave.size() != 1)) return {};
     std::map<std::size_t, K::Vector_3> sum;
-    for(std::size_t i = 0; i < faces.size(); ++i) {
-      const std::array<std::size_t, 3> f = outward_face(surface[faces[i]].side[0]);
+    for(std::size_t i = 0; i < fan.size(); ++i) {
+      const std::array<std::size_t, 3> f = outward_face(fan[i]);
       const K::Vector_3 n = CGAL::cross_product(points[f[1]] - points[f[0]], points[f[2]] - points[f[0]]);
       auto it = sum.emplace(find(group, i), K::Vector_3(0, 0, 0)).first;
       it->second = it->second + n;
     }
     std::vector<std::size_t> roots;   // the fans to cut between
     if(convex == 0) for(const auto& g : sum) roots.push_back(g.first);
-    else
-      for(std::size_t s : edge_surface_faces_[concave[0]])
-        roots.push_back(find(group, std::size_t(std::find(faces.begin(), faces.end(), s) - faces.begin())));
+    else for(std::size_t i : concave_faces[0]) roots.push_back(find(group, i));
     std::vector<K::Vector_3> normals;
     for(std::size_t r : roots) normals.push_back(sum[r] / std::sqrt(sum[r] * sum[r]));
     if(normals.size() < 2 || (normals.size() == 2 && roots[0] == roots[1])) normals.clear();
     return normals;
   }
 
-  bool cut_vertex(std::size_t v, const std::vector<std::size_t>& faces)
+  // Cuts the cell of v whose tetrahedra are `set` (sorted), bounded at v by `fan`.
+  bool cut_vertex(std::size_t v, const std::vector<std::size_t>& fan, const std::vector<std::size_t>& set)
   {
-    const std::vector<K::Vector_3> normals = concave_fan_normals(v, faces);
+    const std::vector<K::Vector_3> normals = concave_fan_normals(v, fan);
     if(normals.empty()) return false;
     // the piece of each tetrahedron at v, by its centroid
     std::vector<std::pair<std::size_t, std::size_t> > piece;   // (tet, piece), by tet
-    for(std::size_t k = corner_begin_[v]; k < corner_begin_[v + 1]; ++k) {
-      const std::array<std::size_t, 4>& t = tets[corners_[k] / 4];
+    for(std::size_t tet : set) {
+      const std::array<std::size_t, 4>& t = tets[tet];
       const K::Vector_3 g = CGAL::centroid(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) - points[v];
       std::size_t best = 0;
       for(std::size_t i = 1; i < normals.size(); ++i) if(normals[i] * g < normals[best] * g) best = i;
-      piece.emplace_back(corners_[k] / 4, best);
+      piece.emplace_back(tet, best);
     }
     std::sort(piece.begin(), piece.end());
     auto index_of = [&](std::size_t t) {
