@@ -488,27 +488,39 @@ private:
   // before any cut (several where internal surfaces meet at v).
   std::vector<std::vector<std::size_t> > tet_sets_at(std::size_t v) const
   {
+    std::vector<std::size_t> parent;
+    join_corners_at(v, false, parent);
+    std::map<std::size_t, std::vector<std::size_t> > sets;
+    for(std::size_t k = 0; k < parent.size(); ++k) sets[find(parent, k)].push_back(corners_[corner_begin_[v] + k] / 4);
+    std::vector<std::vector<std::size_t> > out;
+    for(auto& s : sets) out.push_back(std::move(s.second));
+    return out;
+  }
+
+  // The index k of tetrahedron t among v's corners (corners_[corner_begin_[v] + k]: sorted
+  // by tetrahedron).
+  std::size_t corner_index(std::size_t v, std::size_t t) const
+  {
+    const auto b = corners_.begin() + std::ptrdiff_t(corner_begin_[v]), e = corners_.begin() + std::ptrdiff_t(corner_begin_[v + 1]);
+    return std::size_t(std::lower_bound(b, e, 4 * t) - b);
+  }
+
+  // v's corners (by index k) joined, in the union-find `parent`, across the faces of their
+  // tetrahedra at v that are on no surface (nor on a fin, with `fins_separate`).
+  void join_corners_at(std::size_t v, bool fins_separate, std::vector<std::size_t>& parent) const
+  {
     const std::size_t first = corner_begin_[v], n = corner_begin_[v + 1] - first;
-    auto local = [&](std::size_t t) {     // v's corners are sorted by tetrahedron
-      auto b = corners_.begin() + std::ptrdiff_t(first);
-      return std::size_t(std::lower_bound(b, b + std::ptrdiff_t(n), 4 * t) - b);
-    };
-    std::vector<std::size_t> parent(n);
+    parent.resize(n);
     for(std::size_t k = 0; k < n; ++k) parent[k] = k;
     for(std::size_t k = 0; k < n; ++k) {
       const std::size_t t = corners_[first + k] / 4, lv = corners_[first + k] % 4;
       for(std::size_t f = 0; f < 4; ++f) {
         const std::size_t tf = 4 * t + f, other = neighbour[tf];
-        if(f == lv || other == none || surface_of[tf] != none) continue;
-        const std::size_t a = find(parent, k), b = find(parent, local(other / 4));
+        if(f == lv || other == none || surface_of[tf] != none || (fins_separate && fin_face[tf])) continue;
+        const std::size_t a = find(parent, k), b = find(parent, corner_index(v, other / 4));
         if(a != b) parent[std::max(a, b)] = std::min(a, b);
       }
     }
-    std::map<std::size_t, std::vector<std::size_t> > sets;
-    for(std::size_t k = 0; k < n; ++k) sets[find(parent, k)].push_back(corners_[first + k] / 4);
-    std::vector<std::vector<std::size_t> > out;
-    for(auto& s : sets) out.push_back(std::move(s.second));
-    return out;
   }
 
   // The paper's Algorithm II on the tetrahedra: at each vertex v of a fin, v's tetrahedra
@@ -526,28 +538,13 @@ private:
     for(std::size_t v = 0; v < points.size(); ++v) {
       if(!on_fin[v]) continue;
       const std::size_t first = corner_begin_[v], n = corner_begin_[v + 1] - first;
-      // v's corners are sorted by tetrahedron: local index k <-> corners_[first + k]
-      auto local = [&](std::size_t t) {
-        auto b = corners_.begin() + std::ptrdiff_t(first);
-        return std::size_t(std::lower_bound(b, b + std::ptrdiff_t(n), 4 * t) - b);
-      };
-      parent.resize(n);
-      for(std::size_t k = 0; k < n; ++k) parent[k] = k;
-      for(std::size_t k = 0; k < n; ++k) {
-        const std::size_t t = corners_[first + k] / 4, lv = corners_[first + k] % 4;
-        for(std::size_t f = 0; f < 4; ++f) {
-          const std::size_t tf = 4 * t + f, other = neighbour[tf];
-          if(f == lv || other == none || surface_of[tf] != none || fin_face[tf]) continue;
-          const std::size_t a = find(parent, k), b = find(parent, local(other / 4));
-          if(a != b) parent[std::max(a, b)] = std::min(a, b);
-        }
-      }
+      join_corners_at(v, true, parent);
       bool cut = false;
       for(std::size_t k = 0; k < n; ++k) {
         const std::size_t t = corners_[first + k] / 4, lv = corners_[first + k] % 4;
         for(std::size_t f = 0; f < 4; ++f) {
           const std::size_t tf = 4 * t + f, other = neighbour[tf];
-          if(f == lv || !fin_face[tf] || find(parent, k) == find(parent, local(other / 4))) continue;
+          if(f == lv || !fin_face[tf] || find(parent, k) == find(parent, corner_index(v, other / 4))) continue;
           cut_mask[tf] |= (unsigned char)(1u << lv);
           cut = true;
         }
