@@ -579,7 +579,8 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   phase(r.time_delaunay);
   // Mesh; remove the sites of the faces OpenFOAM would reject, judging again only the
   // cells that changed (read off the triangulation), until none is rejected; mesh again
-  // and judge the whole mesh, which rounding may have changed.
+  // (building only the cells that changed, the other faces kept) and judge the whole
+  // mesh, which rounding may have changed.
   Polyhedral_mesh_3 mesh;
   Site_remover remover(site_balls);
   const Face_limits limits(crust_max_skewness, crust_max_non_orthogonality);

@@ -85,12 +85,14 @@ public:
     // tolerance merge only along the cells' edges (an edge contracts), never across.
     this->merge_mode = Base::Merge::EDGES;
     removed_.assign(sites_.size(), 0);
+    dirty_.assign(sites_.size(), 0);
     number_cells();
   }
 
   /// Removes the marked sites from the triangulation (their neighbours' cells take
-  /// their place); the cells are then grouped and built anew. Returns the sites of
-  /// the regions whose cells changed: the remaining neighbours of the removed ones.
+  /// their place); the cells a removal made are numbered after the others, and the
+  /// next build rebuilds only the cells that changed. Returns the sites of the
+  /// regions whose cells changed: the remaining neighbours of the removed ones.
   std::vector<std::size_t> remove_sites(const std::vector<char>& remove)
   {
     std::vector<char> changed(sites_.size(), 0);
@@ -103,17 +105,21 @@ public:
       gone.push_back(handle_[i]);
       handle_[i] = Vertex_handle();
       removed_[i] = 1;
+      dirty_[i] = 1;
       ++removed_count_;
     }
+    this->forget_cells_of(gone);
     this->remove_vertices(gone);     // on threads where there are many
     number_cells();
-    faces_.clear();
-    this->flat_.clear();
-    registry_ = Vertex_registry_3<EK>();
-    this->index_cells();     // for cell_shape()
+    std::vector<Vertex_handle> around;
     std::vector<std::size_t> out;
-    for(std::size_t i = 0; i < sites_.size(); ++i)
-      if(changed[i] && !removed_[i] && sites_[i].ref >= 0) out.push_back(i);
+    for(std::size_t i = 0; i < sites_.size(); ++i) {
+      if(!changed[i] || removed_[i]) continue;
+      dirty_[i] = 1;
+      around.push_back(handle_[i]);
+      if(sites_[i].ref >= 0) out.push_back(i);
+    }
+    this->index_new_cells(around);     // for cell_shape(), and the next grouping
     return out;
   }
 
@@ -171,33 +177,37 @@ public:
   /// ball's centre (exactly so for the seeds before rounding; the rounded seeds
   /// would give a cluster of vertices and flat cells along the balls' circles);
   /// a flat cell of four seeds on one circle (two balls) joins the lower ball's.
-  /// Other cells sharing a circumsphere are one vertex, as in the base.
+  /// Other cells sharing a circumsphere are one vertex, as in the base. After a
+  /// build and removals, only the cells the removals made are grouped (they join
+  /// the classes around them).
   void group_cospherical_cells()
   {
-    this->index_cells(this->canonical_cell_order);
-    const std::size_t n = this->cell_by_index_.size();
-    std::vector<int> ball_of_cell(n, -1);     // on threads: a few binary searches per cell
-    this->for_each_index(n, [&](std::size_t k) { ball_of_cell[k] = common_ball(this->cell_by_index_[k]); }, 4096);
-    Base::group_indexed_cospherical_cells([&](Cell_handle c) { return ball_of_cell[c->info()] >= 0; });
-    std::vector<std::size_t> parent(cell_class_.begin(), cell_class_.end());
-    auto find = [&](std::size_t i) {
-      while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
-      return i;
-    };
-    std::vector<std::size_t> first_of_ball(centres_.size(), n);
-    for(std::size_t k = 0; k < n; ++k) {
-      const int m = ball_of_cell[k];
+    if(!built_) this->index_cells(this->canonical_cell_order);
+    const std::size_t from = built_ ? first_new_cell_ : 0, n = this->cell_by_index_.size();
+    std::vector<int> ball_of_cell(n - from, -1);     // on threads: a few binary searches per cell
+    this->for_each_index(n - from, [&](std::size_t j) {
+      const Cell_handle c = this->cell_by_index_[from + j];
+      if(c != Cell_handle()) ball_of_cell[j] = common_ball(c);
+    }, 4096);
+    auto known = [&](Cell_handle c) { return (c->info() >= from ? ball_of_cell[c->info() - from] : common_ball(c)) >= 0; };
+    merged_classes_.clear();
+    if(built_) this->group_new_cospherical_cells(from, known, merged_classes_);
+    else Base::group_indexed_cospherical_cells(known);
+    if(!built_) class_of_ball_.assign(centres_.size(), -1);
+    for(std::size_t k = from; k < n; ++k) {     // in order: a class is named by its smallest cell
+      const int m = ball_of_cell[k - from];
       if(m < 0) continue;
-      std::size_t& f = first_of_ball[std::size_t(m)];
-      if(f == n) { f = k; continue; }
-      const std::size_t a = find(f), b = find(k);
-      if(a != b) parent[std::max(a, b)] = std::min(a, b);
+      std::ptrdiff_t& f = class_of_ball_[std::size_t(m)];
+      if(f < 0) f = std::ptrdiff_t(k);
+      else this->unite_classes(std::size_t(f), k, from, merged_classes_);
     }
-    ball_of_class_.assign(n, -1);
-    for(std::size_t k = 0; k < n; ++k) {
-      cell_class_[k] = find(k);
+    this->flatten_classes();
+    ball_of_class_.reserve(n);
+    ball_of_class_.resize(n, -1);
+    for(std::size_t k = from; k < n; ++k) {
       int& m = ball_of_class_[cell_class_[k]];
-      if(ball_of_cell[k] >= 0 && (m < 0 || ball_of_cell[k] < m)) m = ball_of_cell[k];
+      const int b = ball_of_cell[k - from];
+      if(b >= 0 && (m < 0 || b < m)) m = b;
     }
   }
 
@@ -213,25 +223,39 @@ public:
     this->n_cells_ = cell_region_.size();
   }
 
-  /// The faces of every cell, each once (after `group_cospherical_cells()`).
+  /// The faces of every cell, each once (after `group_cospherical_cells()`). After a
+  /// build and removals, the faces between two cells that did not change are kept
+  /// (their cells are the same Voronoi cells), the others built anew.
   void build_cells()
   {
-    this->number_class_vertices();
-    for(std::size_t k = 0; k < cell_class_.size(); ++k)     // ball classes: the ball's centre
-      if(cell_class_[k] == k && ball_of_class_[k] >= 0)
+    const std::size_t from = built_ ? first_new_cell_ : 0;
+    this->number_class_vertices(from);
+    for(std::size_t k = from; k < cell_class_.size(); ++k)     // ball classes: the ball's centre
+      if(cell_class_[k] == k && ball_of_class_[k] >= 0 && registry_.class_id(k) >= 0)
         registry_.coordinates[std::size_t(registry_.class_id(k))] = centres_[std::size_t(ball_of_class_[k])];
+    std::vector<std::size_t> todo;     // the sites whose cells are built
+    for(std::size_t s = 0; s < sites_.size(); ++s)
+      if(cell_of_site_[s] >= 0 && (!built_ || dirty_[s])) todo.push_back(s);
+    if(built_) keep_unchanged_faces();
     // blocks of sites on `threads` threads, each into its own lists, joined in site order
     // (the same mesh for any number of threads)
-    const std::size_t n = sites_.size(), block = 4096, blocks = (n + block - 1) / block;
+    const std::size_t n = todo.size(), block = 4096, blocks = (n + block - 1) / block;
     std::vector<Cell_faces> out(blocks);
     this->for_each_index(blocks, [&](std::size_t b) {
-      for(std::size_t s = b * block; s < std::min(n, (b + 1) * block); ++s) build_cell(s, out[b]);
+      for(std::size_t k = b * block; k < std::min(n, (b + 1) * block); ++k) build_cell(todo[k], out[b]);
     });
+    Flat_faces built;
     for(Cell_faces& o : out) {
-      this->flat_.append(o.flat);
+      built.append(o.flat);
       for(Raw_face& f : o.faces) faces_.push_back(std::move(f));
       o = Cell_faces();
     }
+    merge_in_order(this->flat_, built);
+    built_ = true;
+    built_cell_of_site_ = cell_of_site_;
+    built_cells_ = this->n_cells_;
+    first_new_cell_ = this->cell_by_index_.size();
+    dirty_.assign(sites_.size(), 0);
     progress("cells", 1.0);
   }
 
@@ -271,6 +295,15 @@ private:
   Tri_tree boundary_tree_, internal_tree_;
   std::vector<std::int64_t> cell_of_site_;
   std::vector<char> removed_;
+  // what the next build reuses: the cells' numbers at the last build, the sites whose
+  // cells changed since (and the removed ones), the cells indexed since
+  bool built_ = false;
+  std::vector<std::int64_t> built_cell_of_site_;
+  std::size_t built_cells_ = 0;
+  std::vector<char> dirty_;
+  std::size_t first_new_cell_ = 0;
+  std::vector<std::ptrdiff_t> class_of_ball_;     // per ball: a cell of its class, -1 if none yet
+  std::vector<std::size_t> merged_classes_;       // old classes joined to another by the last grouping
   std::size_t removed_count_ = 0;
   std::vector<int> cell_region_;
 
@@ -305,7 +338,7 @@ private:
       const Vertex_handle w = a.first;
       if(dt_.is_infinite(w)) throw_unbounded(s);
       const std::int64_t c2 = cell_of_site_[w->info()];
-      if(c2 >= 0 && std::size_t(c2) < c1) continue;     // emitted by the other cell
+      if(c2 >= 0 && (std::size_t(c2) < c1 || (built_ && !dirty_[w->info()]))) continue;     // emitted by the other cell, or kept
       up.emplace_back(c2 < 0 ? none : std::size_t(c2), typename DT::Edge(a.second, a.second->index(v), a.second->index(w)));
     }
     std::stable_sort(up.begin(), up.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -315,6 +348,102 @@ private:
       if(u.first == none) out.faces.push_back(boundary_face(c1, ids));
       else if(sites_[w->info()].ref == sites_[s].ref) out.flat.add(ids.data(), ids.size(), c1, u.first);
       else out.faces.push_back(interface_face(c1, u.first, ids));
+    }
+  }
+
+  // Before a partial build: the faces of the cells that did not change since the last
+  // build stay, their cells renumbered (in the same order) and their vertices renamed
+  // where two classes became one; the others go.
+  void keep_unchanged_faces()
+  {
+    std::vector<std::int64_t> renumber(built_cells_, -1);     // -1: the cell is gone
+    std::vector<char> same(built_cells_, 0);                 // the cell did not change
+    for(std::size_t s = 0; s < sites_.size(); ++s) {
+      const std::int64_t c = built_cell_of_site_[s];
+      if(c < 0) continue;
+      renumber[std::size_t(c)] = cell_of_site_[s];
+      same[std::size_t(c)] = !dirty_[s];
+    }
+    // a face stays if a cell on its side did not change (a removal changes the cells
+    // of the removed site's neighbours, and those only)
+    auto stays = [&](std::size_t o, std::ptrdiff_t nb) {
+      if(nb < 0) return bool(same[o]);
+      return renumber[o] >= 0 && renumber[std::size_t(nb)] >= 0 && (same[o] || same[std::size_t(nb)]);
+    };
+    std::vector<int> rename;     // registry ids of classes joined to another
+    if(!merged_classes_.empty()) {
+      rename.resize(registry_.size());
+      for(std::size_t i = 0; i < rename.size(); ++i) rename[i] = int(i);
+      for(std::size_t b : merged_classes_) {
+        const int from = registry_.class_id(b), to = registry_.class_id(cell_class_[b]);
+        if(from >= 0 && to >= 0) rename[std::size_t(from)] = to;
+      }
+    }
+    auto name = [&](int id) { return rename.empty() ? id : rename[std::size_t(id)]; };
+    std::size_t kept = 0;
+    for(Raw_face& f : faces_) {
+      if(!stays(f.owner, f.neighbour)) continue;
+      f.owner = std::size_t(renumber[f.owner]);
+      if(f.neighbour >= 0) f.neighbour = std::ptrdiff_t(renumber[std::size_t(f.neighbour)]);
+      for(int& v : f.vertices) v = name(v);
+      if(&faces_[kept] != &f) faces_[kept] = std::move(f);
+      ++kept;
+    }
+    faces_.resize(kept);
+    Flat_faces& flat = this->flat_;     // compacted in place, in order
+    std::size_t w = 0, wv = 0, begin = 0;
+    for(std::size_t k = 0; k < flat.size(); ++k) {
+      const std::size_t end = flat.end[k];
+      if(stays(flat.owner[k], std::ptrdiff_t(flat.neighbour[k]))) {
+        for(std::size_t i = begin; i < end; ++i) flat.vertices[wv++] = name(flat.vertices[i]);
+        flat.end[w] = wv;
+        flat.owner[w] = std::uint32_t(renumber[flat.owner[k]]);
+        flat.neighbour[w] = std::uint32_t(renumber[flat.neighbour[k]]);
+        ++w;
+      }
+      begin = end;
+    }
+    flat.vertices.resize(wv);
+    flat.end.resize(w);
+    flat.owner.resize(w);
+    flat.neighbour.resize(w);
+  }
+
+  // Merges the faces of b into a, both in (owner, neighbour) order, in place from the back.
+  static void merge_in_order(Flat_faces& a, Flat_faces& b)
+  {
+    if(a.size() == 0) std::swap(a, b);
+    if(b.size() == 0) return;
+    const std::size_t na = a.size(), nb = b.size(), va = a.vertices.size();
+    a.vertices.resize(va + b.vertices.size());
+    a.end.resize(na + nb);
+    a.owner.resize(na + nb);
+    a.neighbour.resize(na + nb);
+    std::size_t i = na, j = nb, w = na + nb, wv = a.vertices.size();
+    auto a_after_b = [&] {
+      return i > 0 && std::make_pair(a.owner[i - 1], a.neighbour[i - 1]) > std::make_pair(b.owner[j - 1], b.neighbour[j - 1]);
+    };
+    while(j > 0) {
+      --w;
+      if(a_after_b()) {
+        --i;
+        const std::size_t first = i == 0 ? 0 : a.end[i - 1], last = a.end[i];
+        std::copy_backward(a.vertices.begin() + std::ptrdiff_t(first), a.vertices.begin() + std::ptrdiff_t(last),
+                           a.vertices.begin() + std::ptrdiff_t(wv));
+        a.end[w] = wv;
+        wv -= last - first;
+        a.owner[w] = a.owner[i];
+        a.neighbour[w] = a.neighbour[i];
+      } else {
+        --j;
+        const std::size_t first = b.begin_of(j), last = b.end[j];
+        std::copy(b.vertices.begin() + std::ptrdiff_t(first), b.vertices.begin() + std::ptrdiff_t(last),
+                  a.vertices.begin() + std::ptrdiff_t(wv - (last - first)));
+        a.end[w] = wv;
+        wv -= last - first;
+        a.owner[w] = b.owner[j];
+        a.neighbour[w] = b.neighbour[j];
+      }
     }
   }
 

@@ -119,7 +119,11 @@ public:
   std::size_t add_class_slots(std::size_t count, std::size_t n_classes)
   {
     const std::size_t first = coordinates.size();
-    if(class_id_.size() < n_classes) class_id_.resize(n_classes, -1);
+    if(class_id_.size() < n_classes) {
+      class_id_.reserve(n_classes);     // exactly: a few more classes must not double the tables
+      class_id_.resize(n_classes, -1);
+    }
+    reserve(first + count);
     coordinates.resize(first + count);
     marked.resize(first + count, 0);
     source_.resize(first + count);

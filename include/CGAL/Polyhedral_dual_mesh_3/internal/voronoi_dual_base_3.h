@@ -226,6 +226,49 @@ public:
     for(Vertex_handle v : vertices) dt_.remove(v);
   }
 
+  /// Before `vertices` are removed: their cells, which the removal deletes, leave
+  /// the numbering (their index then names no cell). Every cell must be indexed.
+  void forget_cells_of(const std::vector<Vertex_handle>& vertices)
+  {
+    std::vector<Cell_handle> cells;
+    for(Vertex_handle v : vertices) {
+      cells.clear();
+      dt_.incident_cells(v, std::back_inserter(cells));
+      for(Cell_handle c : cells) cell_by_index_[c->info()] = Cell_handle();
+    }
+  }
+
+  /// After a removal (`forget_cells_of()` first): numbers the cells it made after the
+  /// others, in the order of their sites (the same for any number of threads), and
+  /// returns the first of their indices. Each of them has a vertex among `around`
+  /// (the removed vertices' neighbours: a removal refills the removed vertex's
+  /// star, whose outer vertices those are).
+  std::size_t index_new_cells(const std::vector<Vertex_handle>& around)
+  {
+    const std::size_t first = cell_by_index_.size();
+    std::vector<Cell_handle> cells, fresh;
+    for(Vertex_handle v : around) {
+      cells.clear();
+      dt_.incident_cells(v, std::back_inserter(cells));
+      for(Cell_handle c : cells) {
+        // a new cell's info is whatever its memory held: it names no cell, or another
+        const std::size_t i = c->info();
+        if(i < first ? cell_by_index_[i] == c : i - first < fresh.size() && fresh[i - first] == c) continue;
+        c->info() = first + fresh.size();
+        fresh.push_back(c);
+      }
+    }
+    std::vector<std::pair<std::array<std::size_t, 4>, Cell_handle> > keyed;
+    for(Cell_handle c : fresh) keyed.emplace_back(sorted_sites(c), c);
+    std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    cell_by_index_.reserve(first + keyed.size());     // exactly: no doubling of the largest array
+    for(const auto& k : keyed) {
+      k.second->info() = cell_by_index_.size();
+      cell_by_index_.push_back(k.second);
+    }
+    return first;
+  }
+
   /// Below this many sites the parallel insertion is not worth its locks.
   std::size_t min_sites_for_parallel_insertion = 20000;
 
@@ -314,6 +357,60 @@ public:
     }, 4096);
   }
 
+  /// After `index_new_cells()`: the cells from index `from` on join the classes by
+  /// exact in-sphere tests with their neighbours, old and new, in parallel, without
+  /// testing the cells for which `known(c)` is true; the older cells keep theirs. A
+  /// new cell cospherical with two old classes joins them: the larger root goes into
+  /// `merged` (its vertex is then the smaller's). Call `flatten_classes()` after
+  /// the last union.
+  template <class Known>
+  void group_new_cospherical_cells(std::size_t from, const Known& known, std::vector<std::size_t>& merged)
+  {
+    const std::size_t n = cell_by_index_.size();
+    cell_class_.reserve(n);
+    cell_class_.resize(n);
+    for(std::size_t i = from; i < n; ++i) cell_class_[i] = i;
+    Big_vector<unsigned char> cospherical(n - from, 0);
+    for_each_index(n - from, [&](std::size_t j) {
+      const std::size_t k = from + j;
+      const Cell_handle c = cell_by_index_[k];
+      if(c == Cell_handle() || dt_.is_infinite(c) || known(c)) return;
+      for(int i = 0; i < 4; ++i) {
+        const Cell_handle nb = c->neighbor(i);
+        if(dt_.is_infinite(nb) || (nb->info() >= from && nb->info() < k) || known(nb)) continue;
+        const IK::Point_3& p = nb->vertex(nb->index(c))->point();
+        if(dt_.side_of_sphere(c, p) == ON_BOUNDARY) cospherical[j] |= (1u << i);
+      }
+    }, 4096);
+    for(std::size_t j = 0; j < n - from; ++j)
+      for(int i = 0; i < 4; ++i)
+        if(cospherical[j] & (1u << i)) unite_classes(from + j, cell_by_index_[from + j]->neighbor(i)->info(), from, merged);
+  }
+
+  /// The root of cell i's class in the union of `group_new_cospherical_cells()` (a
+  /// class is named by its smallest cell).
+  std::size_t class_root(std::size_t i)
+  {
+    while(cell_class_[i] != i) { cell_class_[i] = cell_class_[cell_class_[i]]; i = cell_class_[i]; }
+    return i;
+  }
+
+  void unite_classes(std::size_t a, std::size_t b, std::size_t from, std::vector<std::size_t>& merged)
+  {
+    a = class_root(a);
+    b = class_root(b);
+    if(a == b) return;
+    if(a > b) std::swap(a, b);
+    cell_class_[b] = a;
+    if(b < from) merged.push_back(b);
+  }
+
+  /// Every cell's class named by its root again.
+  void flatten_classes()
+  {
+    for(std::size_t i = 0; i < cell_class_.size(); ++i) cell_class_[i] = class_root(i);
+  }
+
   /// Numbers the Delaunay cells (their `info()`), as `star()` needs them: in storage
   /// order, or by their sites if `canonical`.
   void index_cells(bool canonical = false)
@@ -392,25 +489,34 @@ public:
   /// Numbers the Voronoi vertex of every finite class up front, in the order of
   /// the classes, its circumcentre computed on `threads` threads: cells built in
   /// parallel then write final ids.
-  void number_class_vertices()
+  /// With `from`: only the classes of the cells from that index on that have none yet
+  /// (cells a removal made, `index_new_cells()`), after the vertices so far.
+  void number_class_vertices(std::size_t from = 0)
   {
-    const std::size_t n = cell_class_.size(), block = std::size_t(1) << 15, blocks = (n + block - 1) / block;
-    auto is_class = [&](std::size_t i) { return cell_class_[i] == i && !dt_.is_infinite(cell_by_index_[i]); };
+    const std::size_t n = cell_class_.size(), m = n - std::min(n, from), block = std::size_t(1) << 15,
+                      blocks = (m + block - 1) / block;
+    std::vector<char> numbered(m, 0);
     std::vector<std::size_t> first(blocks + 1, 0);     // per block of cells: its first id
     for_each_index(blocks, [&](std::size_t b) {
-      for(std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i) first[b + 1] += is_class(i);
+      for(std::size_t i = from + b * block; i < std::min(n, from + (b + 1) * block); ++i) {
+        const Cell_handle c = cell_by_index_[i];
+        numbered[i - from] = cell_class_[i] == i && c != Cell_handle() && !dt_.is_infinite(c) &&
+                             (from == 0 || registry_.class_id(i) < 0);
+        first[b + 1] += numbered[i - from];
+      }
     });
     for(std::size_t b = 0; b < blocks; ++b) first[b + 1] += first[b];
     const std::size_t id0 = registry_.add_class_slots(first.back(), n);
     for_each_index(blocks, [&](std::size_t b) {
       std::size_t id = id0 + first[b];
-      for(std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i)
-        if(is_class(i)) {
+      for(std::size_t i = from + b * block; i < std::min(n, from + (b + 1) * block); ++i)
+        if(numbered[i - from]) {
           const IK::Point_3 c = circumcenter(cell_by_index_[i]);
           registry_.set_class_vertex(id++, i, {{c.x(), c.y(), c.z()}});
         }
     });
   }
+
 
   /// Threads (with TBB): 1 sequential, 0 all cores. The mesh is the same for any
   /// number: `group_cospherical_cells()` unites its parallel tests in order,
