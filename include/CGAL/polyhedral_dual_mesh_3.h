@@ -591,17 +591,24 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
     r.time_cospherical += timer.time(); timer.reset();
     builder.build_cells();
     r.time_cells += timer.time(); timer.reset();
-    progress("assemble", 0);
-    mesh = assemble_crust_mesh(builder, patch_names, zone_names, false);
-    r.time_assemble += timer.time(); timer.reset();
     auto judge = [&] {
       const std::size_t n = mark_sites_of_rejected_faces(mesh, builder.site_of_cell(), limits, remover, centre, volume,
                                                          options.threads);
       r.time_mending += timer.time(); timer.reset();
       return n;
     };
-    std::size_t n = build == crust_mesh_builds ? 0 : judge();
-    if(n == 0) {      // the mesh to give: its topology checked, else merged less and judged again
+    std::size_t n = 0;
+    if(build == 0) {     // the first build judged as built: most of it will be mended and built again
+      n = mark_sites_of_rejected_built_faces(builder, limits, remover, centre, volume, options.threads);
+      r.time_mending += timer.time(); timer.reset();
+    }
+    if(n == 0) {      // the mesh to give, judged: its topology checked, else merged less and judged again
+      progress("assemble", 0);
+      mesh = assemble_crust_mesh(builder, patch_names, zone_names, false);
+      r.time_assemble += timer.time(); timer.reset();
+      n = build == crust_mesh_builds ? 0 : judge();
+    }
+    if(n == 0) {
       std::string problem;
       r.unmerged_assembly = !check_mesh_topology(mesh, problem, options.threads);
       if(r.unmerged_assembly) mesh = assemble_crust_mesh(builder, patch_names, zone_names, true);

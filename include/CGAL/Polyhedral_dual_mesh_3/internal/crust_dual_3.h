@@ -259,6 +259,42 @@ public:
     progress("cells", 1.0);
   }
 
+  /// A face as built, before the assembly merges rounded vertices and numbers the
+  /// points: registry ids (see `vertex_coordinates()`), its cells by number
+  /// (`neighbour` -1 on the boundary).
+  struct Built_face
+  {
+    const int* vertices;
+    std::size_t size;
+    std::size_t owner;
+    std::ptrdiff_t neighbour;
+  };
+
+  std::size_t number_of_built_faces() const { return faces_.size() + this->flat_.size(); }
+
+  Built_face built_face(std::size_t k) const
+  {
+    if(k < faces_.size()) {
+      const Raw_face& f = faces_[k];
+      return {f.vertices.data(), f.vertices.size(), f.owner, f.neighbour};
+    }
+    const Flat_faces& flat = this->flat_;
+    k -= faces_.size();
+    const std::size_t first = flat.begin_of(k);
+    return {flat.vertices.data() + first, flat.end[k] - first, flat.owner[k], std::ptrdiff_t(flat.neighbour[k])};
+  }
+
+  const Big_vector<std::array<double, 3> >& vertex_coordinates() const { return registry_.coordinates; }
+
+  /// The site of each cell number (the built faces' numbers).
+  std::vector<std::size_t> site_of_cell_number() const
+  {
+    std::vector<std::size_t> out(this->n_cells_);
+    for(std::size_t i = 0; i < cell_of_site_.size(); ++i)
+      if(cell_of_site_[i] >= 0) out[std::size_t(cell_of_site_[i])] = i;
+    return out;
+  }
+
   /// The site of each cell of the assembled mesh (which leaves out cells that
   /// rounding left without faces).
   std::vector<std::size_t> site_of_cell() const

@@ -118,6 +118,66 @@ inline std::size_t mark_sites_of_rejected_faces(const Polyhedral_mesh_3& mesh, c
   return remover.marked;
 }
 
+/// The same on the faces `builder` (a `Crust_dual_3`) has built, before they are
+/// assembled into a mesh (their vertices not merged by rounding, which moves them by
+/// less than the rounding tolerance): the judgement of a first build, which the
+/// mending then builds again and judges as a mesh. On `threads` threads; the marks
+/// are a set, the same for any number.
+template <class Builder>
+std::size_t mark_sites_of_rejected_built_faces(const Builder& builder, const Face_limits& limits, Site_remover& remover,
+                                               std::vector<Vec3>& centre, std::vector<double>& volume, int threads)
+{
+  typedef typename Builder::Built_face Built_face;
+  struct Ids     // a face's registry ids, as foam_face_geometry() reads them
+  {
+    const int* first;
+    std::size_t n;
+    std::size_t size() const { return n; }
+    int operator[](std::size_t i) const { return first[i]; }
+  };
+  const std::size_t nf = builder.number_of_built_faces(), nc = builder.number_of_cells();
+  const auto& points = builder.vertex_coordinates();
+  std::vector<Foam_face_geometry> g(nf);
+  for_each_index(threads, nf, [&](std::size_t k) {
+    const Built_face f = builder.built_face(k);
+    g[k] = foam_face_geometry(points, Ids{f.vertices, f.size});
+  }, 4096);
+  const std::vector<std::size_t> site = builder.site_of_cell_number();
+  {
+    std::vector<Foam_vec> cell_centre;
+    std::vector<double> cell_volume;
+    foam_cell_centres_and_volumes(nc, nf, [&](std::size_t k) -> const Foam_face_geometry& { return g[k]; },
+                                  [&](std::size_t k) { return builder.built_face(k).owner; },
+                                  [&](std::size_t k) { return builder.built_face(k).neighbour; }, cell_centre, cell_volume);
+    for(std::size_t c = 0; c < nc; ++c) {
+      centre[site[c]] = cell_centre[c];
+      volume[site[c]] = cell_volume[c];
+    }
+  }
+  std::vector<char> rejected(nf, 0);
+  for_each_index(threads, nf, [&](std::size_t k) {
+    const Built_face f = builder.built_face(k);
+    const bool internal = f.neighbour >= 0;
+    const Vec3& own = centre[site[f.owner]];
+    const Vec3* nei = internal ? &centre[site[std::size_t(f.neighbour)]] : nullptr;
+    const double skew = skewness(g[k].centre, g[k].area, own, nei, f.size,
+                                 [&](std::size_t i) -> const Vec3& { return points[std::size_t(f.vertices[i])]; });
+    rejected[k] = limits.rejects(skew, internal, internal ? orthogonality(own, *nei, g[k].area) : 1.0);
+  }, 4096);
+  remover.clear();
+  for(std::size_t k = 0; k < nf; ++k) {
+    if(!rejected[k]) continue;
+    const Built_face f = builder.built_face(k);
+    const std::size_t a = site[f.owner];
+    if(f.neighbour < 0) remover.boundary_face(a);
+    else {
+      const std::size_t b = site[std::size_t(f.neighbour)];
+      remover.internal_face(a, b, volume[a], volume[b]);
+    }
+  }
+  return remover.marked;
+}
+
 /// The same for the cells of the sites `changed` only, read off the triangulation of
 /// `builder` (a `Crust_dual_3`, its cells indexed: its sites may have been removed since
 /// its cells were built): their centres and volumes are updated first, the others' are

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -99,23 +100,59 @@ inline Foam_vec foam_cell_centre(const std::vector<Foam_face_geometry>& g, const
   return foam_cell_centre_and_volume(g, owned).first;
 }
 
+/// The centres and volumes of all cells, as foam_cell_centre_and_volume() computes
+/// them, in two passes over the faces: `geometry(k)`, `owner(k)` and `neighbour(k)`
+/// (negative on the boundary) of faces k < `n_faces`. Each cell sums its faces in
+/// face order.
+template <class Geometry, class Owner, class Neighbour>
+void foam_cell_centres_and_volumes(std::size_t n_cells, std::size_t n_faces, const Geometry& geometry, const Owner& owner,
+                                   const Neighbour& neighbour, std::vector<Foam_vec>& centre, std::vector<double>& volume)
+{
+  std::vector<Foam_vec> mean(n_cells, Foam_vec{{0, 0, 0}});
+  std::vector<std::uint32_t> count(n_cells, 0);
+  auto add_centre = [&](std::size_t c, const Foam_vec& x) {
+    for(int k = 0; k < 3; ++k) mean[c][k] += x[k];
+    ++count[c];
+  };
+  for(std::size_t f = 0; f < n_faces; ++f) {
+    const Foam_face_geometry& g = geometry(f);
+    add_centre(std::size_t(owner(f)), g.centre);
+    if(neighbour(f) >= 0) add_centre(std::size_t(neighbour(f)), g.centre);
+  }
+  for(std::size_t c = 0; c < n_cells; ++c)
+    if(count[c] > 0) for(double& x : mean[c]) x /= double(count[c]);
+  centre.assign(n_cells, Foam_vec{{0, 0, 0}});
+  volume.assign(n_cells, 0.0);
+  auto add_pyramid = [&](std::size_t c, const Foam_face_geometry& g, double sign) {
+    const Foam_vec d{{g.centre[0] - mean[c][0], g.centre[1] - mean[c][1], g.centre[2] - mean[c][2]}};
+    const double v = sign * foam_dot(g.area, d);
+    volume[c] += v;
+    for(int k = 0; k < 3; ++k) centre[c][k] += v * (0.75 * g.centre[k] + 0.25 * mean[c][k]);
+  };
+  for(std::size_t f = 0; f < n_faces; ++f) {
+    const Foam_face_geometry& g = geometry(f);
+    add_pyramid(std::size_t(owner(f)), g, 1.0);
+    if(neighbour(f) >= 0) add_pyramid(std::size_t(neighbour(f)), g, -1.0);
+  }
+  for(std::size_t c = 0; c < n_cells; ++c) {
+    if(!(std::abs(volume[c]) > foam_v_small)) centre[c] = mean[c];
+    else for(double& x : centre[c]) x /= volume[c];
+    volume[c] /= 3;
+  }
+}
+
 /// The centres of all cells (see foam_cell_centre()). `Face` has `vertices`, `owner` and
 /// `neighbour` (negative on the boundary).
 template <class Points, class Face>
 std::vector<Foam_vec> foam_cell_centres(const Points& points, const std::vector<Face>& faces, std::size_t n_cells)
 {
-  std::vector<std::vector<Foam_face_geometry> > g(n_cells);
-  std::vector<std::vector<char> > owned(n_cells);
-  for(const Face& f : faces) {
-    const Foam_face_geometry x = foam_face_geometry(points, f.vertices);
-    g[std::size_t(f.owner)].push_back(x);
-    owned[std::size_t(f.owner)].push_back(1);
-    if(f.neighbour < 0) continue;
-    g[std::size_t(f.neighbour)].push_back(x);
-    owned[std::size_t(f.neighbour)].push_back(0);
-  }
-  std::vector<Foam_vec> centre(n_cells);
-  for(std::size_t c = 0; c < n_cells; ++c) centre[c] = foam_cell_centre(g[c], owned[c]);
+  std::vector<Foam_face_geometry> g;
+  for(const Face& f : faces) g.push_back(foam_face_geometry(points, f.vertices));
+  std::vector<Foam_vec> centre;
+  std::vector<double> volume;
+  foam_cell_centres_and_volumes(n_cells, faces.size(), [&](std::size_t k) -> const Foam_face_geometry& { return g[k]; },
+                                [&](std::size_t k) { return faces[k].owner; },
+                                [&](std::size_t k) { return std::ptrdiff_t(faces[k].neighbour); }, centre, volume);
   return centre;
 }
 
