@@ -202,6 +202,7 @@ public:
       else this->unite_classes(std::size_t(f), k, from, merged_classes_);
     }
     this->flatten_classes();
+    if(!built_) ball_of_class_.clear();
     ball_of_class_.reserve(n);
     ball_of_class_.resize(n, -1);
     for(std::size_t k = from; k < n; ++k) {
@@ -285,6 +286,9 @@ public:
   }
 
   const Big_vector<std::array<double, 3> >& vertex_coordinates() const { return registry_.coordinates; }
+
+  /// Vertices of a face this near become one in the assembly.
+  double merge_tolerance() const { return this->rounding_tolerance * this->spacing_; }
 
   /// The site of each cell number (the built faces' numbers).
   std::vector<std::size_t> site_of_cell_number() const

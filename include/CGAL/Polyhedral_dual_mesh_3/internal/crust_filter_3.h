@@ -128,46 +128,59 @@ std::size_t mark_sites_of_rejected_built_faces(const Builder& builder, const Fac
                                                std::vector<Vec3>& centre, std::vector<double>& volume, int threads)
 {
   typedef typename Builder::Built_face Built_face;
-  struct Ids     // a face's registry ids, as foam_face_geometry() reads them
-  {
-    const int* first;
-    std::size_t n;
-    std::size_t size() const { return n; }
-    int operator[](std::size_t i) const { return first[i]; }
-  };
   const std::size_t nf = builder.number_of_built_faces(), nc = builder.number_of_cells();
   const auto& points = builder.vertex_coordinates();
+  const double tol2 = builder.merge_tolerance() * builder.merge_tolerance();
+  auto squared = [](const Vec3& a, const Vec3& b) {
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+  };
+  // the face as the assembly will have it: consecutive vertices within the rounding
+  // tolerance are one (a face left with fewer than three goes)
+  auto rounded = [&](const Built_face& f, std::vector<int>& ids) {
+    ids.clear();
+    for(std::size_t i = 0; i < f.size; ++i)
+      if(ids.empty() || squared(points[std::size_t(ids.back())], points[std::size_t(f.vertices[i])]) > tol2) ids.push_back(f.vertices[i]);
+    while(ids.size() > 1 && squared(points[std::size_t(ids.back())], points[std::size_t(ids.front())]) <= tol2) ids.pop_back();
+    return ids.size() >= 3;
+  };
   std::vector<Foam_face_geometry> g(nf);
+  std::vector<char> kept(nf, 0);
   for_each_index(threads, nf, [&](std::size_t k) {
-    const Built_face f = builder.built_face(k);
-    g[k] = foam_face_geometry(points, Ids{f.vertices, f.size});
+    thread_local std::vector<int> ids;
+    kept[k] = rounded(builder.built_face(k), ids);
+    if(kept[k]) g[k] = foam_face_geometry(points, ids);
   }, 4096);
+  std::vector<std::size_t> faces;
+  for(std::size_t k = 0; k < nf; ++k) if(kept[k]) faces.push_back(k);
   const std::vector<std::size_t> site = builder.site_of_cell_number();
   {
     std::vector<Foam_vec> cell_centre;
     std::vector<double> cell_volume;
-    foam_cell_centres_and_volumes(nc, nf, [&](std::size_t k) -> const Foam_face_geometry& { return g[k]; },
-                                  [&](std::size_t k) { return builder.built_face(k).owner; },
-                                  [&](std::size_t k) { return builder.built_face(k).neighbour; }, cell_centre, cell_volume);
+    foam_cell_centres_and_volumes(nc, faces.size(), [&](std::size_t i) -> const Foam_face_geometry& { return g[faces[i]]; },
+                                  [&](std::size_t i) { return builder.built_face(faces[i]).owner; },
+                                  [&](std::size_t i) { return builder.built_face(faces[i]).neighbour; }, cell_centre, cell_volume);
     for(std::size_t c = 0; c < nc; ++c) {
       centre[site[c]] = cell_centre[c];
       volume[site[c]] = cell_volume[c];
     }
   }
-  std::vector<char> rejected(nf, 0);
-  for_each_index(threads, nf, [&](std::size_t k) {
+  std::vector<char> rejected(faces.size(), 0);
+  for_each_index(threads, faces.size(), [&](std::size_t i) {
+    thread_local std::vector<int> ids;
+    const std::size_t k = faces[i];
     const Built_face f = builder.built_face(k);
+    rounded(f, ids);
     const bool internal = f.neighbour >= 0;
     const Vec3& own = centre[site[f.owner]];
     const Vec3* nei = internal ? &centre[site[std::size_t(f.neighbour)]] : nullptr;
-    const double skew = skewness(g[k].centre, g[k].area, own, nei, f.size,
-                                 [&](std::size_t i) -> const Vec3& { return points[std::size_t(f.vertices[i])]; });
-    rejected[k] = limits.rejects(skew, internal, internal ? orthogonality(own, *nei, g[k].area) : 1.0);
+    const double skew = skewness(g[k].centre, g[k].area, own, nei, ids.size(),
+                                 [&](std::size_t j) -> const Vec3& { return points[std::size_t(ids[j])]; });
+    rejected[i] = limits.rejects(skew, internal, internal ? orthogonality(own, *nei, g[k].area) : 1.0);
   }, 4096);
   remover.clear();
-  for(std::size_t k = 0; k < nf; ++k) {
-    if(!rejected[k]) continue;
-    const Built_face f = builder.built_face(k);
+  for(std::size_t i = 0; i < faces.size(); ++i) {
+    if(!rejected[i]) continue;
+    const Built_face f = builder.built_face(faces[i]);
     const std::size_t a = site[f.owner];
     if(f.neighbour < 0) remover.boundary_face(a);
     else {
