@@ -1192,6 +1192,9 @@ int main(int argc, char** argv)
         });
         if(cc.file == "mergedPipes/mergedPipes.stl")
           also(st, [&]() {     // the same mesh again, on two threads (vertices removed while mending)
+            // the mending removed sites: the mesh checked above is a second build, of
+            // the changed cells only (the others' faces kept from the first)
+            PDM3_CHECK_MSG(r.removed_sites > 0, "no site removed: the partial build is not exercised");
             const PDM::Polyhedral_mesh_3 m2 = PDM::polyhedral_dual_mesh_3(
                 s, CGAL::parameters::meshing_pipeline(PDM::Pipeline::CRUST).number_of_threads(2));
             PDM3_CHECK_MSG(m2.points == m.points && m2.faces == m.faces && m2.owner == m.owner && m2.neighbour == m.neighbour,
