@@ -191,8 +191,7 @@ public:
     }, 4096);
     auto known = [&](Cell_handle c) { return (c->info() >= from ? ball_of_cell[c->info() - from] : common_ball(c)) >= 0; };
     merged_classes_.clear();
-    if(built_) this->group_new_cospherical_cells(from, known, merged_classes_);
-    else Base::group_indexed_cospherical_cells(known);
+    this->group_cospherical_cells_from(from, known, merged_classes_);
     if(!built_) class_of_ball_.assign(centres_.size(), -1);
     for(std::size_t k = from; k < n; ++k) {     // in order: a class is named by its smallest cell
       const int m = ball_of_cell[k - from];
@@ -251,7 +250,7 @@ public:
       for(Raw_face& f : o.faces) faces_.push_back(std::move(f));
       o = Cell_faces();
     }
-    merge_in_order(this->flat_, built);
+    this->flat_.merge(built);
     built_ = true;
     built_cell_of_site_ = cell_of_site_;
     built_cells_ = this->n_cells_;
@@ -447,44 +446,6 @@ private:
     flat.end.resize(w);
     flat.owner.resize(w);
     flat.neighbour.resize(w);
-  }
-
-  // Merges the faces of b into a, both in (owner, neighbour) order, in place from the back.
-  static void merge_in_order(Flat_faces& a, Flat_faces& b)
-  {
-    if(a.size() == 0) std::swap(a, b);
-    if(b.size() == 0) return;
-    const std::size_t na = a.size(), nb = b.size(), va = a.vertices.size();
-    a.vertices.resize(va + b.vertices.size());
-    a.end.resize(na + nb);
-    a.owner.resize(na + nb);
-    a.neighbour.resize(na + nb);
-    std::size_t i = na, j = nb, w = na + nb, wv = a.vertices.size();
-    auto a_after_b = [&] {
-      return i > 0 && std::make_pair(a.owner[i - 1], a.neighbour[i - 1]) > std::make_pair(b.owner[j - 1], b.neighbour[j - 1]);
-    };
-    while(j > 0) {
-      --w;
-      if(a_after_b()) {
-        --i;
-        const std::size_t first = i == 0 ? 0 : a.end[i - 1], last = a.end[i];
-        std::copy_backward(a.vertices.begin() + std::ptrdiff_t(first), a.vertices.begin() + std::ptrdiff_t(last),
-                           a.vertices.begin() + std::ptrdiff_t(wv));
-        a.end[w] = wv;
-        wv -= last - first;
-        a.owner[w] = a.owner[i];
-        a.neighbour[w] = a.neighbour[i];
-      } else {
-        --j;
-        const std::size_t first = b.begin_of(j), last = b.end[j];
-        std::copy(b.vertices.begin() + std::ptrdiff_t(first), b.vertices.begin() + std::ptrdiff_t(last),
-                  a.vertices.begin() + std::ptrdiff_t(wv - (last - first)));
-        a.end[w] = wv;
-        wv -= last - first;
-        a.owner[w] = b.owner[j];
-        a.neighbour[w] = b.neighbour[j];
-      }
-    }
   }
 
   // The Voronoi vertex of finite cell c: its ball's centre, or its circumcentre.

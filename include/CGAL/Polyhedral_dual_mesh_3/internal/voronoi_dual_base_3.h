@@ -86,6 +86,40 @@ struct Flat_faces
     neighbour.insert(neighbour.end(), o.neighbour.begin(), o.neighbour.end());
   }
   void clear() { vertices.clear(); end.clear(); owner.clear(); neighbour.clear(); }
+
+  /// Merges the faces of `o` (emptied), both in (owner, neighbour) order, in place
+  /// from the back.
+  void merge(Flat_faces& o)
+  {
+    if(size() == 0) std::swap(*this, o);
+    if(o.size() == 0) return;
+    const std::size_t na = size(), nb = o.size();
+    vertices.resize(vertices.size() + o.vertices.size());
+    end.resize(na + nb);
+    owner.resize(na + nb);
+    neighbour.resize(na + nb);
+    std::size_t i = na, j = nb, w = na + nb, wv = vertices.size();
+    auto put = [&](const Flat_faces& from, std::size_t k, std::size_t first) {
+      const std::size_t n = from.end[k] - first;
+      std::copy_backward(from.vertices.begin() + std::ptrdiff_t(first), from.vertices.begin() + std::ptrdiff_t(first + n),
+                         vertices.begin() + std::ptrdiff_t(wv));     // moves right: overlaps are safe
+      end[w] = wv;
+      wv -= n;
+      owner[w] = from.owner[k];
+      neighbour[w] = from.neighbour[k];
+    };
+    while(j > 0) {
+      --w;
+      if(i > 0 && std::make_pair(owner[i - 1], neighbour[i - 1]) > std::make_pair(o.owner[j - 1], o.neighbour[j - 1])) {
+        --i;
+        put(*this, i, begin_of(i));
+      } else {
+        --j;
+        put(o, j, o.begin_of(j));
+      }
+    }
+    o.clear();
+  }
 };
 
 /// The triangulation of the sites of the planar and crust pipelines: CGAL's parallel one
@@ -323,48 +357,19 @@ public:
   template <class Known>
   void group_indexed_cospherical_cells(const Known& known)
   {
-    const std::size_t n = cell_by_index_.size();
-    Big_vector<std::size_t> parent(n);        // union-find over the cells, by index
-    for(std::size_t i = 0; i < n; ++i) parent[i] = i;
-    auto find = [&](std::size_t i) {
-      while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
-      return i;
-    };
-    // the exact tests in parallel (bit i: cell and neighbour i are cospherical), the
-    // union in sequence; a class is named by its smallest cell, whatever the order
-    Big_vector<unsigned char> cospherical(n, 0);
-    for_each_index(n, [&](std::size_t k) {
-      const Cell_handle c = cell_by_index_[k];
-      if(dt_.is_infinite(c) || known(c)) return;
-      for(int i = 0; i < 4; ++i) {
-        const Cell_handle nb = c->neighbor(i);
-        if(dt_.is_infinite(nb) || nb->info() < k || known(nb)) continue;
-        const IK::Point_3& p = nb->vertex(nb->index(c))->point();
-        if(dt_.side_of_sphere(c, p) == ON_BOUNDARY) cospherical[k] |= (1u << i);
-      }
-    }, 4096);
-    for(std::size_t k = 0; k < n; ++k)
-      for(int i = 0; i < 4; ++i) {
-        if(!(cospherical[k] & (1u << i))) continue;
-        const std::size_t a = find(k), b = find(cell_by_index_[k]->neighbor(i)->info());
-        if(a != b) parent[std::max(a, b)] = std::min(a, b);
-      }
-    cell_class_.assign(n, 0);
-    for_each_index(n, [&](std::size_t i) {      // the roots, read only: in parallel
-      std::size_t r = i;
-      while(parent[r] != r) r = parent[r];
-      cell_class_[i] = r;
-    }, 4096);
+    std::vector<std::size_t> merged;     // none: every cell is new
+    group_cospherical_cells_from(0, known, merged);
+    flatten_classes();
   }
 
-  /// After `index_new_cells()`: the cells from index `from` on join the classes by
-  /// exact in-sphere tests with their neighbours, old and new, in parallel, without
-  /// testing the cells for which `known(c)` is true; the older cells keep theirs. A
-  /// new cell cospherical with two old classes joins them: the larger root goes into
-  /// `merged` (its vertex is then the smaller's). Call `flatten_classes()` after
-  /// the last union.
+  /// The cells from index `from` on (all, or those `index_new_cells()` numbered) join
+  /// the classes by exact in-sphere tests with their neighbours, old and new (the tests
+  /// in parallel, the unions in sequence), without testing the cells for which
+  /// `known(c)` is true; the older cells keep theirs. A new cell cospherical with two
+  /// old classes joins them: the larger root goes into `merged` (its vertex is then the
+  /// smaller's). Call `flatten_classes()` after the last union.
   template <class Known>
-  void group_new_cospherical_cells(std::size_t from, const Known& known, std::vector<std::size_t>& merged)
+  void group_cospherical_cells_from(std::size_t from, const Known& known, std::vector<std::size_t>& merged)
   {
     const std::size_t n = cell_by_index_.size();
     cell_class_.reserve(n);
@@ -387,8 +392,8 @@ public:
         if(cospherical[j] & (1u << i)) unite_classes(from + j, cell_by_index_[from + j]->neighbor(i)->info(), from, merged);
   }
 
-  /// The root of cell i's class in the union of `group_new_cospherical_cells()` (a
-  /// class is named by its smallest cell).
+  /// The root of cell i's class in the union of `group_cospherical_cells_from()` (a
+  /// class is named by its smallest cell, whatever the order of the unions).
   std::size_t class_root(std::size_t i)
   {
     while(cell_class_[i] != i) { cell_class_[i] = cell_class_[cell_class_[i]]; i = cell_class_[i]; }
