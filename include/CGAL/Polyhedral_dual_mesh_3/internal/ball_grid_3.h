@@ -26,7 +26,9 @@ namespace internal {
 /// smaller ones), each class in a hash grid of cells twice its largest radius and in
 /// one of cells 2R. A query looks, per class, at the cells that its box (p within
 /// r + reach) meets in whichever grid needs fewer: a fine ball is found among its
-/// peers, not among every ball of a coarse cell.
+/// peers, not among every ball of a coarse cell. Each ball is also listed in every
+/// cell of its class that its sphere's box meets: "which balls may contain p" is then
+/// one cell per class.
 class Ball_grid
 {
 public:
@@ -40,6 +42,10 @@ public:
     Class& k = classes_[std::size_t(L)];
     k.fine[key(c, fine_cell(L))].push_back(id);
     k.coarse[key(c, 2 * R_)].push_back(id);
+    const double cell = fine_cell(L);      // and in every cell of the class that the box of its sphere meets
+    for(long x = index(c[0] - r, cell); x <= index(c[0] + r, cell); ++x)
+      for(long y = index(c[1] - r, cell); y <= index(c[1] + r, cell); ++y)
+        for(long z = index(c[2] - r, cell); z <= index(c[2] + r, cell); ++z) k.cover[pack(x, y, z)].push_back(id);
     k.used = true;
   }
 
@@ -61,6 +67,21 @@ public:
       const double range = R_ / double(1 << L) + reach;
       const long fine = long(std::ceil(range / fine_cell(L)));
       if(fine <= 2 ? visit(k.fine, p, fine_cell(L), range, pred) : visit(k.coarse, p, 2 * R_, range, pred)) return true;
+    }
+    return false;
+  }
+
+  /// Whether `pred(id)` holds for a ball whose sphere's box contains p: the query at
+  /// reach 0 for a `pred` that holds only inside a ball (|p - c| < r at most), one
+  /// cell per class.
+  template <class Pred>
+  bool any_containing(const Vec& p, const Pred& pred) const
+  {
+    for(int L = 0; L < levels; ++L) {
+      const Class& k = classes_[std::size_t(L)];
+      if(!k.used) continue;
+      if(const std::vector<int>* ids = k.cover.find(key(p, fine_cell(L))))
+        for(int b : *ids) if(pred(b)) return true;
     }
     return false;
   }
@@ -114,7 +135,7 @@ private:
       }
     }
   };
-  struct Class { Cells fine, coarse; bool used = false; };
+  struct Class { Cells fine, coarse, cover; bool used = false; };     // cover: by the cells each sphere's box meets
   double R_;
   std::array<Class, levels> classes_;
 

@@ -62,7 +62,7 @@ public:
   typedef Exact_predicates_inexact_constructions_kernel IK;
   typedef std::array<double, 3> Vec;
 
-  double overlap = 0.7;            // a new ball's centre is at least this times the radii from the others
+  double overlap = 0.7;            // a new ball's centre is at least this times the radii from the others (at most 1)
   double feature_clearance = 0.9;  // a patch ball's radius is at most this times its distance to the features
   double smallest_ball = 0.15;     // patch balls below this times the local spacing are not made
   double lattice_margin = 0.35;    // lattice points are this times the local spacing outside every ball
@@ -180,9 +180,9 @@ public:
     collect_in_order(threads, lattice.size(), 4096, [&](std::size_t i, std::vector<Site>& sites) {
       const Vec& p = lattice[i];
       const double local = size_(p);
-      if(too_near(anchors, anchor_points, p, anchor_clearance * local)) return;
       const int region = admissible_region(p, local);
-      if(region >= 0) sites.push_back({p, Site::INTERIOR, region});
+      if(region >= 0 && !too_near(anchors, anchor_points, p, anchor_clearance * local))
+        sites.push_back({p, Site::INTERIOR, region});
     }, out);
   }
 
@@ -471,14 +471,14 @@ private:
     std::vector<char> uncovered(cand.size(), 0);
     for_each_index(threads, cand.size(), [&](std::size_t k) {
       const Vec& p = cand[k].p;
-      uncovered[k] = !grid_.any_near(p, 0.0, [&](int m) { return squared(p, balls_[std::size_t(m)].c) < balls_[std::size_t(m)].r * balls_[std::size_t(m)].r; });
+      uncovered[k] = !grid_.any_containing(p, [&](int m) { return squared(p, balls_[std::size_t(m)].c) < balls_[std::size_t(m)].r * balls_[std::size_t(m)].r; });
     }, 4096);
     uncovered_ = std::size_t(std::count(uncovered.begin(), uncovered.end(), 1));
   }
 
   void try_patch_ball(const Vec& p, int patch, std::size_t triangle)
   {
-    if(grid_.any_near(p, 0.0, [&](int m) {
+    if(grid_.any_containing(p, [&](int m) {
          const Crust_ball& b = balls_[std::size_t(m)];
          return squared(p, b.c) < overlap * overlap * b.r * b.r;
        }))
@@ -516,12 +516,14 @@ private:
   // The same, with the spacing at p given.
   int admissible_region(const Vec& p, double local) const
   {
+    const int region = region_at(p);      // first: most lattice points are outside, and it is the cheaper test
+    if(region < 0) return -1;
     const double margin = lattice_margin * local;
     const bool near = grid_.any_near(p, margin, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
       return squared(p, b.c) < (b.r + margin) * (b.r + margin);
     });
-    return near ? -1 : region_at(p);
+    return near ? -1 : region;
   }
 };
 
