@@ -205,6 +205,43 @@ private:
     }
   }
 
+  // The first hit of `ray` (from a point of triangle `own`) on another triangle, where
+  // it lies within the traversed segment of the ray: the traversal traits of an
+  // AABB_tree visit only the boxes that the segment meets (the whole ray's path
+  // through the tree is long), and keep the hit nearest by the same ray parameter
+  // and from the same intersections as AABB_tree::first_intersection().
+  template <class Tree, class K>
+  struct First_hit_within
+  {
+    typedef typename Tree::Primitive Primitive;
+    const typename K::Ray_3& ray;
+    typename Primitive::Id own;
+    typename K::Vector_3 v;
+    int axis = 0;
+    double best = std::numeric_limits<double>::infinity();
+    boost::optional<typename K::Point_3> point;     // none where the nearest hit is a segment (coplanar)
+
+    First_hit_within(const typename K::Ray_3& r, typename Primitive::Id own) : ray(r), own(own), v(r.to_vector())
+    { for(int i = 1; i < 3; ++i) if(std::abs(v[i]) > std::abs(v[axis])) axis = i; }
+
+    bool go_further() const { return true; }
+    template <class Node>
+    bool do_intersect(const typename K::Segment_3& s, const Node& node) const { return CGAL::do_intersect(s, node.bbox()); }
+    void intersection(const typename K::Segment_3&, const Primitive& primitive)
+    {
+      if(primitive.id() == own) return;
+      const auto hit = CGAL::intersection(ray, *primitive.id());
+      if(!hit) return;
+      const typename K::Point_3* q = boost::get<typename K::Point_3>(&*hit);
+      const typename K::Segment_3* s = boost::get<typename K::Segment_3>(&*hit);
+      const double t = q ? parameter(*q) : std::min(parameter(s->source()), parameter(s->target()));
+      if(!(t < best)) return;
+      best = t;
+      point = q ? boost::make_optional(*q) : boost::none;
+    }
+    double parameter(const typename K::Point_3& x) const { return (x[axis] - ray.source()[axis]) / v[axis]; }
+  };
+
   // Sources where the solid or a gap is thin: points inside each triangle, shot along
   // its normal both ways to the first other triangle at distance t, give the spacing
   // thickness_share * t (not below h_thin) where that is below H. The points are H/2
@@ -219,6 +256,7 @@ private:
     if(tris.empty()) return;
     Tree tree(tris.begin(), tris.end());
     tree.build();     // now: threads query it
+    const double reach = 1.01 * h_ / thickness_share_;     // a hit farther away asks for no less than H
     // the triangles on threads, their sources joined in triangle order
     collect_in_order(threads, tris.size(), 16, [&](std::size_t t, std::vector<std::pair<Vec, double> >& out) {
       Vec n = normal(int(t));
@@ -229,9 +267,9 @@ private:
         double size = h_;
         for(double side : {1.0, -1.0}) {
           const K::Ray_3 ray(K::Point_3(p[0], p[1], p[2]), K::Vector_3(side * n[0], side * n[1], side * n[2]));
-          const auto hit = tree.first_intersection(ray, [&](Tri_it it) { return std::size_t(it - tris.begin()) == t; });
-          const K::Point_3* q = hit ? boost::get<K::Point_3>(&hit->first) : nullptr;
-          if(q) size = std::min(size, std::max(h_thin_, thickness_share_ * std::sqrt(CGAL::squared_distance(*q, ray.source()))));
+          First_hit_within<Tree, K> hit(ray, tris.cbegin() + std::ptrdiff_t(t));
+          tree.traversal(K::Segment_3(ray.source(), ray.source() + reach * ray.to_vector()), hit);
+          if(hit.point) size = std::min(size, std::max(h_thin_, thickness_share_ * std::sqrt(CGAL::squared_distance(*hit.point, ray.source()))));
         }
         if(size < h_) out.push_back({p, size});
         return size;
