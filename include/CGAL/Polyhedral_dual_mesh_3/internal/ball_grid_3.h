@@ -20,6 +20,76 @@ namespace CGAL {
 namespace Polyhedral_dual_meshes_3 {
 namespace internal {
 
+// The ids of each occupied cell of a hash grid, by the cell's key: open addressing
+// (linear probing, at most half full) into lists of ids, the queries' inner loop.
+class Grid_cells
+{
+public:
+  typedef std::array<double, 3> Vec;
+
+  static long index(double x, double cell) { return long(std::floor(x / cell)); }
+  static std::uint64_t pack(long x, long y, long z)
+  { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
+  static std::uint64_t key(const Vec& p, double cell) { return pack(index(p[0], cell), index(p[1], cell), index(p[2], cell)); }
+
+  // The ids of the cells (of side `cell`) that the box of half side `range` around p
+  // meets, until pred(id) holds (true then): cells in lexicographic order, ids in
+  // the order they were added.
+  template <class Pred>
+  bool visit(const Vec& p, double cell, double range, const Pred& pred) const
+  {
+    if(empty()) return false;
+    long lo[3], hi[3];
+    for(int a = 0; a < 3; ++a) { lo[a] = index(p[a] - range, cell); hi[a] = index(p[a] + range, cell); }
+    for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z) {
+      if(const std::vector<int>* ids = find(pack(x, y, z)))
+        for(int b : *ids) if(pred(b)) return true;
+    }
+    return false;
+  }
+
+  bool empty() const { return lists_.empty(); }
+  std::vector<int>& operator[](std::uint64_t key)
+  {
+    if(2 * (lists_.size() + 1) > slots_.size()) grow();
+    std::size_t i = home(key);
+    for(; slots_[i].list >= 0; i = (i + 1) & mask_)
+      if(slots_[i].key == key) return lists_[std::size_t(slots_[i].list)];
+    slots_[i] = {key, int(lists_.size())};
+    lists_.emplace_back();
+    return lists_.back();
+  }
+  const std::vector<int>* find(std::uint64_t key) const
+  {
+    if(slots_.empty()) return nullptr;
+    for(std::size_t i = home(key); slots_[i].list >= 0; i = (i + 1) & mask_)
+      if(slots_[i].key == key) return &lists_[std::size_t(slots_[i].list)];
+    return nullptr;
+  }
+private:
+  struct Slot { std::uint64_t key; int list; };
+  std::vector<Slot> slots_;
+  std::vector<std::vector<int> > lists_;
+  std::size_t mask_ = 0;
+  int shift_ = 64;
+  std::size_t home(std::uint64_t key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift_); }
+  void grow()
+  {
+    const std::size_t n = std::max<std::size_t>(64, 2 * slots_.size());
+    std::vector<Slot> old(n, Slot{0, -1});
+    old.swap(slots_);
+    mask_ = n - 1;
+    shift_ = 64;
+    for(std::size_t m = n; m > 1; m >>= 1) --shift_;
+    for(const Slot& o : old) {
+      if(o.list < 0) continue;
+      std::size_t i = home(o.key);
+      while(slots_[i].list >= 0) i = (i + 1) & mask_;
+      slots_[i] = o;
+    }
+  }
+};
+
 /// Balls (or points: radius 0) of a graded sample, for the query "every ball within
 /// `reach` of p" (|p - c| < r + reach). Balls are kept by radius class: class L
 /// holds the radii in (R / 2^(L+1), R / 2^L] (R the largest, the last class also the
@@ -40,12 +110,13 @@ public:
   {
     const int L = radius_class(r);
     Class& k = classes_[std::size_t(L)];
-    k.fine[key(c, fine_cell(L))].push_back(id);
-    k.coarse[key(c, 2 * R_)].push_back(id);
+    k.fine[Grid_cells::key(c, fine_cell(L))].push_back(id);
+    k.coarse[Grid_cells::key(c, 2 * R_)].push_back(id);
     const double cell = fine_cell(L);      // and in every cell of the class that the box of its sphere meets
-    for(long x = index(c[0] - r, cell); x <= index(c[0] + r, cell); ++x)
-      for(long y = index(c[1] - r, cell); y <= index(c[1] + r, cell); ++y)
-        for(long z = index(c[2] - r, cell); z <= index(c[2] + r, cell); ++z) k.cover[pack(x, y, z)].push_back(id);
+    auto at = [cell](double x) { return Grid_cells::index(x, cell); };
+    for(long x = at(c[0] - r); x <= at(c[0] + r); ++x)
+      for(long y = at(c[1] - r); y <= at(c[1] + r); ++y)
+        for(long z = at(c[2] - r); z <= at(c[2] + r); ++z) k.cover[Grid_cells::pack(x, y, z)].push_back(id);
     k.used = true;
   }
 
@@ -66,7 +137,7 @@ public:
       if(!k.used) continue;
       const double range = R_ / double(1 << L) + reach;
       const long fine = long(std::ceil(range / fine_cell(L)));
-      if(fine <= 2 ? visit(k.fine, p, fine_cell(L), range, pred) : visit(k.coarse, p, 2 * R_, range, pred)) return true;
+      if(fine <= 2 ? k.fine.visit(p, fine_cell(L), range, pred) : k.coarse.visit(p, 2 * R_, range, pred)) return true;
     }
     return false;
   }
@@ -80,7 +151,7 @@ public:
     for(int L = 0; L < levels; ++L) {
       const Class& k = classes_[std::size_t(L)];
       if(!k.used) continue;
-      if(const std::vector<int>* ids = k.cover.find(key(p, fine_cell(L))))
+      if(const std::vector<int>* ids = k.cover.find(Grid_cells::key(p, fine_cell(L))))
         for(int b : *ids) if(pred(b)) return true;
     }
     return false;
@@ -89,53 +160,7 @@ public:
 private:
   static constexpr int levels = 8;
 
-  // The balls of each occupied cell, by the cell's key: open addressing (linear
-  // probing, at most half full) into lists of ids, the queries' inner loop.
-  class Cells
-  {
-  public:
-    bool empty() const { return lists_.empty(); }
-    std::vector<int>& operator[](std::uint64_t key)
-    {
-      if(2 * (lists_.size() + 1) > slots_.size()) grow();
-      std::size_t i = home(key);
-      for(; slots_[i].list >= 0; i = (i + 1) & mask_)
-        if(slots_[i].key == key) return lists_[std::size_t(slots_[i].list)];
-      slots_[i] = {key, int(lists_.size())};
-      lists_.emplace_back();
-      return lists_.back();
-    }
-    const std::vector<int>* find(std::uint64_t key) const
-    {
-      if(slots_.empty()) return nullptr;
-      for(std::size_t i = home(key); slots_[i].list >= 0; i = (i + 1) & mask_)
-        if(slots_[i].key == key) return &lists_[std::size_t(slots_[i].list)];
-      return nullptr;
-    }
-  private:
-    struct Slot { std::uint64_t key; int list; };
-    std::vector<Slot> slots_;
-    std::vector<std::vector<int> > lists_;
-    std::size_t mask_ = 0;
-    int shift_ = 64;
-    std::size_t home(std::uint64_t key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift_); }
-    void grow()
-    {
-      const std::size_t n = std::max<std::size_t>(64, 2 * slots_.size());
-      std::vector<Slot> old(n, Slot{0, -1});
-      old.swap(slots_);
-      mask_ = n - 1;
-      shift_ = 64;
-      for(std::size_t m = n; m > 1; m >>= 1) --shift_;
-      for(const Slot& o : old) {
-        if(o.list < 0) continue;
-        std::size_t i = home(o.key);
-        while(slots_[i].list >= 0) i = (i + 1) & mask_;
-        slots_[i] = o;
-      }
-    }
-  };
-  struct Class { Cells fine, coarse, cover; bool used = false; };     // cover: by the cells each sphere's box meets
+  struct Class { Grid_cells fine, coarse, cover; bool used = false; };     // cover: by the cells each sphere's box meets
   double R_;
   std::array<Class, levels> classes_;
 
@@ -146,25 +171,27 @@ private:
   }
   double fine_cell(int L) const { return 2 * R_ / double(1 << L); }
 
-  static long index(double x, double cell) { return long(std::floor(x / cell)); }
-  static std::uint64_t pack(long x, long y, long z)
-  { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
-  static std::uint64_t key(const Vec& p, double cell) { return pack(index(p[0], cell), index(p[1], cell), index(p[2], cell)); }
+};
 
-  // The balls of the cells that the box of half side `range` around p meets, until
-  // pred(id) holds (true then).
+/// Points in a hash grid of one cell size, for the query "the points within `reach`
+/// of p" where reach is about the cell size: the few cells around p.
+class Point_grid
+{
+public:
+  typedef std::array<double, 3> Vec;
+
+  explicit Point_grid(double cell) : cell_(cell) {}
+  void insert(int id, const Vec& p) { cells_[Grid_cells::key(p, cell_)].push_back(id); }
+
+  /// Whether `pred(id)` holds for a point within `reach` of p (or one of a few more),
+  /// stopped at the first: the cells in lexicographic order, each one's points in the
+  /// order they were inserted.
   template <class Pred>
-  static bool visit(const Cells& cells, const Vec& p, double cell, double range, const Pred& pred)
-  {
-    if(cells.empty()) return false;
-    long lo[3], hi[3];
-    for(int a = 0; a < 3; ++a) { lo[a] = index(p[a] - range, cell); hi[a] = index(p[a] + range, cell); }
-    for(long x = lo[0]; x <= hi[0]; ++x) for(long y = lo[1]; y <= hi[1]; ++y) for(long z = lo[2]; z <= hi[2]; ++z) {
-      if(const std::vector<int>* ids = cells.find(pack(x, y, z)))
-        for(int b : *ids) if(pred(b)) return true;
-    }
-    return false;
-  }
+  bool any_near(const Vec& p, double reach, const Pred& pred) const { return cells_.visit(p, cell_, reach, pred); }
+
+private:
+  double cell_;
+  Grid_cells cells_;
 };
 
 } // namespace internal

@@ -109,7 +109,7 @@ public:
   /// triples of each ball are found in parallel, and merged in the order of the balls.
   std::vector<Seed> seeds() const
   {
-    std::vector<Seed> out = corners_of_union();
+    std::vector<Seed> out = balls_moved_ ? corners_of_union() : corners_before_sag_;   // where no ball moved, the same
     for_each_index(threads, out.size(), [&](std::size_t k) { out[k].region = region_at(out[k].point); }, 256);
     return out;
   }
@@ -212,14 +212,16 @@ private:
   std::vector<Crust_ball> balls_;
   Ball_grid grid_;
   std::size_t uncovered_ = 0;
+  std::vector<Seed> corners_before_sag_;     // the corners of the union that balance_chord_sag() found
+  bool balls_moved_ = true;                  // by balance_chord_sag()
 
   // Seeds merged below a tolerance (a corner of the union on four spheres is
   // found once per triple, up to rounding): one seed, on all their balls.
   struct Seed_set
   {
-    explicit Seed_set(double tol) : tol(tol), grid(tol) {}
+    explicit Seed_set(double tol) : tol(tol), grid(2 * tol) {}
     double tol;
-    Ball_grid grid;
+    Point_grid grid;
     std::vector<Seed> seeds;
     void insert(const Vec& q, const std::array<int, 3>& on)
     {
@@ -344,10 +346,16 @@ private:
   // sag of its edges to balls of its patch (the edges of the seeds' triples)
   // cancels that on average: the enclosed volume is then right to the next order
   // and the distance to the surface falls by a quarter. Feature balls stay on the
-  // feature edges; planar patches have no sag and do not move; a chord whose midpoint
-  // is nearest to another patch (across a feature edge) tells nothing of this one.
+  // feature edges; planar patches (exactly coplanar points) have no sag and do not
+  // move: where no ball moves, the corners of the union found here are the seeds. A
+  // chord whose midpoint is nearest to another patch (across a feature edge) tells
+  // nothing of this one.
   void balance_chord_sag()
   {
+    corners_before_sag_ = corners_of_union();
+    const std::vector<char> planar = planar_patches();
+    balls_moved_ = false;
+    if(std::find(planar.begin(), planar.end(), 0) == planar.end()) return;     // no sag anywhere
     std::vector<IK::Triangle_3> tris;
     for(const auto& T : s_.triangles) tris.emplace_back(P(T[0]), P(T[1]), P(T[2]));
     Triangle_tree surface(tris.begin(), tris.end());
@@ -356,9 +364,12 @@ private:
     std::vector<double> sum(balls_.size(), 0.0);
     std::vector<int> count(balls_.size(), 0);
     std::vector<std::pair<int, int> > edges;
-    for(const Seed& seed : corners_of_union())
+    for(const Seed& seed : corners_before_sag_)
       for(std::size_t a = 0; a < seed.balls.size(); ++a)
-        for(std::size_t b = a + 1; b < seed.balls.size(); ++b) edges.emplace_back(seed.balls[a], seed.balls[b]);
+        for(std::size_t b = a + 1; b < seed.balls.size(); ++b) {
+          const int pa = balls_[std::size_t(seed.balls[a])].patch;
+          if(pa >= 0 && !planar[std::size_t(pa)]) edges.emplace_back(seed.balls[a], seed.balls[b]);
+        }
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     std::vector<Vec> sag_vector(edges.size());      // midpoint to surface, found in parallel, summed in order
@@ -382,14 +393,40 @@ private:
         ++count[std::size_t(i)];
       }
     }
-    grid_ = Ball_grid(size_.size());
     for(std::size_t i = 0; i < balls_.size(); ++i) {
       Crust_ball& b = balls_[i];
       const double shift = count[i] > 0 ? sum[i] / count[i] : 0.0;
-      if(std::abs(shift) > sag_threshold * b.r)      // rounding on a plane: no shift
-        for(int k = 0; k < 3; ++k) b.c[k] += shift * b.n[k];
-      grid_.insert(int(i), b.c, b.r);
+      if(!(std::abs(shift) > sag_threshold * b.r)) continue;      // rounding on a plane: no shift
+      for(int k = 0; k < 3; ++k) b.c[k] += shift * b.n[k];
+      balls_moved_ = true;
     }
+    if(!balls_moved_) return;
+    std::vector<Seed>().swap(corners_before_sag_);
+    grid_ = Ball_grid(size_.size());
+    for(std::size_t i = 0; i < balls_.size(); ++i) grid_.insert(int(i), balls_[i].c, balls_[i].r);
+  }
+
+  // Per patch, whether all its points lie in one plane (exact orientation tests against
+  // its first triangle that is not flat).
+  std::vector<char> planar_patches() const
+  {
+    std::vector<int> plane(std::size_t(f_.number_of_patches), -1);
+    for(std::size_t t = 0; t < s_.triangles.size(); ++t) {
+      const int patch = f_.triangle_patch[t];
+      const auto& T = s_.triangles[t];
+      if(patch >= 0 && plane[std::size_t(patch)] < 0 && !CGAL::collinear(P(T[0]), P(T[1]), P(T[2])))
+        plane[std::size_t(patch)] = int(t);
+    }
+    std::vector<char> planar(plane.size());
+    for(std::size_t p = 0; p < plane.size(); ++p) planar[p] = plane[p] >= 0;
+    for(std::size_t t = 0; t < s_.triangles.size(); ++t) {
+      const int patch = f_.triangle_patch[t];
+      if(patch < 0 || !planar[std::size_t(patch)]) continue;
+      const auto& F = s_.triangles[std::size_t(plane[std::size_t(patch)])];
+      for(std::size_t v : s_.triangles[t])
+        if(!CGAL::coplanar(P(F[0]), P(F[1]), P(F[2]), P(v))) planar[std::size_t(patch)] = 0;
+    }
+    return planar;
   }
 
   void sample_corner(int v)
