@@ -504,7 +504,29 @@ private:
     }, cand);
     std::mt19937 rng(12345u);
     std::shuffle(cand.begin(), cand.end(), rng);
-    for(const auto& q : cand) try_patch_ball(q.p, q.patch, q.triangle);
+    // In that order, on threads: the balls only grow in number, and each test of a
+    // candidate only fails more as they do. A candidate inside a ball made before its
+    // batch is out; the others' bounds from the features (made before) are found on
+    // threads, and they are tried in order against the balls made since.
+    const std::size_t batch = threads == 1 ? 1 : 8192;
+    std::vector<char> inside;
+    std::vector<double> local, bound;
+    for(std::size_t first = 0; first < cand.size(); first += batch) {
+      const std::size_t n = std::min(batch, cand.size() - first), balls_before = balls_.size();
+      inside.assign(n, 0);
+      local.resize(n);
+      bound.resize(n);
+      for_each_index(threads, n, [&](std::size_t k) {
+        const Vec& p = cand[first + k].p;
+        inside[k] = in_a_ball(p);
+        if(!inside[k]) bound[k] = feature_bound(p, local[k] = size_(p));
+      }, 64);
+      for(std::size_t k = 0; k < n; ++k) {
+        const Candidate& q = cand[first + k];
+        if(inside[k] || (balls_.size() > balls_before && in_a_ball(q.p))) continue;
+        try_patch_ball(q.p, q.patch, q.triangle, local[k], bound[k]);
+      }
+    }
     std::vector<char> uncovered(cand.size(), 0);
     for_each_index(threads, cand.size(), [&](std::size_t k) {
       const Vec& p = cand[k].p;
@@ -513,25 +535,42 @@ private:
     uncovered_ = std::size_t(std::count(uncovered.begin(), uncovered.end(), 1));
   }
 
-  void try_patch_ball(const Vec& p, int patch, std::size_t triangle)
+  // Whether p is within `overlap` times the radius of a ball's centre.
+  bool in_a_ball(const Vec& p) const
   {
-    if(grid_.any_containing(p, [&](int m) {
-         const Crust_ball& b = balls_[std::size_t(m)];
-         return squared(p, b.c) < overlap * overlap * b.r * b.r;
-       }))
-      return;
-    const double local = size_(p);
+    return grid_.any_containing(p, [&](int m) {
+      const Crust_ball& b = balls_[std::size_t(m)];
+      return squared(p, b.c) < overlap * overlap * b.r * b.r;
+    });
+  }
+
+  // The largest radius of a patch ball at p that the features allow (the balls
+  // there are all made before the patches'), `local` the spacing at p.
+  double feature_bound(const Vec& p, double local) const
+  {
     double r = std::min(local, feature_clearance * feature_distance(p));
     std::vector<double> feature_gaps;
-    grid_.for_each_near(p, local, [&](int m) {     // no overlap with the balls of other patches
+    grid_.for_each_near(p, local, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
-      if(b.patch >= 0 && b.patch != patch) r = std::min(r, std::sqrt(squared(p, b.c)) - b.r);
       if(b.patch < 0) feature_gaps.push_back(std::sqrt(squared(p, b.c)) - b.r);
     });
     if(feature_gaps.size() > std::size_t(max_feature_overlaps)) {     // overlapping two consecutive feature balls at most
       std::nth_element(feature_gaps.begin(), feature_gaps.begin() + max_feature_overlaps, feature_gaps.end());
       r = std::min(r, feature_gaps[std::size_t(max_feature_overlaps)]);
     }
+    return r;
+  }
+
+  // A ball at p (not in a ball), of the radius the features allow (`bound`) and no
+  // overlap with the balls of other patches, unless that is too small or another
+  // centre is too near.
+  void try_patch_ball(const Vec& p, int patch, std::size_t triangle, double local, double bound)
+  {
+    double r = bound;
+    grid_.for_each_near(p, local, [&](int m) {
+      const Crust_ball& b = balls_[std::size_t(m)];
+      if(b.patch >= 0 && b.patch != patch) r = std::min(r, std::sqrt(squared(p, b.c)) - b.r);
+    });
     if(r < smallest_ball * local) return;
     const bool conflict = grid_.any_near(p, overlap * r, [&](int m) {     // nor centres within `overlap` times its own radius
       return squared(p, balls_[std::size_t(m)].c) < overlap * overlap * r * r;

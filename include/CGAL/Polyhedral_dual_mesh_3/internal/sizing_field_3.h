@@ -12,6 +12,7 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Mesh_quality.h>
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/ball_grid_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/surface_features_3.h>
 
@@ -164,9 +165,6 @@ private:
     nodes_[std::size_t(id)].right = right;
     return id;
   }
-
-  static std::uint64_t key(long x, long y, long z)
-  { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
 
   static double angle(const Vec& a, const Vec& b) { return std::atan2(norm(cross(a, b)), dot(a, b)); }   // radians
 
@@ -339,10 +337,10 @@ private:
   void build_sources()
   {
     finest_ = h_;
-    std::unordered_map<std::uint64_t, std::pair<Vec, double> > thin;
+    std::unordered_map<Cell_index, std::pair<Vec, double>, Cell_index_hash> thin;
     const double side = 0.5 * h_thin_;
     auto add = [&](const Vec& p, double size) {
-      const std::uint64_t k = key(long(std::floor(p[0] / side)), long(std::floor(p[1] / side)), long(std::floor(p[2] / side)));
+      const Cell_index k = Grid_cells::cell_of(p, side);
       auto it = thin.find(k);
       if(it == thin.end() || size < it->second.second) thin[k] = {p, size};
     };
