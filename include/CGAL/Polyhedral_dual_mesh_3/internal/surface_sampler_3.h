@@ -88,15 +88,14 @@ private:
   std::vector<IK::Triangle_3> triangles_;
   Tri_tree tree_;
   // accepted boundary sites in a hash grid of cell h: (point, patch or -1 for corners and chains)
-  std::unordered_map<std::uint64_t, std::vector<std::pair<Vec, int> > > grid_;
+  std::unordered_map<Cell_index, std::vector<std::pair<Vec, int> >, Cell_index_hash> grid_;
   std::vector<Vec> probes_;
-  std::unordered_map<std::uint64_t, std::vector<std::pair<Vec, double> > > balls_;
+  std::unordered_map<Cell_index, std::vector<std::pair<Vec, double> >, Cell_index_hash> balls_;
   double max_ball_ = 0;
 
   IK::Point_3 P(std::size_t v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
 
-  std::uint64_t key(long x, long y, long z) const
-  { return (std::uint64_t(x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full) ^ (std::uint64_t(z) * 0x165667B19E3779F9ull); }
+  static Cell_index key(long x, long y, long z) { return {{x, y, z}}; }
   long cell(double x) const { return long(std::floor(x / h_)); }
 
   void add(std::vector<Site>& out, const Site& s, int patch)

@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_VORONOI_DUAL_BASE_3_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/ball_grid_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/convex_polytope_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/huge_page_allocator.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
@@ -1295,15 +1296,14 @@ protected:
     for(std::size_t i = 0; i < n; ++i) rep[i] = int(i);
     if(merge_mode == Merge::EDGES) return collapse_short_edges(rep, tol);
     if(merge_mode == Merge::EQUAL) return merge_equal_points(rep);
-    std::unordered_map<std::uint64_t, std::vector<int> > grid;
+    std::unordered_map<Cell_index, std::vector<int>, Cell_index_hash> grid;
     auto cell = [&](double v) {     // a tolerance of 0 (exact merging) gives inf or 0/0: clamped
       const double c = std::floor(v / tol);
       if(!(c == c)) return std::int64_t(0);
       return c >= 0x1p62 ? std::int64_t(1) << 62 : c <= -0x1p62 ? -(std::int64_t(1) << 62) : std::int64_t(c);
     };
     auto key = [&](const std::array<double, 3>& p, int dx, int dy, int dz) {
-      const std::int64_t x = cell(p[0]) + dx, y = cell(p[1]) + dy, z = cell(p[2]) + dz;
-      return std::uint64_t(x) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(y) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(z) * 0x165667B19E3779F9ull;
+      return Cell_index{{long(cell(p[0]) + dx), long(cell(p[1]) + dy), long(cell(p[2]) + dz)}};
     };
     // Only points with another point within tol can merge, and only with such a
     // point: find them by a sweep along a generic direction (points of one
