@@ -161,12 +161,9 @@ public:
       while(last > 1 && same_vertex(cells[last - 1], cells[last % n])) --last;
       // and vertices within the rounding tolerance along an edge are one (Merge::EDGES)
       Shape_face f{w->info(), {}};
-      for(std::size_t i = 0; i < last; ++i) {
-        if(i > 0 && same_vertex(cells[i - 1], cells[i])) continue;
-        const Vec p = vertex_point(cells[i]);
-        if(f.points.empty() || squared_distance(f.points.back(), p) > tol * tol) f.points.push_back(p);
-      }
-      while(f.points.size() > 1 && squared_distance(f.points.back(), f.points.front()) <= tol * tol) f.points.pop_back();
+      for(std::size_t i = 0; i < last; ++i)
+        if(i == 0 || !same_vertex(cells[i - 1], cells[i])) f.points.push_back(vertex_point(cells[i]));
+      merge_close_corners(f.points, [](const Vec& p) -> const Vec& { return p; }, tol);
       if(f.points.size() < 3) continue;
       if(!this->turns_positively(cells[0], cells[1], v, w)) std::reverse(f.points.begin(), f.points.end());
       faces.push_back(std::move(f));
@@ -288,6 +285,19 @@ public:
 
   /// Vertices of a face this near become one in the assembly.
   double merge_tolerance() const { return this->rounding_tolerance * this->spacing_; }
+
+  /// The corners of a face as the assembly's rounding merge (Merge::EDGES) keeps them:
+  /// of consecutive corners within `tol` of each other around the loop, the first
+  /// (`point(c)`: a corner's coordinates).
+  template <class Corner, class Point_of>
+  static void merge_close_corners(std::vector<Corner>& loop, const Point_of& point, double tol)
+  {
+    std::size_t n = 0;
+    for(std::size_t i = 0; i < loop.size(); ++i)
+      if(n == 0 || squared_distance(point(loop[n - 1]), point(loop[i])) > tol * tol) loop[n++] = loop[i];
+    loop.resize(n);
+    while(loop.size() > 1 && squared_distance(point(loop.back()), point(loop.front())) <= tol * tol) loop.pop_back();
+  }
 
   /// The site of each cell number (the built faces' numbers).
   std::vector<std::size_t> site_of_cell_number() const

@@ -130,17 +130,11 @@ std::size_t mark_sites_of_rejected_built_faces(const Builder& builder, const Fac
   typedef typename Builder::Built_face Built_face;
   const std::size_t nf = builder.number_of_built_faces(), nc = builder.number_of_cells();
   const auto& points = builder.vertex_coordinates();
-  const double tol2 = builder.merge_tolerance() * builder.merge_tolerance();
-  auto squared = [](const Vec3& a, const Vec3& b) {
-    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
-  };
   // the face as the assembly will have it: consecutive vertices within the rounding
   // tolerance are one (a face left with fewer than three goes)
   auto rounded = [&](const Built_face& f, std::vector<int>& ids) {
-    ids.clear();
-    for(std::size_t i = 0; i < f.size; ++i)
-      if(ids.empty() || squared(points[std::size_t(ids.back())], points[std::size_t(f.vertices[i])]) > tol2) ids.push_back(f.vertices[i]);
-    while(ids.size() > 1 && squared(points[std::size_t(ids.back())], points[std::size_t(ids.front())]) <= tol2) ids.pop_back();
+    ids.assign(f.vertices, f.vertices + f.size);
+    Builder::merge_close_corners(ids, [&](int v) -> const Vec3& { return points[std::size_t(v)]; }, builder.merge_tolerance());
     return ids.size() >= 3;
   };
   std::vector<Foam_face_geometry> g(nf);
