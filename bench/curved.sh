@@ -5,8 +5,9 @@
 # Delaunay_triangulation_3 of the same sites, in the same process) and the ratio of the
 # wall time to it; and whether 2 threads write the same files as 1.
 #   usage: [CELLS="100000"] [THREADS="1 2"] [MODELS="..."] bench/curved.sh [BUILD_DIR] [SHARED_DIR]
-# Each model is first meshed at its default size to find the size that gives CELLS cells
-# (cells ~ size^-3). Every figure is measured in this run; nothing is stored.
+# Each model is first meshed at its default size and at two to four finer sizes to find the
+# size that gives CELLS cells within 10% (size_for below). Every figure is measured in this
+# run; nothing is stored.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-$here/../build}"
@@ -34,14 +35,24 @@ run() {
   echo "$cells $(cat "$work/time") $delaunay"
 }
 
-# the size that gives about CELLS cells: from a run at the default size, then one at the
-# size that predicts (cells ~ size^-3 holds only roughly where the boundary's cells count)
+# the size that gives about CELLS cells (within 10%): from a run at the default size, one at
+# the size that cells ~ size^-3 predicts, then up to two more at the sizes the exponent
+# measured between the last two runs predicts (kept within 2 and 4: where the boundary's
+# cells count, as on the bunny, cells grow more slowly, and more so at coarse sizes)
 size_for() {
-  local h n
-  h=$(python3 -c "print($(diag "$1") / 20)")
+  local h n hp np
+  hp=$(python3 -c "print($(diag "$1") / 20)")
+  np=$(run "$1" "$hp" 2 calib | awk '{print $1}')
+  h=$(python3 -c "print($hp * ($np / $CELLS) ** (1 / 3))")
+  n=$(run "$1" "$h" 2 calib | awk '{print $1}')
   for step in 1 2; do
+    python3 -c "import sys; sys.exit(0 if abs($n / $CELLS - 1) < 0.1 else 1)" && break
+    read -r hp np h < <(python3 -c "
+import math
+k = math.log($n / $np) / math.log($hp / $h) if $n != $np and $h != $hp else 3.0
+k = min(max(k, 2.0), 4.0)
+print($h, $n, $h * ($n / $CELLS) ** (1 / k))")
     n=$(run "$1" "$h" 2 calib | awk '{print $1}')
-    h=$(python3 -c "print($h * ($n / $CELLS) ** (1 / 3))")
   done
   echo "$h"
 }
