@@ -518,29 +518,26 @@ private:
       bound.resize(n);
       for_each_index(threads, n, [&](std::size_t k) {
         const Vec& p = cand[first + k].p;
-        inside[k] = in_a_ball(p);
+        inside[k] = in_a_ball(p, overlap);
         if(!inside[k]) bound[k] = feature_bound(p, local[k] = size_(p));
       }, 64);
       for(std::size_t k = 0; k < n; ++k) {
         const Candidate& q = cand[first + k];
-        if(inside[k] || (balls_.size() > balls_before && in_a_ball(q.p))) continue;
+        if(inside[k] || (balls_.size() > balls_before && in_a_ball(q.p, overlap))) continue;
         try_patch_ball(q.p, q.patch, q.triangle, local[k], bound[k]);
       }
     }
     std::vector<char> uncovered(cand.size(), 0);
-    for_each_index(threads, cand.size(), [&](std::size_t k) {
-      const Vec& p = cand[k].p;
-      uncovered[k] = !grid_.any_containing(p, [&](int m) { return squared(p, balls_[std::size_t(m)].c) < balls_[std::size_t(m)].r * balls_[std::size_t(m)].r; });
-    }, 4096);
+    for_each_index(threads, cand.size(), [&](std::size_t k) { uncovered[k] = !in_a_ball(cand[k].p, 1.0); }, 4096);
     uncovered_ = std::size_t(std::count(uncovered.begin(), uncovered.end(), 1));
   }
 
-  // Whether p is within `overlap` times the radius of a ball's centre.
-  bool in_a_ball(const Vec& p) const
+  // Whether p is within `scale` (at most 1) times the radius of a ball's centre.
+  bool in_a_ball(const Vec& p, double scale) const
   {
     return grid_.any_containing(p, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
-      return squared(p, b.c) < overlap * overlap * b.r * b.r;
+      return squared(p, b.c) < scale * scale * b.r * b.r;
     });
   }
 
