@@ -722,6 +722,7 @@ Polyhedral_mesh_3 mesh_in_place(const Triangle_surface_3& surface, const Options
   if(planar) {
     Domain_3<EK> domain(surface);
     domain.feature_angle = options.feature_angle;
+    domain.float_rounding = options.float_rounding;
     try {
       domain.classify();
     } catch(const Needs_general_pipeline&) {
@@ -754,6 +755,7 @@ Polyhedral_mesh_3 mesh_in_local_frame(const Triangle_surface_3& surface, const O
   const std::array<double, 3> o = local_origin(surface);
   if(is_origin(o)) return mesh_in_place<EK>(surface, options, report, given);
   Options local = options;
+  local.float_rounding = Domain_3<EK>::float_rounding_of(surface);
   move_points(local.points, o, -1);
   if(given) given->offset = o;
   Polyhedral_mesh_3 mesh = mesh_in_place<EK>(moved_to_local_frame(surface, o), local, report, given);

@@ -1339,6 +1339,45 @@ int main(int argc, char** argv)
       return require(st, describe(st) + ", concave model edges " + std::to_string(r.concave_edges));
     });
 
+  // Planar only to rounding: a model turned (its faces' points coplanar to rounding, their
+  // planes fitted), and then rounded to floats as a binary STL holds it. The planar pipeline
+  // takes them (the model's edges and corners where the fitted planes meet, exactly): closed,
+  // convex cells, the volume the model's. cavityClipped has an L-shaped face and a concave
+  // edge; the octant removed from a cube, three concave edges at a corner.
+  auto to_floats = [](PDM::Triangle_surface_3 s) {
+    for(Vec& p : s.points)
+      for(double& x : p) {
+        volatile float f = float(x);   // GCC 12 at -O2 -frounding-math leaves some of x unrounded otherwise
+        x = f;
+      }
+    return s;
+  };
+  std::vector<std::pair<std::string, PDM::Triangle_surface_3> > turned;
+  if(have_model("cavityClipped/cavityClipped.stl")) {
+    PDM::Triangle_surface_3 t = read("cavityClipped");
+    transform(t, 1.13, 0, 0, 1.0, {{0, 0, 0}});
+    turned.emplace_back("cavityClipped turned about x", t);
+    turned.emplace_back("cavityClipped turned about x, in floats", to_floats(t));
+    transform(t, 0, 0.4, 0.9, 1.0, {{0, 0, 0}});
+    turned.emplace_back("cavityClipped turned about x, y and z, in floats", to_floats(t));
+    transform(t, 0, 0, 0, 1.0, {{1000.25, -500.5, 250.125}});   // floats there are 6e-5 apart
+    turned.emplace_back("cavityClipped turned, moved by 1000, in floats", to_floats(t));
+  }
+  PDM::Triangle_surface_3 octant_turned = octant;
+  transform(octant_turned, 0.3, 0.5, 0.7, 1.0, {{0, 0, 0}});
+  turned.emplace_back("octantRemovedCube turned, in floats", to_floats(octant_turned));
+  for(const auto& t : turned)
+    run_case(t.first + ": planar pipeline", [&t]() {
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(t.second, 0.1, PDM::Concave_method::CUT, &r);
+      // the patches lie on the fitted planes, the input's triangles within rounding of them
+      const double rounding = PDM::internal::Domain_3<CGAL::Epeck>::float_rounding_of(t.second);
+      Mesh_stats st = check_mesh(m, t.second, true, 1e-9, std::max(1e-9, 10 * rounding));
+      if(!r.planar_pipeline) st.errors.push_back("not meshed by the planar pipeline");
+      if(r.concave_edges == 0) st.errors.push_back("no concave model edge found");
+      return require(st, describe(st) + ", concave model edges " + std::to_string(r.concave_edges));
+    });
+
   // (5a) the conical decomposition (Algorithm III): every cut cell split into cones from
   // its concave vertex; the cones convex, the mesh closed and conforming, its volume the
   // model's; cells with one concave edge (rotatedL, notchPrism, cavityClipped), a vertex

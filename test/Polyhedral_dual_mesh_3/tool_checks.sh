@@ -102,9 +102,9 @@ for m in cavityClipped box; do
 done
 
 # ---------------------------------------------------------------------------
-# cavityClipped turned about x: its L-shaped faces are planar only to rounding, where the
-# planar pipeline leaves a cell open (a known defect); the tool says so, meshes it again
-# with the crust pipeline, and that mesh passes checkMesh
+# cavityClipped turned about x: its L-shaped faces are planar only to rounding; the planar
+# pipeline meshes it on the planes fitted to them (no fallback to the crust pipeline), and
+# the mesh passes checkMesh
 # ---------------------------------------------------------------------------
 rot="$tmp/cavityClipped_turned.stl"
 awk -v c="$(awk 'BEGIN { print cos(1.13) }')" -v s="$(awk 'BEGIN { print sin(1.13) }')" '
@@ -114,10 +114,12 @@ rc=0
 "$TOOL" "$rot" -o "$tmp/turned" --size 0.1 >"$tmp/turned.log" 2>&1 || rc=$?
 if [ $rc -ne 0 ]; then
     fail "cavityClipped turned about x: exit $rc"; show "$tmp/turned.log"
+elif grep -q 'meshing again with --pipeline crust' "$tmp/turned.log"; then
+    fail "cavityClipped turned about x: the planar pipeline's mesh was not valid"; show "$tmp/turned.log"
 elif [ $have_foam = 0 ]; then
     skip "cavityClipped turned about x: checkMesh not on PATH"
 elif "$SHARED/tools/foam-check.sh" --quick "$tmp/turned" >"$tmp/turned.check" 2>&1 && grep -q 'Mesh OK' "$tmp/turned.check"; then
-    pass "cavityClipped turned about x: $(grep -c 'meshing again with --pipeline crust' "$tmp/turned.log") fallback to the crust pipeline, $(sed -n 's/^polydual_mesh: .*: cells=\([0-9]*\) .*/\1/p' "$tmp/turned.log") cells, Mesh OK"
+    pass "cavityClipped turned about x: planar pipeline, $(sed -n 's/^polydual_mesh: .*: cells=\([0-9]*\) .*/\1/p' "$tmp/turned.log") cells, Mesh OK"
 else
     fail "cavityClipped turned about x: checkMesh"; show "$tmp/turned.check"
 fi

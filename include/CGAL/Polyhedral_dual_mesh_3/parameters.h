@@ -79,6 +79,7 @@ struct Options
   Pipeline pipeline = Pipeline::AUTOMATIC;
   int threads = 1;              // 0: all cores
   bool report_sites = false;    // fill Report::site_points
+  double float_rounding = 0;    // set by mesh_in_local_frame(): the input's float rounding (Domain_3), before the move
 };
 
 } // namespace internal

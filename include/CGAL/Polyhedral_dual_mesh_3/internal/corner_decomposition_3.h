@@ -122,7 +122,7 @@ private:
   bool sector_enters(std::size_t t, const Cone<EK>& wedge) const
   {
     std::vector<EPoint> poly;
-    for(std::size_t w : d_.triangle(t)) poly.push_back(d_.epoints[w]);
+    for(std::size_t w : d_.triangle(t)) poly.push_back(d_.model_points[w]);
     for(const auto& c : wedge)
       if(!clip_polygon<EK>(poly, c.plane)) return false;
     return true;
@@ -140,7 +140,7 @@ private:
   {
     const auto& chain = d_.edges[e].chain;
     const std::size_t next = chain.front() == v ? chain[1] : chain[chain.size() - 2];
-    return d_.epoints[next] - d_.epoints[v];
+    return d_.model_points[next] - d_.model_points[v];
   }
 
   // The paper's Algorithm IV at a vertex of two concave edges a and b (its Fig. 8): their cut
@@ -155,7 +155,7 @@ private:
     std::vector<int> concave;
     for(int e : d_.edges_at_corner(v)) if(d_.edges[e].concave) concave.push_back(e);
     if(concave.size() != 2) return false;
-    const EPoint& p = d_.epoints[v];
+    const EPoint& p = d_.model_points[v];
     const typename EK::Vector_3 da = edge_direction(concave[0], v), db = edge_direction(concave[1], v);
     // cut planes oriented so that cell 0 (the sector containing both edges) is their negative side
     auto towards = [&](const Constraint<EK>& c, const typename EK::Vector_3& d, bool& ok) {

@@ -76,7 +76,13 @@ public:
   };
 
   const Triangle_surface_3& surface;
-  std::vector<EPoint> epoints;
+  std::vector<EPoint> epoints;             // the input points, exactly
+  // the input points moved onto the planes of their model faces: equal to `epoints` where
+  // every face at a point is exactly planar; else (faces flat to rounding, as a rotated or
+  // float-rounded model's are) on the faces' fitted planes, their lines or their meeting
+  // point, exactly, so that the model edges and corners the cells are cut along are where
+  // the planes meet
+  std::vector<EPoint> model_points;
   std::vector<int> triangle_face;
   std::vector<Model_face> faces;
   std::vector<Model_edge> edges;
@@ -84,16 +90,34 @@ public:
   std::vector<std::size_t> corners;         // input vertex of each corner
   std::vector<std::vector<std::size_t> > vertex_triangles;
   double coplanar_angle = 1e-6;             // radians: rounding tolerance for flat faces
+  // the distance within which a point is on a flat face's plane when every coordinate is a
+  // float (a binary STL's): four float roundings at the model's largest coordinate; 0 else
+  // (set before classify() for a surface moved from floats: the move rounds them)
+  double float_rounding = 0;
   double feature_angle = 30;                // degrees: model edges flatter than this mean a curved surface
 
   explicit Domain_3(const Triangle_surface_3& s) : surface(s) {}
 
+  /// four float roundings at the largest coordinate if every coordinate of `s` is a float; 0 else
+  static double float_rounding_of(const Triangle_surface_3& s)
+  {
+    double largest = 0;
+    for(const auto& p : s.points)
+      for(double x : p) {
+        if(double(float(x)) != x) return 0;
+        largest = std::max(largest, std::abs(x));
+      }
+    return 4 * largest * std::ldexp(1.0, -24);
+  }
+
   void classify()
   {
     for(const auto& p : surface.points) epoints.emplace_back(p[0], p[1], p[2]);
+    float_rounding = std::max(float_rounding, float_rounding_of(surface));
     build_vertex_triangles();
     build_edge_map();
     build_model_faces();
+    place_model_points();
     build_model_edges();
     refuse_curved_faces();
   }
@@ -235,8 +259,68 @@ private:
           if(triangle_face[u] < 0 && same_model_face(t, u, a, b)) { triangle_face[u] = f; stack.push_back(u); }
         }
       }
-      set_face_plane(faces[f]);
     }
+    if(float_rounding > 0) join_faces_flat_to_rounding();
+    for(Model_face& F : faces) set_face_plane(F);
+  }
+
+  // Floats (a binary STL's) round a planar face's slivers and needles beyond the angle test:
+  // the pieces it leaves are joined, the smaller into the larger of two neighbours, where
+  // every point of the smaller lies within rounding of the larger's plane (area-weighted,
+  // as the face's is fitted). The faces keep the order of their first triangles.
+  void join_faces_flat_to_rounding()
+  {
+    struct Sums { Vec area{{0, 0, 0}}, moment{{0, 0, 0}}; double size = 0; };
+    std::vector<Sums> sums(faces.size());
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      for(std::size_t t : faces[f].triangles) {
+        const Vec n = triangle_normal(t);
+        const double a = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for(int i = 0; i < 3; ++i) {
+          sums[f].area[i] += n[i];
+          for(std::size_t v : surface.triangles[t]) sums[f].moment[i] += a * surface.points[v][i] / 3;
+        }
+        sums[f].size += a;
+      }
+    auto flat_on = [&](std::size_t small, std::size_t big) {
+      const Vec n = normalized(sums[big].area), m = normalized(sums[small].area);
+      if(!(sums[big].size > 0) || n[0] * m[0] + n[1] * m[1] + n[2] * m[2] <= 0) return false;
+      Vec c;
+      for(int i = 0; i < 3; ++i) c[i] = sums[big].moment[i] / sums[big].size;
+      for(std::size_t t : faces[small].triangles)
+        for(std::size_t v : surface.triangles[t]) {
+          const Vec& p = surface.points[v];
+          if(std::abs(n[0] * (p[0] - c[0]) + n[1] * (p[1] - c[1]) + n[2] * (p[2] - c[2])) >= 2 * float_rounding) return false;
+        }
+      return true;
+    };
+    bool any = false;
+    for(bool joined = true; joined; any = any || joined) {
+      joined = false;
+      for(const auto& e : edge_triangles_) {
+        std::size_t f = std::size_t(triangle_face[e.second[0]]), g = std::size_t(triangle_face[e.second[1]]);
+        if(f == g || surface.triangle_patch[e.second[0]] != surface.triangle_patch[e.second[1]]) continue;
+        if(sums[f].size < sums[g].size) std::swap(f, g);
+        if(!flat_on(g, f)) continue;
+        for(std::size_t t : faces[g].triangles) triangle_face[t] = int(f);
+        faces[f].triangles.insert(faces[f].triangles.end(), faces[g].triangles.begin(), faces[g].triangles.end());
+        faces[g].triangles.clear();
+        for(int i = 0; i < 3; ++i) { sums[f].area[i] += sums[g].area[i]; sums[f].moment[i] += sums[g].moment[i]; }
+        sums[f].size += sums[g].size;
+        sums[g] = Sums();
+        joined = true;
+      }
+    }
+    if(!any) return;
+    std::vector<Model_face> kept;
+    std::vector<int> index(faces.size(), -1);
+    for(std::size_t t = 0; t < surface.triangles.size(); ++t) {
+      const std::size_t f = std::size_t(triangle_face[t]);
+      if(index[f] < 0) { index[f] = int(kept.size()); kept.emplace_back(); }
+      kept[std::size_t(index[f])].triangles.push_back(t);
+      triangle_face[t] = index[f];
+    }
+    faces.swap(kept);
   }
 
   void set_face_plane(Model_face& F) const
@@ -261,6 +345,58 @@ private:
     if(F.exactly_planar) { F.plane = exact; return; }
     for(double& c : centroid) c /= total;
     F.plane = EPlane(EPoint(centroid[0], centroid[1], centroid[2]), EVector(area[0], area[1], area[2]));
+    if(float_rounding > 0) refuse_unflat_face(F, centroid);
+  }
+
+  // Faces of floats joined by the rounding test must be flat to rounding as a whole: a
+  // surface curved more gently than rounding from triangle to triangle is not a plane.
+  void refuse_unflat_face(const Model_face& F, const Vec& centroid) const
+  {
+    double furthest = 0;
+    for(std::size_t t : F.triangles)
+      for(std::size_t v : surface.triangles[t]) {
+        const Vec& p = surface.points[v];
+        furthest = std::max(furthest, std::abs(F.unit_normal[0] * (p[0] - centroid[0]) + F.unit_normal[1] * (p[1] - centroid[1])
+                                               + F.unit_normal[2] * (p[2] - centroid[2])));
+      }
+    if(furthest > 8 * float_rounding)
+      throw Needs_general_pipeline("a model face of " + std::to_string(F.triangles.size()) + " triangles is flat only to "
+                                   + std::to_string(furthest) + ", beyond the floats' rounding: the surface is curved "
+                                   "(the crust pipeline, the default, takes it)");
+  }
+
+  void place_model_points()
+  {
+    model_points = epoints;
+    for(std::size_t v = 0; v < epoints.size(); ++v) {
+      const std::vector<int> fs = faces_at(v);
+      bool exact = true;
+      for(int f : fs) exact = exact && faces[f].exactly_planar;
+      if(!exact) model_points[v] = on_planes(v, fs);
+    }
+  }
+
+  // Point v moved onto the planes of its faces `fs`: projected onto the plane of one, onto the
+  // line where two meet, at the point where the first three meeting in a point meet (more
+  // fitted planes need not pass through it: then a corner of several concave edges may
+  // come out unclosed, which the pipelines' topology check finds).
+  EPoint on_planes(std::size_t v, const std::vector<int>& fs) const
+  {
+    const EPoint& p = epoints[v];
+    if(fs.size() == 1) return faces[fs[0]].plane.projection(p);
+    for(std::size_t i = 0; i < fs.size(); ++i)
+      for(std::size_t j = i + 1; j < fs.size(); ++j) {
+        const auto line_meet = CGAL::intersection(faces[fs[i]].plane, faces[fs[j]].plane);
+        const typename EK::Line_3* line = line_meet ? boost::get<typename EK::Line_3>(&*line_meet) : nullptr;
+        if(line == nullptr) continue;
+        if(fs.size() == 2) return line->projection(p);
+        for(std::size_t k = j + 1; k < fs.size(); ++k) {
+          const auto point_meet = CGAL::intersection(*line, faces[fs[k]].plane);
+          const EPoint* q = point_meet ? boost::get<EPoint>(&*point_meet) : nullptr;
+          if(q != nullptr) return *q;
+        }
+      }
+    return p;
   }
 
   typedef std::pair<std::size_t, std::size_t> Vertex_pair;
@@ -341,7 +477,8 @@ private:
     const std::size_t left = (a < b) ? tt[0] : tt[1], right = (a < b) ? tt[1] : tt[0];
     e.face = {{triangle_face[left], triangle_face[right]}};
     const auto& T = surface.triangles[left];
-    const Oriented_side s = EPlane(epoints[T[0]], epoints[T[1]], epoints[T[2]]).oriented_side(epoints[apex(right, a, b)]);
+    const Oriented_side s =
+      EPlane(model_points[T[0]], model_points[T[1]], model_points[T[2]]).oriented_side(model_points[apex(right, a, b)]);
     e.concave = (s == ON_POSITIVE_SIDE);
     if(e.concave) e.cut = bisecting_plane(e, left);
   }
@@ -351,14 +488,14 @@ private:
   {
     const Vec& m0 = faces[e.face[0]].unit_normal;
     const Vec& m1 = faces[e.face[1]].unit_normal;
-    const EPoint& a = epoints[e.chain.front()];
-    const EPoint& b = epoints[e.chain.back()];
+    const EPoint& a = model_points[e.chain.front()];
+    const EPoint& b = model_points[e.chain.back()];
     const EVector d(-(m0[0] + m1[0]), -(m0[1] + m1[1]), -(m0[2] + m1[2]));
     EPlane q(a, b, a + d);
     const auto& T = surface.triangles[left];
     const std::size_t ap = apex(left, e.chain[0], e.chain[1]);
     (void)T;
-    if(q.oriented_side(epoints[ap]) == ON_POSITIVE_SIDE) q = q.opposite();
+    if(q.oriented_side(model_points[ap]) == ON_POSITIVE_SIDE) q = q.opposite();
     return q;
   }
 };
