@@ -425,11 +425,13 @@ PDM::Polyhedral_mesh_3 mesh_of_model(const PDM::Triangle_surface_3& surface, Arg
   });
 }
 
-void print_layers(std::ostream& os, const Arguments& a)
+void print_layers(std::ostream& os, const Arguments& a, std::size_t merged_core_cells)
 {
   const PDM::Prism_layer_statistics& s = a.layer_statistics;
   os << "prism layers: " << s.layer_cells << " cells (cellZone layers) on " << s.wall_faces << " wall faces ("
-     << s.wall_triangles << " wall triangles, core: " << (s.planar_core ? "planar pipeline" : "dual of a TetGen mesh")
+     << s.wall_triangles << " wall triangles, core: "
+     << (s.planar_core ? std::string("planar pipeline")
+                       : "dual of a TetGen mesh, " + std::to_string(merged_core_cells) + " cells merged where checkMesh would reject a face")
      << "); coverage";
   for(std::size_t i = 0; i < s.patch_names.size(); ++i) os << " " << s.patch_names[i] << " " << 100 * s.coverage[i] << "%";
   os << "\n  first layer thickness min " << s.min_first_thickness << " mean " << s.mean_first_thickness << " max "
@@ -657,8 +659,10 @@ int run(int argc, char** argv)
   // checked the very mesh they returned (not so a layered one: the layers come after)
   bool valid = (report.topology_checked && a.layers.layers == 0) || PDM::check_mesh_topology(mesh, problem, a.options.threads);
   if(!valid && !tet_input && report.planar_pipeline && a.options.pipeline == PDM::Pipeline::AUTOMATIC) {
-    // a known defect of the planar pipeline (nearly coplanar vertices of a non-convex
-    // model face): the crust pipeline takes any surface, and its mesh is checked the same
+    // a safety net (the planar pipeline left a cell open on faces flat only to rounding
+    // until their edges and corners were put where the fitted planes meet; at a vertex of
+    // four or more such planes that need not meet in one point it still could): the crust
+    // pipeline takes any surface, and its mesh is checked the same
     std::cerr << "polydual_mesh: warning: the planar pipeline made a mesh that is not valid (" << problem
               << "); meshing again with --pipeline crust\n";
     try {
@@ -772,7 +776,7 @@ int run(int argc, char** argv)
                                 + " cut sites left cut (their site is inside no edge of their pieces)" : std::string())
                 << "\n";
     PDM::print_mesh_quality(std::cout, q, mesh);
-    if(a.layers.layers > 0 && !tet_input) print_layers(std::cout, a);
+    if(a.layers.layers > 0 && !tet_input) print_layers(std::cout, a, report.merged_cells);
     if(a.split_regions) print_regions(std::cout, regions);
   }
   if(!a.sites.empty() && !write_sites(a.sites, report.site_points, error)) {

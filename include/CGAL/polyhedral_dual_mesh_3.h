@@ -73,6 +73,7 @@ struct Report
   std::vector<std::string> strip_failures;
   std::size_t fin_triangles = 0;     ///< tetrahedral pipeline: triangles of the input's own internal fins, inserted with the strips
   std::size_t flattened_faces = 0;  ///< general pipeline and tetrahedral duals: rejected faces flattened onto a line
+  std::size_t merged_cells = 0;     ///< prism layers' tetrahedral core: cells merged into neighbours where a face flattening left rejected
   double finest_size = 0;           ///< general and crust pipelines: the smallest spacing the sizing field asks for
   std::size_t balls = 0;            ///< crust pipeline: surface balls
   std::size_t uncovered_points = 0; ///< crust pipeline: surface candidates no ball covers

@@ -108,6 +108,26 @@ void test_planar_models()
 void test_curved_model()
 {
   check_layers("octantCutSphere", 5, 0.004, 2e-3, false, "octant5");
+
+  // mergedPipes at the default first layer: the TetGen core's faces that checkMesh would
+  // reject, where flattening does not help, merge a cell into a neighbour (4 merges: from
+  // 4 face pyramids and 3 skewed faces to 1 face pyramid); no point moves, so the volume
+  // and the boundary stay
+  PDM::Prism_layer_parameters p;
+  p.layers = 5;
+  PDM::Report report;
+  PDM::Prism_layer_statistics stats;
+  const PDM::Triangle_surface_3 pipes = read_model("mergedPipes");
+  const PDM::Polyhedral_mesh_3 m = PDM::polyhedral_dual_mesh_with_prism_layers_3(pipes, p, CGAL::parameters::report(report), &stats);
+  const PDM::Mesh_quality q = PDM::compute_mesh_quality(m);
+  const double volume = PDM::enclosed_volume(pipes);
+  std::cout << "mergedPipes, 5 layers, default first layer: " << report.merged_cells << " core cells merged, "
+            << q.wrongly_oriented_faces << " faces inside out, max skewness " << q.max_skewness << "\n";
+  std::string problem;
+  PDM3_CHECK(PDM::check_mesh_topology(m, problem));
+  PDM3_CHECK(report.merged_cells > 0 && q.wrongly_oriented_faces <= 1 && q.max_skewness < 4);
+  PDM3_CHECK(std::abs(q.total_volume - volume) <= 5e-3 * volume);
+  for(double c : stats.coverage) PDM3_CHECK(std::abs(c - 1) < 1e-12);
 }
 
 // Which patches get layers, and the models and parameters refused.

@@ -12,6 +12,8 @@
 
 #include <CGAL/polyhedral_dual_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/prism_layers.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/collapse_skewed_faces_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/merge_cut_cells_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/remesh_walls_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/tetgen_surface_3.h>
 
@@ -37,6 +39,22 @@ inline void check_layer_parameters(const Prism_layer_parameters& p)
 // (step 1), moved along their smoothed normals (no mitre at sharp edges: on a curved,
 // noisy surface it folds the moved triangles), and the core is the dual of a TetGen mesh of
 // the moved surface (steps 5, 6), whose boundary polygons lie on its triangles.
+// The faces of the TetGen core that checkMesh would reject and flattening left: one of
+// their cells (the smaller first) merged into a neighbour, or into all those across its
+// rejected faces, where that makes fewer faces fail; flattened and merged again while that
+// changes them. No point moves: the boundary the layers grow from and the volume stay. (Not
+// done to every tetrahedral dual, whose cells are its vertices' by Algorithm I.)
+inline std::size_t merge_rejected_core_cells(Polyhedral_mesh_3& core)
+{
+  std::size_t merged = 0;
+  for(int round = 0; round < 3; ++round) {
+    const std::size_t n = Cut_cell_merger(core, std::vector<char>(core.number_of_cells, 1), 3.75).run();
+    merged += n;
+    if(n == 0 || Skewed_face_collapser(core, 3.75, true).run() == 0) break;
+  }
+  return merged;
+}
+
 template <class EK>
 Polyhedral_mesh_3 mesh_with_layers(const Triangle_surface_3& surface, Prism_layer_parameters p, const Options& options,
                                    Report* report, Prism_layer_statistics* stats)
@@ -71,6 +89,7 @@ Polyhedral_mesh_3 mesh_with_layers(const Triangle_surface_3& surface, Prism_laye
     smooth.feature_angle = 180;
     inner = prism_layer_core_surface(walls, smooth, &s, true);
     core = tetrahedral_dual_mesh(tetrahedralize_surface(inner, h, "region0"), options, &r);
+    r.merged_cells = merge_rejected_core_cells(core);
   }
   std::string problem;
   if(!check_mesh_topology(core, problem, options.threads)) throw std::runtime_error("the core mesh is not valid: " + problem);

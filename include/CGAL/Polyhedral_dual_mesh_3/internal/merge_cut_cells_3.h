@@ -30,7 +30,7 @@ namespace internal {
 /// leaves the fewest of the cells' faces failing (and only if fewer than before). The faces between the two go; no point moves, so the mesh
 /// stays conforming and its volume is unchanged; faces in a face zone are never removed.
 /// The smaller cell of a failing face is merged (small cut pieces of non-convex cells are
-/// what fail); the merges of a round touch disjoint neighbourhoods, and rounds go on until
+/// what fail), else the larger; the merges of a round touch disjoint neighbourhoods, and rounds go on until
 /// no merge helps.
 /// The merged cells need not be convex.
 class Cut_cell_merger
@@ -181,10 +181,15 @@ private:
     for(std::size_t f = 0; f < m_.faces.size(); ++f) {
       if(face_ok(f)) continue;
       const std::size_t own = m_.owner[f], nei = internal(f) ? m_.neighbour[f] : no_index;
-      std::size_t small = candidate_[own] ? own : no_index;
-      if(nei != no_index && candidate_[nei] && (small == no_index || volume_[nei] < volume_[own])) small = nei;
-      if(small == no_index || busy[small]) continue;
-      const Cells cells = best_merge(small, busy);
+      std::size_t small = candidate_[own] ? own : no_index, large = no_index;
+      if(nei != no_index && candidate_[nei]) {
+        if(small == no_index || volume_[nei] < volume_[own]) std::swap(small, large), small = nei;
+        else large = nei;
+      }
+      if(small == no_index) continue;
+      Cells cells;
+      for(std::size_t c : {small, large})     // the smaller cell's merges first, then the larger's
+        if(cells.empty() && c != no_index && !busy[c]) cells = best_merge(c, busy);
       if(cells.empty()) continue;
       const std::size_t keep = *std::max_element(cells.begin(), cells.end(),
                                                  [&](std::size_t a, std::size_t b) { return volume_[a] < volume_[b]; });
