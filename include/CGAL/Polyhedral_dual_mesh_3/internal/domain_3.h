@@ -476,9 +476,9 @@ private:
     const auto& tt = edge_triangles_.at(std::make_pair(std::min(a, b), std::max(a, b)));
     const std::size_t left = (a < b) ? tt[0] : tt[1], right = (a < b) ? tt[1] : tt[0];
     e.face = {{triangle_face[left], triangle_face[right]}};
-    const auto& T = surface.triangles[left];
-    const Oriented_side s =
-      EPlane(model_points[T[0]], model_points[T[1]], model_points[T[2]]).oriented_side(model_points[apex(right, a, b)]);
+    // the right triangle's apex against the left face's plane (outward; through the left
+    // triangle when it is exact; never degenerate, as a needle's own plane could be)
+    const Oriented_side s = faces[e.face[0]].plane.oriented_side(model_points[apex(right, a, b)]);
     e.concave = (s == ON_POSITIVE_SIDE);
     if(e.concave) e.cut = bisecting_plane(e, left);
   }
@@ -492,9 +492,7 @@ private:
     const EPoint& b = model_points[e.chain.back()];
     const EVector d(-(m0[0] + m1[0]), -(m0[1] + m1[1]), -(m0[2] + m1[2]));
     EPlane q(a, b, a + d);
-    const auto& T = surface.triangles[left];
     const std::size_t ap = apex(left, e.chain[0], e.chain[1]);
-    (void)T;
     if(q.oriented_side(model_points[ap]) == ON_POSITIVE_SIDE) q = q.opposite();
     return q;
   }
