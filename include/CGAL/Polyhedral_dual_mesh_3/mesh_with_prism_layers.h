@@ -33,12 +33,6 @@ inline void check_layer_parameters(const Prism_layer_parameters& p)
   if(!(p.growth >= 1 && p.growth <= 3)) throw std::invalid_argument("prism layers: the growth ratio must be 1 to 3");
 }
 
-// The core on the walls' inner surface, then the layers (Procedure I). The core's boundary
-// must lie on the inner surface, the layers are drawn from it to the walls: the planar
-// pipeline's where the model is planar; else the walls are remeshed at half the cell size
-// (step 1), moved along their smoothed normals (no mitre at sharp edges: on a curved,
-// noisy surface it folds the moved triangles), and the core is the dual of a TetGen mesh of
-// the moved surface (steps 5, 6), whose boundary polygons lie on its triangles.
 // The faces of the TetGen core that checkMesh would reject and flattening left: one of
 // their cells (the smaller first) merged into a neighbour, or into all those across its
 // rejected faces, where that makes fewer faces fail; flattened and merged again while that
@@ -55,6 +49,12 @@ inline std::size_t merge_rejected_core_cells(Polyhedral_mesh_3& core)
   return merged;
 }
 
+// The core on the walls' inner surface, then the layers (Procedure I). The core's boundary
+// must lie on the inner surface, the layers are drawn from it to the walls: the planar
+// pipeline's where the model is planar; else the walls are remeshed at half the cell size
+// (step 1), moved along their smoothed normals (no mitre at sharp edges: on a curved,
+// noisy surface it folds the moved triangles), and the core is the dual of a TetGen mesh of
+// the moved surface (steps 5, 6), whose boundary polygons lie on its triangles.
 template <class EK>
 Polyhedral_mesh_3 mesh_with_layers(const Triangle_surface_3& surface, Prism_layer_parameters p, const Options& options,
                                    Report* report, Prism_layer_statistics* stats)

@@ -181,11 +181,9 @@ private:
     for(std::size_t f = 0; f < m_.faces.size(); ++f) {
       if(face_ok(f)) continue;
       const std::size_t own = m_.owner[f], nei = internal(f) ? m_.neighbour[f] : no_index;
-      std::size_t small = candidate_[own] ? own : no_index, large = no_index;
-      if(nei != no_index && candidate_[nei]) {
-        if(small == no_index || volume_[nei] < volume_[own]) std::swap(small, large), small = nei;
-        else large = nei;
-      }
+      std::size_t small = candidate_[own] ? own : no_index;
+      std::size_t large = nei != no_index && candidate_[nei] ? nei : no_index;
+      if(small == no_index || (large != no_index && volume_[large] < volume_[small])) std::swap(small, large);
       if(small == no_index) continue;
       Cells cells;
       for(std::size_t c : {small, large})     // the smaller cell's merges first, then the larger's
