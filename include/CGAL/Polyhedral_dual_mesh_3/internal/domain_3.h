@@ -264,6 +264,12 @@ private:
     for(Model_face& F : faces) set_face_plane(F);
   }
 
+  // Distance of p from the plane through c with unit normal n.
+  static double plane_distance(const Vec& p, const Vec& n, const Vec& c)
+  {
+    return std::abs(n[0] * (p[0] - c[0]) + n[1] * (p[1] - c[1]) + n[2] * (p[2] - c[2]));
+  }
+
   // Floats (a binary STL's) round a planar face's slivers and needles beyond the angle test:
   // the pieces it leaves are joined, the smaller into the larger of two neighbours, where
   // every point of the smaller lies within rounding of the larger's plane (area-weighted,
@@ -288,10 +294,8 @@ private:
       Vec c;
       for(int i = 0; i < 3; ++i) c[i] = sums[big].moment[i] / sums[big].size;
       for(std::size_t t : faces[small].triangles)
-        for(std::size_t v : surface.triangles[t]) {
-          const Vec& p = surface.points[v];
-          if(std::abs(n[0] * (p[0] - c[0]) + n[1] * (p[1] - c[1]) + n[2] * (p[2] - c[2])) >= 2 * float_rounding) return false;
-        }
+        for(std::size_t v : surface.triangles[t])
+          if(plane_distance(surface.points[v], n, c) >= 2 * float_rounding) return false;
       return true;
     };
     bool any = false;
@@ -354,11 +358,8 @@ private:
   {
     double furthest = 0;
     for(std::size_t t : F.triangles)
-      for(std::size_t v : surface.triangles[t]) {
-        const Vec& p = surface.points[v];
-        furthest = std::max(furthest, std::abs(F.unit_normal[0] * (p[0] - centroid[0]) + F.unit_normal[1] * (p[1] - centroid[1])
-                                               + F.unit_normal[2] * (p[2] - centroid[2])));
-      }
+      for(std::size_t v : surface.triangles[t])
+        furthest = std::max(furthest, plane_distance(surface.points[v], F.unit_normal, centroid));
     if(furthest > 8 * float_rounding)
       throw Needs_general_pipeline("a model face of " + std::to_string(F.triangles.size()) + " triangles is flat only to "
                                    + std::to_string(furthest) + ", beyond the floats' rounding: the surface is curved "
