@@ -12,8 +12,17 @@ Reads CASE_DIR/VTK/mesh.vtu (VTK_POLYHEDRON cells) and reports
             neighbours (a point in the middle of a straight edge);
             nonconvex_cell_convex: flagged Nonconvex, yet every cell point is
             on one side of every face plane to 1e-10 of the cell diameter;
+            oriented_bbox_centre_outside: flagged FacesAreOrientedIncorrectly,
+            convex, and the centre of its bounding box outside it (VTK tests
+            each face's normal against that centre, a polyhedron's
+            parametric centre);
   volume    total volume as VTK computes it (vtkCellSizeFilter) and as the
-            divergence theorem over the faces as written gives it;
+            divergence theorem over the faces as written gives it; the
+            cells where the two differ by more than 1e-9 relative, and how
+            many of them are convex (VTK's volume of a polyhedron is that of
+            a Delaunay tetrahedralization of its points inside a bounding
+            octahedron, vtkOrderedTriangulator, which loses thin tetrahedra
+            at the hull);
   hausdorff (--surface) two-sided distance between the mesh boundary
             (CASE_DIR/VTK/boundary.vtp, else the VTU's outer faces) and the
             input surface, sampled at vertices, triangle centroids and the
@@ -188,12 +197,16 @@ def face_turns(pts, n):
 
 def analyse_cell(P, faces):
     """Signed volume (divergence theorem), faces convex, has collinear
-    vertex, cell convex -- all relative to the cell's first point."""
+    vertex, cell convex, bounding-box centre outside -- all relative to the
+    cell's first point."""
     o = P[faces[0][0]]
     cids = sorted({i for f in faces for i in f})
     cpts = {i: sub(P[i], o) for i in cids}
     diam = max(norm(p) for p in cpts.values()) * 2.0
-    vol, fconvex, fcoll, cconvex = 0.0, True, False, True
+    box_centre = tuple((min(p[k] for p in cpts.values())
+                        + max(p[k] for p in cpts.values())) / 2.0
+                       for k in range(3))
+    vol, fconvex, fcoll, cconvex, outside = 0.0, True, False, True, False
     for f in faces:
         q = [cpts[i] for i in f]
         n = (0.0, 0.0, 0.0)
@@ -208,28 +221,37 @@ def analyse_cell(P, faces):
             d = [dot(sub(p, q[0]), n) / nn for p in cpts.values()]
             tol = REL_TOL * diam
             cconvex = cconvex and (max(d) <= tol or min(d) >= -tol)
-    return vol, fconvex, fcoll, cconvex
+            outside = outside or dot(sub(box_centre, q[0]), n) > 0.0
+    return vol, fconvex, fcoll, cconvex, outside
 
 
 def geometry(ug, states):
-    """Own volume sum and the nonconvex classification."""
+    """Own volume sum, the per-cell volumes and convexity, and the
+    classification of the Nonconvex and FacesAreOrientedIncorrectly flags."""
     pts = ug.GetPoints()
     P = [pts.GetPoint(i) for i in range(ug.GetNumberOfPoints())]
     bit = int(vtk.vtkCellValidator.Nonconvex)
-    ids, total, nonpos, coll_only, cell_cvx = vtk.vtkIdList(), 0.0, 0, 0, 0
+    oriented = int(vtk.vtkCellValidator.FacesAreOrientedIncorrectly)
+    ids, total, nonpos, coll_only, cell_cvx, box_out = \
+        vtk.vtkIdList(), 0.0, 0, 0, 0, 0
+    volumes, convex = [None] * ug.GetNumberOfCells(), [False] * ug.GetNumberOfCells()
     for cid in range(ug.GetNumberOfCells()):
         faces = cell_faces(ug, cid, ids)
         if not faces:
             continue
-        vol, fconvex, fcoll, cconvex = analyse_cell(P, faces)
+        vol, fconvex, fcoll, cconvex, outside = analyse_cell(P, faces)
+        volumes[cid], convex[cid] = vol, cconvex
         total += vol
         nonpos += vol <= 0.0
         if states[cid] & bit:
             coll_only += fconvex and fcoll
             cell_cvx += cconvex
+        if states[cid] & oriented:
+            box_out += cconvex and outside
     return {"divergence": total, "nonpositive_cells": nonpos}, \
         {"nonconvex_collinear_only": coll_only,
-         "nonconvex_cell_convex": cell_cvx}
+         "nonconvex_cell_convex": cell_cvx,
+         "oriented_bbox_centre_outside": box_out}, volumes, convex
 
 
 def vtk_volume(ug):
@@ -241,7 +263,18 @@ def vtk_volume(ug):
     f.SetComputeVolume(True)
     f.Update()
     arr = f.GetOutput().GetCellData().GetArray("Volume")
-    return math.fsum(arr.GetTuple1(i) for i in range(arr.GetNumberOfTuples()))
+    return [arr.GetTuple1(i) for i in range(arr.GetNumberOfTuples())]
+
+
+def volume_differences(vtk_volumes, volumes, convex, vol):
+    """Into vol: VTK's total and the cells where VTK's volume differs from
+    the divergence theorem's by more than 1e-9 relative (and how many of
+    them are convex)."""
+    vol["vtk"] = math.fsum(vtk_volumes)
+    differ = [c for c, v in enumerate(volumes) if v is not None
+              and abs(vtk_volumes[c] - v) > 1e-9 * abs(v)]
+    vol["cells_differ"] = len(differ)
+    vol["cells_differ_convex"] = sum(1 for c in differ if convex[c])
 
 
 # ---------------------------------------------------------------- surfaces
@@ -321,10 +354,14 @@ def summary_lines(r):
              "nonconvex: flagged %d  collinear-only %d  cell convex to 1e-10 %d"
              % (c["Nonconvex"], g["nonconvex_collinear_only"],
                 g["nonconvex_cell_convex"]),
+             "oriented incorrectly: flagged %d  convex with the bounding-box "
+             "centre outside %d" % (c["FacesAreOrientedIncorrectly"],
+                                    g["oriented_bbox_centre_outside"]),
              "volume: vtk %.10g  divergence %.10g  (diff %.3g)  "
-             "non-positive cells %d" % (v["vtk"], v["divergence"],
-                                        v["vtk"] - v["divergence"],
-                                        v["nonpositive_cells"])]
+             "non-positive cells %d  cells differing %d (convex %d)"
+             % (v["vtk"], v["divergence"], v["vtk"] - v["divergence"],
+                v["nonpositive_cells"], v["cells_differ"],
+                v["cells_differ_convex"])]
     h = r.get("hausdorff")
     if h:
         ms, sm = h["mesh_to_surface"], h["surface_to_mesh"]
@@ -347,8 +384,8 @@ def main():
     path = os.path.join(args.case, "VTK", "mesh.vtu")
     ug = run_reader(vtk.vtkXMLUnstructuredGridReader(), path)
     counts, states = validity(ug)
-    vol, nonconvex = geometry(ug, states)
-    vol["vtk"] = vtk_volume(ug)
+    vol, nonconvex, volumes, convex = geometry(ug, states)
+    volume_differences(vtk_volume(ug), volumes, convex, vol)
     r = {"file": path, "cells": counts, "nonconvex": nonconvex, "volume": vol}
     if args.surface:
         r["hausdorff"] = hausdorff(args.case, ug, args.surface, args.size)
