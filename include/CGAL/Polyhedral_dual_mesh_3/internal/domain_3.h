@@ -117,9 +117,9 @@ public:
     build_vertex_triangles();
     build_edge_map();
     build_model_faces();
+    refuse_curved_faces();
     place_model_points();
     build_model_edges();
-    refuse_curved_faces();
   }
 
   Plane_label model_label(int f) const { Plane_label l; l.kind = Plane_label::MODEL; l.id = f; return l; }
@@ -167,19 +167,24 @@ private:
   // undirected edge -> (triangle where it runs i->j with i<j, triangle where it runs j->i)
   std::map<std::pair<std::size_t, std::size_t>, std::array<std::size_t, 2> > edge_triangles_;
 
-  // Model faces must be planar in this version: a model edge whose faces meet
-  // at less than the feature angle is a facet edge of a curved surface.
+  // Model faces must be planar in this version: two model faces meeting at less than
+  // the feature angle are facets of a curved surface. Asked of the edges between them
+  // before the model edges are built (a curved model is refused at once).
   void refuse_curved_faces() const
   {
-    std::size_t flat = 0;
-    for(const Model_edge& e : edges) {
-      const Vec &a = faces[e.face[0]].unit_normal, &b = faces[e.face[1]].unit_normal;
+    std::vector<std::pair<int, int> > flat;
+    for(const auto& e : edge_triangles_) {
+      const int f = triangle_face[e.second[0]], g = triangle_face[e.second[1]];
+      if(f == g) continue;
+      const Vec &a = faces[f].unit_normal, &b = faces[g].unit_normal;
       const double c = std::max(-1.0, std::min(1.0, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]));
-      if(std::acos(c) * 180 / 3.14159265358979323846 < feature_angle) ++flat;
+      if(std::acos(c) * 180 / 3.14159265358979323846 < feature_angle) flat.emplace_back(std::min(f, g), std::max(f, g));
     }
-    if(flat > 0)
-      throw Needs_general_pipeline(std::to_string(flat) + " model edges bend by less than the feature angle (" +
-                                  std::to_string(feature_angle) + " deg): the surface is curved, and the planar "
+    std::sort(flat.begin(), flat.end());
+    flat.erase(std::unique(flat.begin(), flat.end()), flat.end());
+    if(!flat.empty())
+      throw Needs_general_pipeline(std::to_string(flat.size()) + " pairs of model faces meet at less than the feature angle ("
+                                  + std::to_string(feature_angle) + " deg): the surface is curved, and the planar "
                                   "pipeline takes planar model faces only (the crust pipeline, the default, takes it)");
   }
 
@@ -223,6 +228,11 @@ private:
     return n;
   }
 
+  // Input point v for exact predicates (Epick's: the coordinates are doubles, and its filter
+  // falls back on cheaper exact numbers than the lazy kernel's).
+  IK::Point_3 input_point(std::size_t v) const
+  { return IK::Point_3(surface.points[v][0], surface.points[v][1], surface.points[v][2]); }
+
   std::size_t apex(std::size_t t, std::size_t a, std::size_t b) const
   {
     for(std::size_t v : surface.triangles[t]) if(v != a && v != b) return v;
@@ -233,7 +243,7 @@ private:
   {
     if(surface.triangle_patch[t] != surface.triangle_patch[u]) return false;
     const auto& T = surface.triangles[t];
-    if(CGAL::orientation(epoints[T[0]], epoints[T[1]], epoints[T[2]], epoints[apex(u, a, b)]) == COPLANAR)
+    if(CGAL::orientation(input_point(T[0]), input_point(T[1]), input_point(T[2]), input_point(apex(u, a, b))) == COPLANAR)
       return true;
     const Vec n = normalized(triangle_normal(t)), m = normalized(triangle_normal(u));
     const double c = n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
@@ -329,9 +339,10 @@ private:
 
   void set_face_plane(Model_face& F) const
   {
-    const auto& T = surface.triangles[F.triangles.front()];
-    F.patch = surface.triangle_patch[F.triangles.front()];
-    EPlane exact(epoints[T[0]], epoints[T[1]], epoints[T[2]]);
+    const std::size_t first = F.triangles.front();
+    const auto& T = surface.triangles[first];
+    F.patch = surface.triangle_patch[first];
+    const IK::Point_3 p = input_point(T[0]), q = input_point(T[1]), r = input_point(T[2]);
     Vec area{{0, 0, 0}}, centroid{{0, 0, 0}};
     double total = 0;
     F.exactly_planar = true;
@@ -341,12 +352,12 @@ private:
       for(int i = 0; i < 3; ++i) area[i] += n[i];
       for(std::size_t v : surface.triangles[t]) {
         for(int i = 0; i < 3; ++i) centroid[i] += a * surface.points[v][i] / 3;
-        if(F.exactly_planar && exact.oriented_side(epoints[v]) != ON_ORIENTED_BOUNDARY) F.exactly_planar = false;
+        if(F.exactly_planar && t != first && CGAL::orientation(p, q, r, input_point(v)) != COPLANAR) F.exactly_planar = false;
       }
       total += a;
     }
     F.unit_normal = normalized(area);
-    if(F.exactly_planar) { F.plane = exact; return; }
+    if(F.exactly_planar) { F.plane = EPlane(epoints[T[0]], epoints[T[1]], epoints[T[2]]); return; }
     for(double& c : centroid) c /= total;
     F.plane = EPlane(EPoint(centroid[0], centroid[1], centroid[2]), EVector(area[0], area[1], area[2]));
     if(float_rounding > 0) refuse_unflat_face(F, centroid);
