@@ -125,21 +125,58 @@ void report_site_points(const DT& dt, const Options& options, Report& r)
 
 namespace internal {
 
+// The corner of an edge site's cone, or -1: an end of its edge within `locality`, with a
+// face of its own (not one of the edge's two) whose plane lies within `reach` of the site.
+template <class EK>
+int corner_near_edge_site(const Domain_3<EK>& d, const std::vector<int>& corner_of_vertex, const Site& s,
+                          double reach, double locality)
+{
+  const auto& e = d.edges[std::size_t(s.ref)];
+  int best = -1;
+  double nearest = locality * locality;
+  for(std::size_t v : {e.chain.front(), e.chain.back()}) {
+    const auto& c = d.surface.points[v];
+    const double d2 = (c[0] - s.point[0]) * (c[0] - s.point[0]) + (c[1] - s.point[1]) * (c[1] - s.point[1])
+                      + (c[2] - s.point[2]) * (c[2] - s.point[2]);
+    if(corner_of_vertex[v] < 0 || !(d2 < nearest)) continue;
+    for(int f : d.faces_at(v)) {
+      if(f == e.face[0] || f == e.face[1]) continue;
+      const auto& n = d.faces[std::size_t(f)].unit_normal;
+      const double off = n[0] * (s.point[0] - c[0]) + n[1] * (s.point[1] - c[1]) + n[2] * (s.point[2] - c[2]);
+      if(std::abs(off) < reach) { nearest = d2; best = corner_of_vertex[v]; break; }
+    }
+  }
+  return best;
+}
+
+// The convex pieces of each site's local cone. An edge site within 2 H of the plane of
+// another face of a corner of its edge (and within 8 H of that corner) takes the pieces
+// of the corner's cone: its Voronoi cell may reach that plane (a concave edge at a small
+// angle to a face of its corner: the cell left the model through that face), and the
+// corner's cone is the model there.
 template <class EK>
 std::vector<std::vector<Cone<EK> > > site_pieces(const Domain_3<EK>& d, const Surface_queries& q,
-                                                 const std::vector<Site>& sites)
+                                                 const std::vector<Site>& sites, double h)
 {
   auto inside = [&q](const std::array<double, 3>& p) { return q.is_inside(Surface_queries::Point_3(p[0], p[1], p[2])); };
   Corner_decomposition_3<EK, decltype(inside)> corner(d, inside);
   std::vector<std::vector<Cone<EK> > > corner_pieces;
-  for(std::size_t c = 0; c < d.corners.size(); ++c) corner_pieces.push_back(corner(d.corners[c]));
+  std::vector<int> corner_of_vertex(d.surface.points.size(), -1);
+  for(std::size_t c = 0; c < d.corners.size(); ++c) {
+    corner_pieces.push_back(corner(d.corners[c]));
+    corner_of_vertex[d.corners[c]] = int(c);
+  }
   std::vector<std::vector<Cone<EK> > > out;
   out.reserve(sites.size());
   for(const Site& s : sites) {
     switch(s.kind) {
       case Site::INTERIOR: out.push_back({Cone<EK>()}); break;
       case Site::FACE: out.push_back(d.face_pieces(s.ref)); break;
-      case Site::EDGE: out.push_back(d.edge_pieces(s.ref)); break;
+      case Site::EDGE: {
+        const int c = corner_near_edge_site(d, corner_of_vertex, s, 2 * h, 8 * h);
+        out.push_back(c >= 0 ? corner_pieces[std::size_t(c)] : d.edge_pieces(s.ref));
+        break;
+      }
       case Site::CORNER: out.push_back(corner_pieces[std::size_t(s.ref)]); break;
     }
   }
@@ -289,7 +326,7 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   }
   remove_duplicate_sites(sites);
   sort_sites_along_hilbert_curve(sites);
-  std::vector<std::vector<Cone<EK> > > pieces = site_pieces(domain, queries, sites);
+  std::vector<std::vector<Cone<EK> > > pieces = site_pieces(domain, queries, sites, h);
   phase(r.time_sample);
 
   progress("delaunay", 0);

@@ -253,6 +253,29 @@ PDM::Triangle_surface_3 box_with_top_apex(double a, double b, double c, const Ve
   return sb.s;
 }
 
+/// The unit cube whose top is a pocket: four sloped quads from the top's edges down to a
+/// floor square of side `floor` at height `bottom`. Each top corner is a vertex of four
+/// faces, with the concave edge between two sloped faces at an acute angle to both walls.
+PDM::Triangle_surface_3 box_with_top_pocket(double floor, double bottom)
+{
+  Surface_builder sb;
+  const double lo = 0.5 - floor / 2, hi = 0.5 + floor / 2;
+  const Vec p000{{0, 0, 0}}, p100{{1, 0, 0}}, p110{{1, 1, 0}}, p010{{0, 1, 0}};
+  const Vec p001{{0, 0, 1}}, p101{{1, 0, 1}}, p111{{1, 1, 1}}, p011{{0, 1, 1}};
+  const Vec f00{{lo, lo, bottom}}, f10{{hi, lo, bottom}}, f11{{hi, hi, bottom}}, f01{{lo, hi, bottom}};
+  sb.quad(p000, p010, p110, p100, "walls");
+  sb.quad(p000, p100, p101, p001, "walls");
+  sb.quad(p100, p110, p111, p101, "walls");
+  sb.quad(p110, p010, p011, p111, "walls");
+  sb.quad(p010, p000, p001, p011, "walls");
+  sb.quad(p001, p101, f10, f00, "pocket");
+  sb.quad(p101, p111, f11, f10, "pocket");
+  sb.quad(p111, p011, f01, f11, "pocket");
+  sb.quad(p011, p001, f00, f01, "pocket");
+  sb.quad(f00, f10, f11, f01, "pocket");
+  return sb.s;
+}
+
 /// Prism of height `height` over the counterclockwise polygon `poly`; the caps are fans
 /// from vertex `apex` (which must see the whole polygon). Patches "walls" (sides and
 /// bottom) and "top".
@@ -1221,6 +1244,26 @@ int main(int argc, char** argv)
       also(st, [&]() { check_with_openfoam(m, "degenerate"); });
       return require(st, describe(st));
     });
+
+  // A concave edge at an acute angle to a face of its corner: the edge sites near the
+  // corner take the corner's cone (their Voronoi cells reached the walls' planes and left
+  // the model through them: cells not closed).
+  run_case("box with a sloped pocket to its top corners (planar pipeline, three sizes)", [&]() {
+    const PDM::Triangle_surface_3 pocket = box_with_top_pocket(0.3, 0.6);
+    validate_surface(pocket, "pocket");
+    std::string line;
+    Mesh_stats last;
+    for(double h : {0.1, 0.07, 0.035}) {
+      PDM::Report r;
+      const PDM::Polyhedral_mesh_3 m = mesh(pocket, h, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::PLANAR);
+      last = check_mesh(m, pocket, true);
+      PDM3_CHECK_MSG(r.planar_pipeline && r.concave_edges == 8, std::to_string(r.concave_edges) + " concave edges");
+      if(h == 0.07) also(last, [&]() { check_with_openfoam(m, "pocket"); });
+      line += (line.empty() ? "" : "; ") + describe(last);
+      if(!last.errors.empty()) break;
+    }
+    return require(last, line);
+  });
 
   // (3) surfaces built here
   const PDM::Triangle_surface_3 octant =
