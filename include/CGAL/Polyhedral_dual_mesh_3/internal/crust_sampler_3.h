@@ -27,6 +27,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <unordered_map>
 #include <vector>
@@ -470,33 +471,83 @@ private:
   static Vec lerp(const Vec& a, const Vec& b, double t)
   { return {{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])}}; }
 
+  // The spacing at a corner of a candidate piece: known, or only bounded (lo <= spacing
+  // <= hi) through the grading from the corners of the piece it splits.
+  struct Corner_spacing
+  {
+    double lo, hi;
+    bool known;
+    static Corner_spacing exact(double h) { return {h, h, true}; }
+  };
+
+  // The spacing at the midpoint m of the corners a and b (d = |ab| / 2), bounded.
+  Corner_spacing midpoint_spacing(const Corner_spacing& a, const Corner_spacing& b, double d) const
+  {
+    const double g = size_.grading() * d;
+    return {std::max({size_.finest(), a.lo - g, b.lo - g}), std::min({size_.size(), a.hi + g, b.hi + g}), false};
+  }
+
+  // The corners of the pieces of a triangle's split, each with its spacing (a midpoint
+  // shared by pieces is one corner: its spacing is computed once, if ever); a piece is
+  // three of them.
+  struct Split_corners
+  {
+    std::vector<Vec> p;
+    std::vector<Corner_spacing> size;
+    int add(const Vec& q, const Corner_spacing& s) { p.push_back(q); size.push_back(s); return int(p.size()) - 1; }
+  };
+  typedef std::array<int, 3> Piece;
+
+  // Whether `piece`, whose longest edge is `longest`, is longer than 2/5 of the smallest
+  // spacing at its corners. The bounds decide where they can (with a margin far above
+  // the field's rounding); else the unknown spacings are computed, and the test is the
+  // same on them.
+  bool too_long(const Piece& piece, Split_corners& sc, double longest) const
+  {
+    double lo = sc.size[std::size_t(piece[0])].lo, hi = sc.size[std::size_t(piece[0])].hi;
+    for(int k = 1; k < 3; ++k) { lo = std::min(lo, sc.size[std::size_t(piece[k])].lo); hi = std::min(hi, sc.size[std::size_t(piece[k])].hi); }
+    if(longest > 0.4 * hi * (1 + 1e-9)) return true;
+    if(longest <= 0.4 * lo * (1 - 1e-9)) return false;
+    double smallest = std::numeric_limits<double>::infinity();
+    for(int v : piece) {
+      Corner_spacing& s = sc.size[std::size_t(v)];
+      if(!s.known) s = Corner_spacing::exact(size_(sc.p[std::size_t(v)]));
+      smallest = std::min(smallest, s.lo);
+    }
+    return longest > 0.4 * smallest;
+  }
+
   // Candidates at the centroids of a split of every triangle into pieces at most 2/5
   // of the local spacing long (split in four while longer: fine only where the field
   // is), in a fixed pseudo-random order; each becomes a ball where no ball is near.
   void sample_patches()
   {
     struct Candidate { Vec p; int patch; std::size_t triangle; };
-    struct Piece { std::array<Vec, 3> p; std::array<double, 3> size; };     // a triangle, the spacing at its corners
     std::vector<double> vertex_size(s_.points.size());
     for_each_index(threads, s_.points.size(), [&](std::size_t v) { vertex_size[v] = size_(s_.points[v]); }, 1024);
     std::vector<Candidate> cand;
     collect_in_order(threads, s_.triangles.size(), 64, [&](std::size_t t, std::vector<Candidate>& out) {
       const auto& T = s_.triangles[t];
-      std::vector<Piece> stack(1, {{{s_.points[T[0]], s_.points[T[1]], s_.points[T[2]]}},
-                                   {{vertex_size[T[0]], vertex_size[T[1]], vertex_size[T[2]]}}});
+      thread_local Split_corners sc;
+      thread_local std::vector<Piece> stack;
+      sc.p.clear();
+      sc.size.clear();
+      for(std::size_t v : T) sc.add(s_.points[v], Corner_spacing::exact(vertex_size[v]));
+      stack.assign(1, Piece{{0, 1, 2}});
       while(!stack.empty()) {
         const Piece piece = stack.back();
         stack.pop_back();
-        const Vec &a = piece.p[0], &b = piece.p[1], &c = piece.p[2];
-        const double longest = std::sqrt(std::max({squared(a, b), squared(b, c), squared(c, a)}));
-        if(longest > 0.4 * std::min({piece.size[0], piece.size[1], piece.size[2]})) {
-          const Vec ab = lerp(a, b, 0.5), bc = lerp(b, c, 0.5), ca = lerp(c, a, 0.5);
-          const double sa = piece.size[0], sb = piece.size[1], sc = piece.size[2];
-          const double sab = size_(ab), sbc = size_(bc), sca = size_(ca);
-          stack.push_back({{{a, ab, ca}}, {{sa, sab, sca}}});
-          stack.push_back({{{ab, b, bc}}, {{sab, sb, sbc}}});
-          stack.push_back({{{ca, bc, c}}, {{sca, sbc, sc}}});
-          stack.push_back({{{ab, bc, ca}}, {{sab, sbc, sca}}});
+        const Vec a = sc.p[std::size_t(piece[0])], b = sc.p[std::size_t(piece[1])], c = sc.p[std::size_t(piece[2])];
+        const double ab2 = squared(a, b), bc2 = squared(b, c), ca2 = squared(c, a);
+        if(too_long(piece, sc, std::sqrt(std::max({ab2, bc2, ca2})))) {
+          const Corner_spacing sa = sc.size[std::size_t(piece[0])], sb = sc.size[std::size_t(piece[1])], sC = sc.size[std::size_t(piece[2])];
+          const int ab = sc.add(lerp(a, b, 0.5), midpoint_spacing(sa, sb, 0.5 * std::sqrt(ab2)));
+          const int bc = sc.add(lerp(b, c, 0.5), midpoint_spacing(sb, sC, 0.5 * std::sqrt(bc2)));
+          const int ca = sc.add(lerp(c, a, 0.5), midpoint_spacing(sC, sa, 0.5 * std::sqrt(ca2)));
+          stack.push_back({{piece[0], ab, ca}});
+          stack.push_back({{ab, piece[1], bc}});
+          stack.push_back({{ca, bc, piece[2]}});
+          stack.push_back({{ab, bc, ca}});
           continue;
         }
         out.push_back({{{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3}}, f_.triangle_patch[t], t});
@@ -507,9 +558,10 @@ private:
     // In that order, on threads: the balls only grow in number, and each test of a
     // candidate only fails more as they do. A candidate inside a ball made before its
     // batch is out; the others' bounds from the features (made before) are found on
-    // threads, and they are tried in order against the balls made since.
+    // threads, and they are tried in order against the balls made since. A candidate
+    // found in a ball, or given one, is covered; the others are looked at last.
     const std::size_t batch = threads == 1 ? 1 : 8192;
-    std::vector<char> inside;
+    std::vector<char> inside, covered(cand.size(), 0);
     std::vector<double> local, bound;
     for(std::size_t first = 0; first < cand.size(); first += batch) {
       const std::size_t n = std::min(batch, cand.size() - first), balls_before = balls_.size();
@@ -523,13 +575,14 @@ private:
       }, 64);
       for(std::size_t k = 0; k < n; ++k) {
         const Candidate& q = cand[first + k];
-        if(inside[k] || (balls_.size() > balls_before && in_a_ball(q.p, overlap))) continue;
-        try_patch_ball(q.p, q.patch, q.triangle, local[k], bound[k]);
+        const std::size_t made = balls_.size();
+        if(inside[k] || (balls_.size() > balls_before && in_a_ball(q.p, overlap))) covered[first + k] = 1;
+        else try_patch_ball(q.p, q.patch, q.triangle, local[k], bound[k]);
+        covered[first + k] |= char(balls_.size() > made);
       }
     }
-    std::vector<char> uncovered(cand.size(), 0);
-    for_each_index(threads, cand.size(), [&](std::size_t k) { uncovered[k] = !in_a_ball(cand[k].p, 1.0); }, 4096);
-    uncovered_ = std::size_t(std::count(uncovered.begin(), uncovered.end(), 1));
+    for_each_index(threads, cand.size(), [&](std::size_t k) { if(!covered[k]) covered[k] = in_a_ball(cand[k].p, 1.0); }, 4096);
+    uncovered_ = std::size_t(std::count(covered.begin(), covered.end(), 0));
   }
 
   // Whether p is within `scale` (at most 1) times the radius of a ball's centre.

@@ -70,6 +70,8 @@ public:
   bool uniform() const { return sources_.empty(); }
   double size() const { return h_; }
   double finest() const { return finest_; }
+  /// The field grows by at most this times the distance (its Lipschitz constant).
+  double grading() const { return grading_; }
 
   /// The spacing at p: H, or less near a source (min over the sources q of
   /// spacing(q) + grading |pq|, by branch and bound in a kd-tree of the sources).
