@@ -149,11 +149,67 @@ int corner_near_edge_site(const Domain_3<EK>& d, const std::vector<int>& corner_
   return best;
 }
 
+// Squared distance from p to the polyline `chain` of the surface's points; `beside`: whether
+// the nearest point is none of the chain's two ends.
+inline double squared_distance_to_chain(const Triangle_surface_3& s, const std::vector<std::size_t>& chain,
+                                        const std::array<double, 3>& p, bool& beside)
+{
+  double best = 1e300;
+  beside = false;
+  for(std::size_t k = 0; k + 1 < chain.size(); ++k) {
+    const auto &a = s.points[chain[k]], &b = s.points[chain[k + 1]];
+    double ab[3], ap[3], t = 0, l2 = 0;
+    for(int i = 0; i < 3; ++i) { ab[i] = b[i] - a[i]; ap[i] = p[i] - a[i]; t += ab[i] * ap[i]; l2 += ab[i] * ab[i]; }
+    t = l2 > 0 ? std::min(1.0, std::max(0.0, t / l2)) : 0.0;
+    double d2 = 0;
+    for(int i = 0; i < 3; ++i) d2 += (ap[i] - t * ab[i]) * (ap[i] - t * ab[i]);
+    if(d2 < best) { best = d2; beside = !((k == 0 && t == 0) || (k + 2 == chain.size() && t == 1)); }
+  }
+  return best;
+}
+
+// The acute convex model edge whose wedge a face site's cone is, or -1: an edge of its face
+// (in `face_edges`) beside it, within `locality`, whose other face's plane lies within `reach`
+// of it (the nearest such), and not within `reach` of an end that is a corner of a concave
+// edge (beyond the edge's ends, and around such an end, the other face's plane need not
+// bound the model).
+template <class EK>
+int acute_edge_near_face_site(const Domain_3<EK>& d, const std::vector<std::vector<int> >& face_edges,
+                              const std::vector<char>& end_of_concave_edge, const Site& s, double reach, double locality)
+{
+  int best = -1;
+  double nearest = reach;
+  for(int e : face_edges[std::size_t(s.ref)]) {
+    const auto& me = d.edges[std::size_t(e)];
+    const int other = me.face[0] == s.ref ? me.face[1] : me.face[0];
+    const auto& n = d.faces[std::size_t(other)].unit_normal;
+    const auto& c = d.surface.points[me.chain.front()];
+    const double off = std::abs(n[0] * (s.point[0] - c[0]) + n[1] * (s.point[1] - c[1]) + n[2] * (s.point[2] - c[2]));
+    bool beside = false;
+    if(!(off < nearest) || !(squared_distance_to_chain(d.surface, me.chain, s.point, beside) < locality * locality) || !beside)
+      continue;
+    bool near_concave_corner = false;
+    for(std::size_t v : {me.chain.front(), me.chain.back()}) {
+      const auto& q = d.surface.points[v];
+      const double d2 = (q[0] - s.point[0]) * (q[0] - s.point[0]) + (q[1] - s.point[1]) * (q[1] - s.point[1])
+                        + (q[2] - s.point[2]) * (q[2] - s.point[2]);
+      near_concave_corner = near_concave_corner || (end_of_concave_edge[v] && d2 < reach * reach);
+    }
+    if(near_concave_corner) continue;
+    nearest = off;
+    best = e;
+  }
+  return best;
+}
+
 // The convex pieces of each site's local cone. An edge site within 2 H of the plane of
 // another face of a corner of its edge (and within 8 H of that corner) takes the pieces
 // of the corner's cone: its Voronoi cell may reach that plane (a concave edge at a small
 // angle to a face of its corner: the cell left the model through that face), and the
-// corner's cone is the model there.
+// corner's cone is the model there. Likewise a face site within 2 H of the plane of the
+// other face of an acute convex edge of its face (below 87 degrees: right angles, turned,
+// are not; within 4 H of that edge) takes the edge's wedge: its Voronoi cell may reach that
+// face's plane.
 template <class EK>
 std::vector<std::vector<Cone<EK> > > site_pieces(const Domain_3<EK>& d, const Surface_queries& q,
                                                  const std::vector<Site>& sites, double h)
@@ -166,12 +222,24 @@ std::vector<std::vector<Cone<EK> > > site_pieces(const Domain_3<EK>& d, const Su
     corner_pieces.push_back(corner(d.corners[c]));
     corner_of_vertex[d.corners[c]] = int(c);
   }
+  std::vector<std::vector<int> > acute_face_edges(d.faces.size());
+  std::vector<char> end_of_concave_edge(d.surface.points.size(), 0);
+  for(std::size_t e = 0; e < d.edges.size(); ++e) {      // the acute convex edges (outward normals over 93 degrees apart)
+    if(d.edges[e].concave) end_of_concave_edge[d.edges[e].chain.front()] = end_of_concave_edge[d.edges[e].chain.back()] = 1;
+    const auto &n0 = d.faces[std::size_t(d.edges[e].face[0])].unit_normal, &n1 = d.faces[std::size_t(d.edges[e].face[1])].unit_normal;
+    if(!d.edges[e].concave && n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2] < -0.05)
+      for(int f : d.edges[e].face) acute_face_edges[std::size_t(f)].push_back(int(e));
+  }
   std::vector<std::vector<Cone<EK> > > out;
   out.reserve(sites.size());
   for(const Site& s : sites) {
     switch(s.kind) {
       case Site::INTERIOR: out.push_back({Cone<EK>()}); break;
-      case Site::FACE: out.push_back(d.face_pieces(s.ref)); break;
+      case Site::FACE: {
+        const int e = acute_edge_near_face_site(d, acute_face_edges, end_of_concave_edge, s, 2 * h, 4 * h);
+        out.push_back(e >= 0 ? d.edge_pieces(e) : d.face_pieces(s.ref));
+        break;
+      }
       case Site::EDGE: {
         const int c = corner_near_edge_site(d, corner_of_vertex, s, 2 * h, 8 * h);
         out.push_back(c >= 0 ? corner_pieces[std::size_t(c)] : d.edge_pieces(s.ref));

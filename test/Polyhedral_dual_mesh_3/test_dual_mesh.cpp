@@ -253,6 +253,30 @@ PDM::Triangle_surface_3 box_with_top_apex(double a, double b, double c, const Ve
   return sb.s;
 }
 
+/// The unit cube with an inverted square pyramid in its top: the square [0.3, 0.7]^2 of the
+/// top down to `apex`.
+PDM::Triangle_surface_3 box_with_top_dent(const Vec& apex)
+{
+  Surface_builder sb;
+  const Vec p000{{0, 0, 0}}, p100{{1, 0, 0}}, p110{{1, 1, 0}}, p010{{0, 1, 0}};
+  const Vec p001{{0, 0, 1}}, p101{{1, 0, 1}}, p111{{1, 1, 1}}, p011{{0, 1, 1}};
+  const Vec q00{{0.3, 0.3, 1}}, q10{{0.7, 0.3, 1}}, q11{{0.7, 0.7, 1}}, q01{{0.3, 0.7, 1}};
+  sb.quad(p000, p010, p110, p100, "walls");
+  sb.quad(p000, p100, p101, p001, "walls");
+  sb.quad(p100, p110, p111, p101, "walls");
+  sb.quad(p110, p010, p011, p111, "walls");
+  sb.quad(p010, p000, p001, p011, "walls");
+  sb.quad(p001, p101, q10, q00, "top");
+  sb.quad(p101, p111, q11, q10, "top");
+  sb.quad(p111, p011, q01, q11, "top");
+  sb.quad(p011, p001, q00, q01, "top");
+  sb.triangle(q00, q10, apex, "dent");
+  sb.triangle(q10, q11, apex, "dent");
+  sb.triangle(q11, q01, apex, "dent");
+  sb.triangle(q01, q00, apex, "dent");
+  return sb.s;
+}
+
 /// The unit cube whose top is a pocket: four sloped quads from the top's edges down to a
 /// floor square of side `floor` at height `bottom`. Each top corner is a vertex of four
 /// faces, with the concave edge between two sloped faces at an acute angle to both walls.
@@ -1261,6 +1285,40 @@ int main(int argc, char** argv)
       if(h == 0.07) also(last, [&]() { check_with_openfoam(m, "pocket"); });
       line += (line.empty() ? "" : "; ") + describe(last);
       if(!last.errors.empty()) break;
+    }
+    return require(last, line);
+  });
+
+  // A vertex of four concave edges: the apex of an inverted pyramid in a box's top, whose
+  // rim is either the box's top edges (acute convex edges, 48 to 53 degrees: the face sites
+  // near them take the edge's wedge, their cells reached the walls' planes) or a square
+  // inside the top. Symmetric, the opposite concave edges' cut planes are one plane (one
+  // pair of labels: the pieces' faces on it found no piece across) and, turned, one plane
+  // but for rounding (joined into one exact plane: two cut planes apart by rounding left
+  // slivers and duplicate faces).
+  run_case("box with an inverted pyramid in its top (4 concave edges at a vertex; planar pipeline, turned)", [&]() {
+    struct Dent { const char* name; PDM::Triangle_surface_3 s; };
+    std::vector<Dent> dents{{"apex", box_with_top_apex(1, 1, 1, {{0.5, 0.5, 0.6}})},
+                            {"offCentreApex", box_with_top_apex(1, 1, 1, {{0.4, 0.55, 0.6}})},
+                            {"dent", box_with_top_dent({{0.5, 0.5, 0.6}})},
+                            {"offCentreDent", box_with_top_dent({{0.42, 0.55, 0.65}})}};
+    for(std::size_t k = 0; k < 4; ++k) {
+      dents.push_back({"turned", dents[k].s});
+      transform(dents.back().s, 0.3, 0.7, 1.1, 1.0, {{0, 0, 0}});
+    }
+    std::string line;
+    Mesh_stats last;
+    for(const Dent& d : dents) {
+      validate_surface(d.s, d.name);
+      for(double h : {0.1, 0.05}) {
+        PDM::Report r;
+        const PDM::Polyhedral_mesh_3 m = mesh(d.s, h, PDM::Concave_method::CUT, &r, {}, PDM::Pipeline::PLANAR);
+        last = check_mesh(m, d.s, true);
+        PDM3_CHECK_MSG(r.planar_pipeline && r.concave_edges == 4, std::to_string(r.concave_edges) + " concave edges");
+        if(h == 0.1 && &d == &dents[0]) also(last, [&]() { check_with_openfoam(m, "pyramidDent"); });
+        line += (line.empty() ? "" : "; ") + std::string(d.name) + " " + describe(last);
+        if(!last.errors.empty()) return require(last, line);
+      }
     }
     return require(last, line);
   });

@@ -83,9 +83,12 @@ private:
     for(int e : d_.edges_at_corner(v)) {
       const auto& me = d_.edges[e];
       if(!me.concave) continue;
-      // the plane's negative side is face[0]'s side
-      c.push_back({me.cut, d_.cut_label(e, false)});
       if(me.chain.front() == v && me.chain.back() == v) throw std::runtime_error("closed concave model edge");
+      // the plane's negative side is face[0]'s side; a plane shared with an edge before is cut once
+      const Plane_label l = d_.cut_label(e, false);
+      bool shared = false;
+      for(const auto& k : c) shared = shared || (k.label.id >> 1) == (l.id >> 1);
+      if(!shared) c.push_back({me.cut, l});
     }
     return c;
   }

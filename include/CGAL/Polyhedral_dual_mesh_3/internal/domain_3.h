@@ -120,12 +120,21 @@ public:
     refuse_curved_faces();
     place_model_points();
     build_model_edges();
+    join_nearly_coplanar_cuts();
+    share_coplanar_cuts();
   }
 
   Plane_label model_label(int f) const { Plane_label l; l.kind = Plane_label::MODEL; l.id = f; return l; }
-  /// The two sides of the cut plane of concave edge `e` carry labels 2e (negative side kept) and 2e+1.
+  /// The two sides of the cut plane of concave edge `e` carry labels 2e (negative side kept) and
+  /// 2e+1; where the cut planes of concave edges at a common corner are one plane (the
+  /// opposite edges of a symmetric dent), those of the lowest of them, its sides matched.
   Plane_label cut_label(int e, bool flipped) const
-  { Plane_label l; l.kind = Plane_label::CUT; l.id = 2 * std::int64_t(e) + (flipped ? 1 : 0); return l; }
+  {
+    Plane_label l;
+    l.kind = Plane_label::CUT;
+    l.id = 2 * std::int64_t(cut_owner_[std::size_t(e)]) + ((flipped != bool(cut_reversed_[std::size_t(e)])) ? 1 : 0);
+    return l;
+  }
 
   Constraint<EK> face_constraint(int f) const { return {faces[f].plane, model_label(f)}; }
 
@@ -164,6 +173,96 @@ public:
   }
 
 private:
+  std::vector<int> cut_owner_;        // per model edge: the edge whose cut labels it carries (itself, or one of the same plane)
+  std::vector<char> cut_reversed_;    // whether its cut plane is that edge's opposite
+
+  // The root of edge e's set of edges with one cut plane (path halving).
+  int cut_root(int e)
+  {
+    while(cut_owner_[std::size_t(e)] != e) e = cut_owner_[std::size_t(e)] = cut_owner_[std::size_t(cut_owner_[std::size_t(e)])];
+    return e;
+  }
+
+  // The third points of the triangles on the left and on the right of model edge e's first segment.
+  std::pair<std::size_t, std::size_t> side_apices(const Model_edge& e) const
+  {
+    const std::size_t a = e.chain[0], b = e.chain[1];
+    const auto& tt = edge_triangles_.at(std::make_pair(std::min(a, b), std::max(a, b)));
+    const std::size_t left = (a < b) ? tt[0] : tt[1], right = (a < b) ? tt[1] : tt[0];
+    return {apex(left, a, b), apex(right, a, b)};
+  }
+
+  // `q` oriented as concave edge e's cut (its left face's side negative), if it separates
+  // e's two faces (their triangles' third points strictly on either side).
+  bool orient_as_cut(const Model_edge& e, EPlane& q) const
+  {
+    const auto ap = side_apices(e);
+    if(q.oriented_side(model_points[ap.first]) == ON_POSITIVE_SIDE) q = q.opposite();
+    return q.oriented_side(model_points[ap.first]) == ON_NEGATIVE_SIDE &&
+           q.oriented_side(model_points[ap.second]) == ON_POSITIVE_SIDE;
+  }
+
+  // Concave edges at a common corner whose cut planes are within 1e-4 radians of each other
+  // (the opposite edges of a symmetric dent, once turned or rounded: one plane, but for the
+  // rounding of the bisectors) are cut along one exact plane, through the corner and both
+  // edges' other ends (or, if the edges are collinear, the first edge's cut): any plane
+  // through an edge that separates its faces cuts it into convex pieces, and two cuts
+  // apart by rounding would leave slivers between them.
+  void join_nearly_coplanar_cuts()
+  {
+    auto unit = [](const EPlane& q) {
+      const EVector n = q.orthogonal_vector();
+      Vec u{{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
+      const double l = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+      for(double& x : u) x /= l;
+      return u;
+    };
+    auto far_end = [](const Model_edge& e, std::size_t v) { return e.chain.front() == v ? e.chain.back() : e.chain.front(); };
+    for(std::size_t v : corners) {
+      std::vector<int> concave;
+      for(int e : edges_at_corner(v)) if(edges[std::size_t(e)].concave) concave.push_back(e);
+      for(std::size_t i = 0; i < concave.size(); ++i)
+        for(std::size_t j = i + 1; j < concave.size(); ++j) {
+          Model_edge &a = edges[std::size_t(concave[i])], &b = edges[std::size_t(concave[j])];
+          if(a.cut == b.cut || a.cut == b.cut.opposite()) continue;
+          const Vec na = unit(a.cut), nb = unit(b.cut);
+          const Vec x{{na[1] * nb[2] - na[2] * nb[1], na[2] * nb[0] - na[0] * nb[2], na[0] * nb[1] - na[1] * nb[0]}};
+          if(!(std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) < 1e-4)) continue;
+          const EPoint &p = model_points[v], &pa = model_points[far_end(a, v)], &pb = model_points[far_end(b, v)];
+          EPlane qa = CGAL::collinear(p, pa, pb) ? a.cut : EPlane(p, pa, pb), qb = qa;
+          if(!orient_as_cut(a, qa) || !orient_as_cut(b, qb)) continue;
+          a.cut = qa;
+          b.cut = qb;
+        }
+    }
+  }
+
+  // Concave edges at a common corner whose cut planes are one plane (exactly, either way
+  // round) carry one pair of labels: a piece's face on that plane then finds the piece
+  // across it, and the plane is cut along once. Sets of such edges are joined through
+  // their corners, and each labelled by its lowest edge.
+  void share_coplanar_cuts()
+  {
+    cut_owner_.resize(edges.size());
+    for(std::size_t e = 0; e < edges.size(); ++e) cut_owner_[e] = int(e);
+    for(std::size_t v : corners) {
+      std::vector<int> concave;
+      for(int e : edges_at_corner(v)) if(edges[std::size_t(e)].concave) concave.push_back(e);
+      for(std::size_t i = 0; i < concave.size(); ++i)
+        for(std::size_t j = i + 1; j < concave.size(); ++j) {
+          const EPlane &a = edges[std::size_t(concave[i])].cut, &b = edges[std::size_t(concave[j])].cut;
+          if(!(a == b || a == b.opposite())) continue;
+          const int ra = cut_root(concave[i]), rb = cut_root(concave[j]);
+          cut_owner_[std::size_t(std::max(ra, rb))] = std::min(ra, rb);
+        }
+    }
+    cut_reversed_.assign(edges.size(), 0);
+    for(std::size_t e = 0; e < edges.size(); ++e) {
+      const int r = cut_root(int(e));
+      cut_reversed_[e] = edges[e].concave && !(edges[e].cut == edges[std::size_t(r)].cut);
+    }
+  }
+
   // undirected edge -> (triangle where it runs i->j with i<j, triangle where it runs j->i)
   std::map<std::pair<std::size_t, std::size_t>, std::array<std::size_t, 2> > edge_triangles_;
 
