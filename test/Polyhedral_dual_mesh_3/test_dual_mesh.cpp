@@ -234,11 +234,10 @@ void transform(PDM::Triangle_surface_3& s, double a, double b, double c, double 
   }
 }
 
-/// A box [0,a]x[0,b]x[0,c] whose top is a fan of four triangles around `apex` (on or
-/// near the top): nearly coplanar triangles, or a needle when the apex is near an edge.
-PDM::Triangle_surface_3 box_with_top_apex(double a, double b, double c, const Vec& apex)
+/// The bottom and the four sides of the box [0,a]x[0,b]x[0,c] (patch "walls"); returns its
+/// top's corners (0,0,c), (a,0,c), (a,b,c), (0,b,c), counter-clockwise seen from above.
+std::array<Vec, 4> open_box(Surface_builder& sb, double a, double b, double c)
 {
-  Surface_builder sb;
   const Vec p000{{0, 0, 0}}, p100{{a, 0, 0}}, p110{{a, b, 0}}, p010{{0, b, 0}};
   const Vec p001{{0, 0, c}}, p101{{a, 0, c}}, p111{{a, b, c}}, p011{{0, b, c}};
   sb.quad(p000, p010, p110, p100, "walls");
@@ -246,6 +245,16 @@ PDM::Triangle_surface_3 box_with_top_apex(double a, double b, double c, const Ve
   sb.quad(p100, p110, p111, p101, "walls");
   sb.quad(p110, p010, p011, p111, "walls");
   sb.quad(p010, p000, p001, p011, "walls");
+  return {{p001, p101, p111, p011}};
+}
+
+/// A box [0,a]x[0,b]x[0,c] whose top is a fan of four triangles around `apex` (on or
+/// near the top): nearly coplanar triangles, or a needle when the apex is near an edge.
+PDM::Triangle_surface_3 box_with_top_apex(double a, double b, double c, const Vec& apex)
+{
+  Surface_builder sb;
+  const std::array<Vec, 4> t = open_box(sb, a, b, c);
+  const Vec &p001 = t[0], &p101 = t[1], &p111 = t[2], &p011 = t[3];
   sb.triangle(p001, p101, apex, "top");
   sb.triangle(p101, p111, apex, "top");
   sb.triangle(p111, p011, apex, "top");
@@ -258,14 +267,9 @@ PDM::Triangle_surface_3 box_with_top_apex(double a, double b, double c, const Ve
 PDM::Triangle_surface_3 box_with_top_dent(const Vec& apex)
 {
   Surface_builder sb;
-  const Vec p000{{0, 0, 0}}, p100{{1, 0, 0}}, p110{{1, 1, 0}}, p010{{0, 1, 0}};
-  const Vec p001{{0, 0, 1}}, p101{{1, 0, 1}}, p111{{1, 1, 1}}, p011{{0, 1, 1}};
+  const std::array<Vec, 4> t = open_box(sb, 1, 1, 1);
+  const Vec &p001 = t[0], &p101 = t[1], &p111 = t[2], &p011 = t[3];
   const Vec q00{{0.3, 0.3, 1}}, q10{{0.7, 0.3, 1}}, q11{{0.7, 0.7, 1}}, q01{{0.3, 0.7, 1}};
-  sb.quad(p000, p010, p110, p100, "walls");
-  sb.quad(p000, p100, p101, p001, "walls");
-  sb.quad(p100, p110, p111, p101, "walls");
-  sb.quad(p110, p010, p011, p111, "walls");
-  sb.quad(p010, p000, p001, p011, "walls");
   sb.quad(p001, p101, q10, q00, "top");
   sb.quad(p101, p111, q11, q10, "top");
   sb.quad(p111, p011, q01, q11, "top");
@@ -284,14 +288,9 @@ PDM::Triangle_surface_3 box_with_top_pocket(double floor, double bottom)
 {
   Surface_builder sb;
   const double lo = 0.5 - floor / 2, hi = 0.5 + floor / 2;
-  const Vec p000{{0, 0, 0}}, p100{{1, 0, 0}}, p110{{1, 1, 0}}, p010{{0, 1, 0}};
-  const Vec p001{{0, 0, 1}}, p101{{1, 0, 1}}, p111{{1, 1, 1}}, p011{{0, 1, 1}};
+  const std::array<Vec, 4> t = open_box(sb, 1, 1, 1);
+  const Vec &p001 = t[0], &p101 = t[1], &p111 = t[2], &p011 = t[3];
   const Vec f00{{lo, lo, bottom}}, f10{{hi, lo, bottom}}, f11{{hi, hi, bottom}}, f01{{lo, hi, bottom}};
-  sb.quad(p000, p010, p110, p100, "walls");
-  sb.quad(p000, p100, p101, p001, "walls");
-  sb.quad(p100, p110, p111, p101, "walls");
-  sb.quad(p110, p010, p011, p111, "walls");
-  sb.quad(p010, p000, p001, p011, "walls");
   sb.quad(p001, p101, f10, f00, "pocket");
   sb.quad(p101, p111, f11, f10, "pocket");
   sb.quad(p111, p011, f01, f11, "pocket");
