@@ -176,6 +176,19 @@ private:
   std::vector<int> cut_owner_;        // per model edge: the edge whose cut labels it carries (itself, or one of the same plane)
   std::vector<char> cut_reversed_;    // whether its cut plane is that edge's opposite
 
+  // The concave edges at each corner (by corner index), in edge order.
+  std::vector<std::vector<int> > concave_edges_at_corners() const
+  {
+    std::vector<std::vector<int> > at(corners.size());
+    for(std::size_t e = 0; e < edges.size(); ++e) {
+      if(!edges[e].concave) continue;
+      const std::size_t a = edges[e].chain.front(), b = edges[e].chain.back();
+      at[std::size_t(corner_of_vertex[a])].push_back(int(e));
+      if(b != a) at[std::size_t(corner_of_vertex[b])].push_back(int(e));
+    }
+    return at;
+  }
+
   // The root of edge e's set of edges with one cut plane (path halving).
   int cut_root(int e)
   {
@@ -218,9 +231,10 @@ private:
       return u;
     };
     auto far_end = [](const Model_edge& e, std::size_t v) { return e.chain.front() == v ? e.chain.back() : e.chain.front(); };
-    for(std::size_t v : corners) {
-      std::vector<int> concave;
-      for(int e : edges_at_corner(v)) if(edges[std::size_t(e)].concave) concave.push_back(e);
+    const std::vector<std::vector<int> > at = concave_edges_at_corners();
+    for(std::size_t c = 0; c < corners.size(); ++c) {
+      const std::size_t v = corners[c];
+      const std::vector<int>& concave = at[c];
       for(std::size_t i = 0; i < concave.size(); ++i)
         for(std::size_t j = i + 1; j < concave.size(); ++j) {
           Model_edge &a = edges[std::size_t(concave[i])], &b = edges[std::size_t(concave[j])];
@@ -245,9 +259,7 @@ private:
   {
     cut_owner_.resize(edges.size());
     for(std::size_t e = 0; e < edges.size(); ++e) cut_owner_[e] = int(e);
-    for(std::size_t v : corners) {
-      std::vector<int> concave;
-      for(int e : edges_at_corner(v)) if(edges[std::size_t(e)].concave) concave.push_back(e);
+    for(const std::vector<int>& concave : concave_edges_at_corners())
       for(std::size_t i = 0; i < concave.size(); ++i)
         for(std::size_t j = i + 1; j < concave.size(); ++j) {
           const EPlane &a = edges[std::size_t(concave[i])].cut, &b = edges[std::size_t(concave[j])].cut;
@@ -255,7 +267,6 @@ private:
           const int ra = cut_root(concave[i]), rb = cut_root(concave[j]);
           cut_owner_[std::size_t(std::max(ra, rb))] = std::min(ra, rb);
         }
-    }
     cut_reversed_.assign(edges.size(), 0);
     for(std::size_t e = 0; e < edges.size(); ++e) {
       const int r = cut_root(int(e));
