@@ -125,6 +125,9 @@ void report_site_points(const DT& dt, const Options& options, Report& r)
 
 namespace internal {
 
+inline double squared_distance_between(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{ return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]); }
+
 // The corner of an edge site's cone, or -1: an end of its edge within `locality`, with a
 // face of its own (not one of the edge's two) whose plane lies within `reach` of the site.
 template <class EK>
@@ -136,8 +139,7 @@ int corner_near_edge_site(const Domain_3<EK>& d, const std::vector<int>& corner_
   double nearest = locality * locality;
   for(std::size_t v : {e.chain.front(), e.chain.back()}) {
     const auto& c = d.surface.points[v];
-    const double d2 = (c[0] - s.point[0]) * (c[0] - s.point[0]) + (c[1] - s.point[1]) * (c[1] - s.point[1])
-                      + (c[2] - s.point[2]) * (c[2] - s.point[2]);
+    const double d2 = squared_distance_between(c, s.point);
     if(corner_of_vertex[v] < 0 || !(d2 < nearest)) continue;
     for(int f : d.faces_at(v)) {
       if(f == e.face[0] || f == e.face[1]) continue;
@@ -190,10 +192,8 @@ int acute_edge_near_face_site(const Domain_3<EK>& d, const std::vector<std::vect
       continue;
     bool near_concave_corner = false;
     for(std::size_t v : {me.chain.front(), me.chain.back()}) {
-      const auto& q = d.surface.points[v];
-      const double d2 = (q[0] - s.point[0]) * (q[0] - s.point[0]) + (q[1] - s.point[1]) * (q[1] - s.point[1])
-                        + (q[2] - s.point[2]) * (q[2] - s.point[2]);
-      near_concave_corner = near_concave_corner || (end_of_concave_edge[v] && d2 < reach * reach);
+      near_concave_corner = near_concave_corner ||
+                            (end_of_concave_edge[v] && squared_distance_between(d.surface.points[v], s.point) < reach * reach);
     }
     if(near_concave_corner) continue;
     nearest = off;
