@@ -196,13 +196,19 @@ private:
     return e;
   }
 
-  // The third points of the triangles on the left and on the right of model edge e's first segment.
-  std::pair<std::size_t, std::size_t> side_apices(const Model_edge& e) const
+  // The triangles on the left and on the right of model edge e's first segment.
+  std::pair<std::size_t, std::size_t> side_triangles(const Model_edge& e) const
   {
     const std::size_t a = e.chain[0], b = e.chain[1];
     const auto& tt = edge_triangles_.at(std::make_pair(std::min(a, b), std::max(a, b)));
-    const std::size_t left = (a < b) ? tt[0] : tt[1], right = (a < b) ? tt[1] : tt[0];
-    return {apex(left, a, b), apex(right, a, b)};
+    return (a < b) ? std::make_pair(tt[0], tt[1]) : std::make_pair(tt[1], tt[0]);
+  }
+
+  // The third points of those triangles.
+  std::pair<std::size_t, std::size_t> side_apices(const Model_edge& e) const
+  {
+    const std::pair<std::size_t, std::size_t> lr = side_triangles(e);
+    return {apex(lr.first, e.chain[0], e.chain[1]), apex(lr.second, e.chain[0], e.chain[1])};
   }
 
   // `q` oriented as concave edge e's cut (its left face's side negative), if it separates
@@ -595,8 +601,8 @@ private:
   void set_edge_faces_and_convexity(Model_edge& e) const
   {
     const std::size_t a = e.chain[0], b = e.chain[1];
-    const auto& tt = edge_triangles_.at(std::make_pair(std::min(a, b), std::max(a, b)));
-    const std::size_t left = (a < b) ? tt[0] : tt[1], right = (a < b) ? tt[1] : tt[0];
+    const std::pair<std::size_t, std::size_t> lr = side_triangles(e);
+    const std::size_t left = lr.first, right = lr.second;
     e.face = {{triangle_face[left], triangle_face[right]}};
     // the right triangle's apex against the left face's plane (outward; through the left
     // triangle when it is exact; never degenerate, as a needle's own plane could be)
