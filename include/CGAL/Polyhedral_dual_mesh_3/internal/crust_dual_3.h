@@ -135,6 +135,37 @@ public:
     std::vector<Vec> points;
   };
 
+  // What cell_shape() finds of the cells around one site, each found once: their
+  // Voronoi vertices, and whether each is the same vertex as its neighbour across
+  // each facet (the faces around the site meet at each cell three times, and at
+  // each facet twice).
+  struct Star_memo
+  {
+    struct Known { bool has_point = false; Vec point; signed char same[4] = {-1, -1, -1, -1}; };
+    std::vector<int> place;     // by cell index: the cell's place in the star, -1 if not in it
+    std::vector<Known> known;   // by place
+
+    void start(const std::vector<Cell_handle>& star, std::size_t cells)
+    {
+      if(place.size() < cells) place.resize(cells, -1);
+      known.assign(star.size(), Known());
+      for(std::size_t k = 0; k < star.size(); ++k) place[star[k]->info()] = int(k);
+    }
+    void finish(const std::vector<Cell_handle>& star) { for(Cell_handle c : star) place[c->info()] = -1; }
+    const Vec& vertex_point(Cell_handle c, const Crust_dual_3& b)
+    {
+      Known& k = known[std::size_t(place[c->info()])];
+      if(!k.has_point) { k.point = b.vertex_point(c); k.has_point = true; }
+      return k.point;
+    }
+    bool same_vertex(Cell_handle c, Cell_handle d, const Crust_dual_3& b)     // c, d around an edge of the site
+    {
+      signed char& m = known[std::size_t(place[c->info()])].same[c->index(d)];
+      if(m < 0) m = known[std::size_t(place[d->info()])].same[d->index(c)] = static_cast<signed char>(b.same_vertex(c, d));
+      return m != 0;
+    }
+  };
+
   /// The faces of the cell of site s as the mesh will have them, up to the rounding
   /// merge, with no vertex numbered: to judge the cells a removal changed before the
   /// cells are built again. Read only (after `index_cells()`): threads may call it.
@@ -143,7 +174,9 @@ public:
     faces.clear();
     const Vertex_handle v = handle_[s];
     thread_local typename Base::Star st;
+    thread_local Star_memo memo;
     this->star(v, st);
+    memo.start(st.cells, this->cell_by_index_.size());
     std::vector<Cell_handle> cells;
     const double tol = this->rounding_tolerance * this->spacing_;
     for(const auto& a : st.adj) {
@@ -155,19 +188,21 @@ public:
       bool bounded = true;
       do { cells.push_back(cc); bounded = bounded && !dt_.is_infinite(cc); } while(++cc != done);
       if(!bounded) continue;
+      auto same = [&](std::size_t i, std::size_t j) { return memo.same_vertex(cells[i], cells[j], *this); };
       // consecutive cospherical cells are one vertex, as in the mesh
       const std::size_t n = cells.size();
       std::size_t last = n;     // the cells from `last` on are the first cell's vertex
-      while(last > 1 && same_vertex(cells[last - 1], cells[last % n])) --last;
+      while(last > 1 && same(last - 1, last % n)) --last;
       // and vertices within the rounding tolerance along an edge are one (Merge::EDGES)
       Shape_face f{w->info(), {}};
       for(std::size_t i = 0; i < last; ++i)
-        if(i == 0 || !same_vertex(cells[i - 1], cells[i])) f.points.push_back(vertex_point(cells[i]));
+        if(i == 0 || !same(i - 1, i)) f.points.push_back(memo.vertex_point(cells[i], *this));
       merge_close_corners(f.points, [](const Vec& p) -> const Vec& { return p; }, tol);
       if(f.points.size() < 3) continue;
       if(!this->turns_positively(cells[0], cells[1], v, w)) std::reverse(f.points.begin(), f.points.end());
       faces.push_back(std::move(f));
     }
+    memo.finish(st.cells);
   }
 
   /// Cells whose four sites lie on one ball's sphere are one Voronoi vertex, the

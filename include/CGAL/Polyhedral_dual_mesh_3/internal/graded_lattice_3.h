@@ -23,6 +23,41 @@ namespace CGAL {
 namespace Polyhedral_dual_meshes_3 {
 namespace internal {
 
+// Which points of an n x n x n block of lattice points (`at(i, j, m)`, evenly spaced)
+// have a spacing below `wanted`: keep[(i n + j) n + m], in the index box [lo, hi).
+// The field grows by at most its grading times the distance, so the spacing at the
+// centre of a box of points decides for all of them unless it is within the grading
+// times the box's half diagonal of `wanted` (with margins far above the field's and
+// the points' rounding); then the box is halved, down to single points, whose
+// spacing is the test.
+template <class At>
+void mark_finer_points(const Sizing_field_3& size, double wanted, const At& at, int n, std::array<int, 3> lo,
+                       std::array<int, 3> hi, std::vector<char>& keep)
+{
+  const std::array<double, 3> a = at(lo[0], lo[1], lo[2]), b = at(hi[0] - 1, hi[1] - 1, hi[2] - 1);
+  auto fill = [&](char value) {
+    for(int i = lo[0]; i < hi[0]; ++i) for(int j = lo[1]; j < hi[1]; ++j) for(int m = lo[2]; m < hi[2]; ++m)
+      keep[std::size_t((i * n + j) * n + m)] = value;
+  };
+  if(hi[0] - lo[0] == 1 && hi[1] - lo[1] == 1 && hi[2] - lo[2] == 1) { fill(size(a) < wanted); return; }
+  std::array<double, 3> c;
+  double d2 = 0, far = 0;
+  for(int k = 0; k < 3; ++k) {
+    c[k] = 0.5 * (a[k] + b[k]);
+    d2 += 0.25 * (b[k] - a[k]) * (b[k] - a[k]);
+    far = std::max({far, std::abs(a[k]), std::abs(b[k])});
+  }
+  const double at_c = size(c), slack = size.grading() * (std::sqrt(d2) + 1e-12 * far) * (1 + 1e-9);
+  if(at_c * (1 - 1e-9) - slack >= wanted * (1 + 1e-9)) { fill(0); return; }
+  if(at_c * (1 + 1e-9) + slack < wanted * (1 - 1e-9)) { fill(1); return; }
+  int axis = 0;
+  for(int k = 1; k < 3; ++k) if(hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
+  std::array<int, 3> mid_hi = hi, mid_lo = lo;
+  mid_hi[axis] = mid_lo[axis] = (lo[axis] + hi[axis]) / 2;
+  mark_finer_points(size, wanted, at, n, lo, mid_hi, keep);
+  mark_finer_points(size, wanted, at, n, mid_lo, hi, keep);
+}
+
 // The points of the lattice 2^level times finer that the coarser ones lack, where
 // the local spacing is below 0.75 of the next coarser lattice's spacing: in the
 // lattice cubes (side a, from `origin`) around the finer parts of the field. The
@@ -49,15 +84,21 @@ void for_each_finer_lattice_point(const Sizing_field_3& size, int level, const s
   std::vector<std::array<double, 3> > points;
   collect_in_order(threads, cubes.size(), 4, [&](std::size_t k, std::vector<std::array<double, 3> >& out) {
     const std::array<long, 3>& c = cubes[k];
-    for(int shift = 0; shift < 2; ++shift)
+    thread_local std::vector<char> keep;
+    keep.resize(std::size_t(n) * std::size_t(n) * std::size_t(n));
+    for(int shift = 0; shift < 2; ++shift) {
+      const double d = 0.5 * shift;
+      auto at = [&](int i, int j, int m) {
+        return std::array<double, 3>{{origin[0] + (double(c[0] * n + i) + d) * step,
+                                      origin[1] + (double(c[1] * n + j) + d) * step,
+                                      origin[2] + (double(c[2] * n + m) + d) * step}};
+      };
+      mark_finer_points(size, wanted, at, n, {{0, 0, 0}}, {{n, n, n}}, keep);
       for(int i = 0; i < n; ++i) for(int j = 0; j < n; ++j) for(int m = 0; m < n; ++m) {
         if(shift == 0 && i % 2 == j % 2 && j % 2 == m % 2) continue;   // on the coarser lattice
-        const double d = 0.5 * shift;
-        const std::array<double, 3> p{{origin[0] + (double(c[0] * n + i) + d) * step,
-                                       origin[1] + (double(c[1] * n + j) + d) * step,
-                                       origin[2] + (double(c[2] * n + m) + d) * step}};
-        if(size(p) < wanted) out.push_back(p);
+        if(keep[std::size_t((i * n + j) * n + m)]) out.push_back(at(i, j, m));
       }
+    }
   }, points);
   for(const auto& p : points) fn(p);
 }
