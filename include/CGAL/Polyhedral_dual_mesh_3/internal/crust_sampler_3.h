@@ -180,8 +180,8 @@ public:
     for_each_graded_lattice_point(bb, size_, [&](const Vec& p) { lattice.push_back(p); }, threads);
     collect_in_order(threads, lattice.size(), 4096, [&](std::size_t i, std::vector<Site>& sites) {
       const Vec& p = lattice[i];
-      const double local = size_(p);
-      const int region = admissible_region(p, local);
+      double local = 0;
+      const int region = admissible_region(p, &local);
       if(region >= 0 && !too_near(anchors, anchor_points, p, anchor_clearance * local))
         sites.push_back({p, Site::INTERIOR, region});
     }, out);
@@ -212,6 +212,7 @@ private:
   Segment_tree features_;
   std::vector<Crust_ball> balls_;
   Ball_grid grid_;
+  Ball_grid feature_grid_{0};                // the features' balls, made before the patches' (for their bounds)
   std::size_t uncovered_ = 0;
   std::vector<Seed> corners_before_sag_;     // the corners of the union that balance_chord_sag() found
   bool balls_moved_ = true;                  // by balance_chord_sag()
@@ -523,6 +524,9 @@ private:
   void sample_patches()
   {
     struct Candidate { Vec p; int patch; std::size_t triangle; };
+    feature_grid_ = Ball_grid(size_.size());     // the features' balls alone, in the cells grid_ has them in
+    for(std::size_t i = 0; i < balls_.size(); ++i)
+      if(balls_[i].patch < 0) feature_grid_.insert(int(i), balls_[i].c, balls_[i].r);
     std::vector<double> vertex_size(s_.points.size());
     for_each_index(threads, s_.points.size(), [&](std::size_t v) { vertex_size[v] = size_(s_.points[v]); }, 1024);
     std::vector<Candidate> cand;
@@ -599,10 +603,11 @@ private:
   double feature_bound(const Vec& p, double local) const
   {
     double r = std::min(local, feature_clearance * feature_distance(p));
-    std::vector<double> feature_gaps;
-    grid_.for_each_near(p, local, [&](int m) {
+    thread_local std::vector<double> feature_gaps;
+    feature_gaps.clear();
+    feature_grid_.for_each_near(p, local, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
-      if(b.patch < 0) feature_gaps.push_back(std::sqrt(squared(p, b.c)) - b.r);
+      feature_gaps.push_back(std::sqrt(squared(p, b.c)) - b.r);
     });
     if(feature_gaps.size() > std::size_t(max_feature_overlaps)) {     // overlapping two consecutive feature balls at most
       std::nth_element(feature_gaps.begin(), feature_gaps.begin() + max_feature_overlaps, feature_gaps.end());
@@ -636,15 +641,16 @@ private:
 
   // The region of an interior site at p, or -1 where p may not be one: outside
   // the regions, or within `lattice_margin` local spacings of a ball (it would
-  // take part of the surface from the seeds).
-  int admissible_region(const Vec& p) const { return admissible_region(p, size_(p)); }
-
-  // The same, with the spacing at p given.
-  int admissible_region(const Vec& p, double local) const
+  // take part of the surface from the seeds). The region is found first: most
+  // lattice points are outside, and it is the cheaper test; then the spacing at
+  // p, given in `local` (if not null) where p is in a region.
+  int admissible_region(const Vec& p, double* local = nullptr) const
   {
-    const int region = region_at(p);      // first: most lattice points are outside, and it is the cheaper test
+    const int region = region_at(p);
     if(region < 0) return -1;
-    const double margin = lattice_margin * local;
+    const double spacing = size_(p);
+    if(local) *local = spacing;
+    const double margin = lattice_margin * spacing;
     const bool near = grid_.any_near(p, margin, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
       return squared(p, b.c) < (b.r + margin) * (b.r + margin);
