@@ -69,7 +69,7 @@ public:
     if(2 * (lists_.size() + 1) > slots_.size()) grow();
     std::size_t i = home(c);
     for(; slots_[i].list >= 0; i = (i + 1) & mask_)
-      if(slots_[i].cell == c) return lists_[std::size_t(slots_[i].list)];
+      if(same(slots_[i].cell, c)) return lists_[std::size_t(slots_[i].list)];
     slots_[i] = {c, int(lists_.size())};
     lists_.emplace_back();
     return lists_.back();
@@ -78,11 +78,13 @@ public:
   {
     if(slots_.empty()) return nullptr;
     for(std::size_t i = home(c); slots_[i].list >= 0; i = (i + 1) & mask_)
-      if(slots_[i].cell == c) return &lists_[std::size_t(slots_[i].list)];
+      if(same(slots_[i].cell, c)) return &lists_[std::size_t(slots_[i].list)];
     return nullptr;
   }
 private:
   struct Slot { Cell_index cell; int list; };
+  // written out: std::array's == is a call to memcmp, in the innermost loop of the queries
+  static bool same(const Cell_index& a, const Cell_index& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }
   std::vector<Slot> slots_;
   std::vector<std::vector<int> > lists_;
   std::size_t mask_ = 0;
