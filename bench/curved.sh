@@ -4,7 +4,7 @@
 # and peak memory (/usr/bin/time), per cell; the Delaunay phase the tool reports (CGAL's
 # Delaunay_triangulation_3 of the same sites, in the same process) and the ratio of the
 # wall time to it; and whether 2 threads write the same files as 1.
-#   usage: [CELLS="100000"] [THREADS="1 2"] [MODELS="..."] bench/curved.sh [BUILD_DIR] [SHARED_DIR]
+#   usage: [CELLS="100000"] [THREADS="1 2"] [MODELS="..."] [PIN=yes|no] bench/curved.sh [BUILD_DIR] [SHARED_DIR]
 # Each model is first meshed at its default size and at two to four finer sizes to find the
 # size that gives CELLS cells within 10% (size_for below). Every figure is measured in this
 # run; nothing is stored.
@@ -23,11 +23,20 @@ trap 'rm -rf "$work"' EXIT
 
 diag() { python3 "$here/../scripts/bbox_diagonal.py" "$1"; }   # bounding-box diagonal of an STL or OFF file
 
+# One-thread runs go to one core, the same for the box and the models (PIN=no: where the
+# scheduler puts them). The cores of a shared machine need not be equally fast: on the
+# one these figures come from, a one-thread run took 1.45 times as long on core 0 as on
+# core 1, and the ratio to the box depended on which core each run landed on.
+PIN=${PIN:-yes}
+pin() {    # pin THREADS: the command prefix for a run on THREADS threads
+  if [ "$1" = 1 ] && [ "$PIN" = yes ] && command -v taskset >/dev/null; then echo "taskset -c $(( $(nproc) - 1 ))"; fi
+}
+
 # run MODEL H THREADS NAME: prints "cells wall_s peak_kB delaunay_s"
 run() {
   local out="$work/$4"
   rm -rf "$out"
-  /usr/bin/time -f "%e %M" -o "$work/time" "$tool" "$1" -o "$out" --size "$2" --threads "$3" --binary > "$work/log" 2>&1 \
+  /usr/bin/time -f "%e %M" -o "$work/time" $(pin "$3") "$tool" "$1" -o "$out" --size "$2" --threads "$3" --binary > "$work/log" 2>&1 \
     || { echo "FAILED: $1 at $2: $(tail -1 "$work/log")" >&2; return 1; }
   local cells delaunay
   cells=$(grep -o 'cells=[0-9]*' "$work/log" | tail -1 | cut -d= -f2)
