@@ -125,9 +125,6 @@ void report_site_points(const DT& dt, const Options& options, Report& r)
 
 namespace internal {
 
-inline double squared_distance_between(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{ return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]); }
-
 // The corner of an edge site's cone, or -1: an end of its edge within `locality`, with a
 // face of its own (not one of the edge's two) whose plane lies within `reach` of the site.
 template <class EK>

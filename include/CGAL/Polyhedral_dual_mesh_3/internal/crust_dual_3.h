@@ -329,9 +329,9 @@ public:
   {
     std::size_t n = 0;
     for(std::size_t i = 0; i < loop.size(); ++i)
-      if(n == 0 || squared_distance(point(loop[n - 1]), point(loop[i])) > tol * tol) loop[n++] = loop[i];
+      if(n == 0 || squared_distance_between(point(loop[n - 1]), point(loop[i])) > tol * tol) loop[n++] = loop[i];
     loop.resize(n);
-    while(loop.size() > 1 && squared_distance(point(loop.back()), point(loop.front())) <= tol * tol) loop.pop_back();
+    while(loop.size() > 1 && squared_distance_between(point(loop.back()), point(loop.front())) <= tol * tol) loop.pop_back();
   }
 
   /// The site of each cell number (the built faces' numbers).
@@ -501,9 +501,6 @@ private:
     const IK::Point_3 p = this->circumcenter(c);
     return Vec{{p.x(), p.y(), p.z()}};
   }
-
-  static double squared_distance(const Vec& a, const Vec& b)
-  { return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]); }
 
   // Whether neighbouring finite cells c and d have one Voronoi vertex: on one ball's
   // sphere, or cospherical (exact test).

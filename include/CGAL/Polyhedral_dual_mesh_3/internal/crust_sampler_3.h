@@ -228,7 +228,7 @@ private:
     void insert(const Vec& q, const std::array<int, 3>& on)
     {
       int found = -1;
-      grid.any_near(q, tol, [&](int k) { found = squared(q, seeds[std::size_t(k)].point) < tol * tol ? k : -1; return found >= 0; });
+      grid.any_near(q, tol, [&](int k) { found = squared_distance_between(q, seeds[std::size_t(k)].point) < tol * tol ? k : -1; return found >= 0; });
       if(found < 0) {
         found = int(seeds.size());
         grid.insert(found, q);
@@ -242,8 +242,6 @@ private:
   };
 
   IK::Point_3 P(std::size_t v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
-  static double squared(const Vec& a, const Vec& b)
-  { return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]); }
 
   int region_at(const Vec& p) const
   {
@@ -267,12 +265,12 @@ private:
   bool overlaps(int i, int j) const
   {
     const Crust_ball &a = balls_[std::size_t(i)], &b = balls_[std::size_t(j)];
-    return squared(a.c, b.c) < (a.r + b.r) * (a.r + b.r);
+    return squared_distance_between(a.c, b.c) < (a.r + b.r) * (a.r + b.r);
   }
 
   static bool too_near(const Ball_grid& grid, const std::vector<Vec>& pts, const Vec& p, double d)
   {
-    return grid.any_near(p, d, [&](int k) { return squared(p, pts[std::size_t(k)]) < d * d; });
+    return grid.any_near(p, d, [&](int k) { return squared_distance_between(p, pts[std::size_t(k)]) < d * d; });
   }
 
   // Is q strictly inside a ball other than the three it lies on (up to rounding)?
@@ -283,7 +281,7 @@ private:
       const int m = *first;
       if(m == on[0] || m == on[1] || m == on[2]) continue;
       const Crust_ball& b = balls_[std::size_t(m)];
-      if(squared(q, b.c) < b.r * b.r * (1 - 1e-10)) return true;
+      if(squared_distance_between(q, b.c) < b.r * b.r * (1 - 1e-10)) return true;
     }
     return false;
   }
@@ -436,7 +434,7 @@ private:
     const Vec& c = s_.points[std::size_t(v)];
     double r = feature_ball * size_(c);
     for(int w : f_.corners)      // corner balls keep clear of the other corners
-      if(w != v) r = std::min(r, 0.5 * std::sqrt(squared(c, s_.points[std::size_t(w)])));
+      if(w != v) r = std::min(r, 0.5 * std::sqrt(squared_distance_between(c, s_.points[std::size_t(w)])));
     add_ball(c, r, -1);
   }
 
@@ -447,7 +445,7 @@ private:
     std::vector<double> arc(1, 0.0);
     for(std::size_t k = 0; k + 1 < chain.size(); ++k) {
       const Vec &a = s_.points[std::size_t(chain[k])], &b = s_.points[std::size_t(chain[k + 1])];
-      const double l = std::sqrt(squared(a, b));
+      const double l = std::sqrt(squared_distance_between(a, b));
       const int m = std::max(1, int(std::ceil(8 * l / std::min(size_(a), size_(b)))));
       double local = 0;      // the segment in local spacings, by the midpoint rule on m pieces
       for(int i = 0; i < m; ++i) {
@@ -542,7 +540,7 @@ private:
         const Piece piece = stack.back();
         stack.pop_back();
         const Vec a = sc.p[std::size_t(piece[0])], b = sc.p[std::size_t(piece[1])], c = sc.p[std::size_t(piece[2])];
-        const double ab2 = squared(a, b), bc2 = squared(b, c), ca2 = squared(c, a);
+        const double ab2 = squared_distance_between(a, b), bc2 = squared_distance_between(b, c), ca2 = squared_distance_between(c, a);
         if(too_long(piece, sc, std::sqrt(std::max({ab2, bc2, ca2})))) {
           const Corner_spacing sa = sc.size[std::size_t(piece[0])], sb = sc.size[std::size_t(piece[1])], sC = sc.size[std::size_t(piece[2])];
           const int ab = sc.add(lerp(a, b, 0.5), midpoint_spacing(sa, sb, 0.5 * std::sqrt(ab2)));
@@ -594,7 +592,7 @@ private:
   {
     return grid_.any_containing(p, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
-      return squared(p, b.c) < scale * scale * b.r * b.r;
+      return squared_distance_between(p, b.c) < scale * scale * b.r * b.r;
     });
   }
 
@@ -607,7 +605,7 @@ private:
     feature_gaps.clear();
     feature_grid_.for_each_near(p, local, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
-      feature_gaps.push_back(std::sqrt(squared(p, b.c)) - b.r);
+      feature_gaps.push_back(std::sqrt(squared_distance_between(p, b.c)) - b.r);
     });
     if(feature_gaps.size() > std::size_t(max_feature_overlaps)) {     // overlapping two consecutive feature balls at most
       std::nth_element(feature_gaps.begin(), feature_gaps.begin() + max_feature_overlaps, feature_gaps.end());
@@ -624,11 +622,11 @@ private:
     double r = bound;
     grid_.for_each_near(p, local, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
-      if(b.patch >= 0 && b.patch != patch) r = std::min(r, std::sqrt(squared(p, b.c)) - b.r);
+      if(b.patch >= 0 && b.patch != patch) r = std::min(r, std::sqrt(squared_distance_between(p, b.c)) - b.r);
     });
     if(r < smallest_ball * local) return;
     const bool conflict = grid_.any_near(p, overlap * r, [&](int m) {     // nor centres within `overlap` times its own radius
-      return squared(p, balls_[std::size_t(m)].c) < overlap * overlap * r * r;
+      return squared_distance_between(p, balls_[std::size_t(m)].c) < overlap * overlap * r * r;
     });
     if(!conflict) add_ball(p, r, patch, f_.unit_normal(int(triangle)));
   }
@@ -653,7 +651,7 @@ private:
     const double margin = lattice_margin * spacing;
     const bool near = grid_.any_near(p, margin, [&](int m) {
       const Crust_ball& b = balls_[std::size_t(m)];
-      return squared(p, b.c) < (b.r + margin) * (b.r + margin);
+      return squared_distance_between(p, b.c) < (b.r + margin) * (b.r + margin);
     });
     return near ? -1 : region;
   }

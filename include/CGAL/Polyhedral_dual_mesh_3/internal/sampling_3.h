@@ -33,6 +33,10 @@ namespace CGAL {
 namespace Polyhedral_dual_meshes_3 {
 namespace internal {
 
+/// The squared distance between two points.
+inline double squared_distance_between(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{ return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]); }
+
 /// A Delaunay site and where it lies on the model.
 struct Site
 {
