@@ -376,18 +376,19 @@ Polyhedral_mesh_3 planar_pipeline(const Triangle_surface_3& surface, const Optio
   std::vector<Site> sites;
   std::unique_ptr<Protection_3<EK> > protection;
   // user points on the boundary: they are the boundary sample (with the model vertices)
-  const bool user_boundary = sampler.user_boundary_points(options.points, sites) > 0;
+  const std::vector<std::size_t> user_order = hilbert_order(options.points);    // walked once or twice
+  const bool user_boundary = sampler.user_boundary_points(options.points, sites, &user_order) > 0;
   if(user_boundary) {
     for(std::size_t c = 0; c < domain.corners.size(); ++c)
       sites.push_back({surface.points[domain.corners[c]], Site::CORNER, int(c)});
     r.boundary_sites = sites.size();
-    sampler.user_interior_points(options.points, sites);
+    sampler.user_interior_points(options.points, sites, &user_order);
   } else {
     sampler.sample_boundary(sites);
     protect_boundary(domain, h, sites, sampler, protection);
     r.boundary_sites = sites.size();
     if(options.points.empty()) sampler.sample_interior(sites);
-    else sampler.filter_user_points(options.points, sites);
+    else sampler.filter_user_points(options.points, sites, &user_order);
   }
   remove_duplicate_sites(sites);
   sort_sites_along_hilbert_curve(sites);

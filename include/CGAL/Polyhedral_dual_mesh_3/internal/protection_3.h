@@ -60,17 +60,29 @@ public:
     std::vector<std::vector<Point> > closure(d_.faces.size());
     for(const Site& s : boundary_sites)
       for(int f : faces_of(s)) closure[std::size_t(f)].emplace_back(s.point[0], s.point[1], s.point[2]);
-    balls_.clear();
-    grid_.clear();
+    std::vector<std::unique_ptr<typename Search::Tree> > trees(d_.faces.size());
+    std::vector<Sampled_triangle> triangles;      // face by face, each face's triangles in order
+    std::size_t total = 0;
     for(std::size_t f = 0; f < d_.faces.size(); ++f) {
       if(closure[f].empty()) continue;
-      typename Search::Tree tree(closure[f].begin(), closure[f].end());
-      tree.build();      // before the parallel queries
-      const std::vector<std::size_t>& triangles = d_.faces[f].triangles;
-      collect_in_order(threads, triangles.size(), 8, [&](std::size_t i, std::vector<Ball>& balls) {
-        sample_triangle(triangles[i], int(f), tree, balls);
-      }, balls_);
+      trees[f].reset(new typename Search::Tree(closure[f].begin(), closure[f].end()));
+      trees[f]->build();      // before the parallel queries
+      for(std::size_t t : d_.faces[f].triangles) {
+        const Sampled_triangle s{t, int(f), divisions(t), total};
+        total += std::size_t(s.n + 1) * std::size_t(s.n + 2) / 2;
+        triangles.push_back(s);
+      }
     }
+    // the balls in place, a band of `block` rows of a triangle's samples per task
+    std::vector<std::pair<std::size_t, int> > bands;
+    for(std::size_t k = 0; k < triangles.size(); ++k)
+      for(int i = 0; i <= triangles[k].n; i += block) bands.emplace_back(k, i);
+    balls_.assign(total, Ball());
+    grid_.clear();
+    for_each_index(threads, bands.size(), [&](std::size_t b) {
+      const Sampled_triangle& s = triangles[bands[b].first];
+      sample_band(s, bands[b].second, *trees[std::size_t(s.face)]);
+    });
     update_reach();
     sort_into_grid();
   }
@@ -156,47 +168,54 @@ private:
   static std::uint64_t pack(long x, long y, long z)
   { return (std::uint64_t(x & 0x1fffff) << 42) | (std::uint64_t(y & 0x1fffff) << 21) | std::uint64_t(z & 0x1fffff); }
 
-  // The balls of the samples of triangle t, a grid of n + 1 rows. The nearest sites
-  // of a block of samples are among those within 2 R + D of the block's centre (R: the
-  // block's radius, D: the centre's nearest site): one range search per block, then
-  // each sample's nearest among them, as a nearest-neighbour query would find it.
-  void sample_triangle(std::size_t t, int f, const typename Search::Tree& tree, std::vector<Ball>& balls) const
+  // A model triangle's samples: a grid of n + 1 rows, its balls from balls_[first] on.
+  struct Sampled_triangle { std::size_t triangle; int face; int n; std::size_t first; };
+  static constexpr int block = 8;     // samples' blocks of block x block, one range search each
+
+  static double distance(const std::array<double, 3>& p, const std::array<double, 3>& q)
+  { return std::sqrt((p[0]-q[0])*(p[0]-q[0]) + (p[1]-q[1])*(p[1]-q[1]) + (p[2]-q[2])*(p[2]-q[2])); }
+
+  int divisions(std::size_t t) const
   {
     const auto& T = d_.triangle(t);
     const auto &a = d_.surface.points[T[0]], &b = d_.surface.points[T[1]], &c = d_.surface.points[T[2]];
-    auto len = [](const std::array<double, 3>& p, const std::array<double, 3>& q) {
-      return std::sqrt((p[0]-q[0])*(p[0]-q[0]) + (p[1]-q[1])*(p[1]-q[1]) + (p[2]-q[2])*(p[2]-q[2]));
-    };
-    const int n = std::max(1, int(std::ceil(std::max({len(a, b), len(b, c), len(c, a)}) / step_)));
-    auto sample = [&](int i, int j) {
-      const double u = double(i) / n, v = double(j) / n, w = 1 - u - v;
-      return std::array<double, 3>{{w * a[0] + u * b[0] + v * c[0], w * a[1] + u * b[1] + v * c[1],
-                                    w * a[2] + u * b[2] + v * c[2]}};
-    };
-    const std::size_t first = balls.size();
-    for(int i = 0; i <= n; ++i)
-      for(int j = 0; i + j <= n; ++j) balls.push_back({sample(i, j), 0, f, {{0, 0, 0}}});
-    auto index = [&](int i, int j) { return first + std::size_t(i * (n + 1) - i * (i - 1) / 2 + j); };   // row i starts after rows 0..i-1
-    const int block = 8;
-    std::vector<Point> candidates;
-    for(int bi = 0; bi <= n; bi += block)
-      for(int bj = 0; bi + bj <= n; bj += block) {
-        std::array<double, 3> centre{{0, 0, 0}};
-        int count = 0;
-        for(int i = bi; i < bi + block && i <= n; ++i)
-          for(int j = bj; j < bj + block && i + j <= n; ++j, ++count)
-            for(int k = 0; k < 3; ++k) centre[std::size_t(k)] += balls[index(i, j)].c[std::size_t(k)];
-        for(double& x : centre) x /= count;
-        double radius = 0;
-        for(int i = bi; i < bi + block && i <= n; ++i)
-          for(int j = bj; j < bj + block && i + j <= n; ++j) radius = std::max(radius, len(balls[index(i, j)].c, centre));
-        Search nearest(tree, Point(centre[0], centre[1], centre[2]), 1);
-        const double reach = (2 * radius + std::sqrt((*nearest.begin()).second)) * (1 + 1e-9) + 1e-300;
-        candidates.clear();
-        tree.search(std::back_inserter(candidates), Sphere(Point(centre[0], centre[1], centre[2]), reach, 0.));
-        for(int i = bi; i < bi + block && i <= n; ++i)
-          for(int j = bj; j < bj + block && i + j <= n; ++j) set_radius(balls[index(i, j)], candidates);
+    return std::max(1, int(std::ceil(std::max({distance(a, b), distance(b, c), distance(c, a)}) / step_)));
+  }
+
+  // The balls of rows [bi, bi + block) of triangle s's samples. The nearest sites of a
+  // block of samples are among those within 2 R + D of the block's centre (R: the
+  // block's radius, D: the centre's nearest site): one range search per block, then
+  // each sample's nearest among them, as a nearest-neighbour query would find it.
+  void sample_band(const Sampled_triangle& s, int bi, const typename Search::Tree& tree)
+  {
+    const auto& T = d_.triangle(s.triangle);
+    const auto &a = d_.surface.points[T[0]], &b = d_.surface.points[T[1]], &c = d_.surface.points[T[2]];
+    const int n = s.n;
+    auto index = [&](int i, int j) { return s.first + std::size_t(i * (n + 1) - i * (i - 1) / 2 + j); };   // row i starts after rows 0..i-1
+    for(int i = bi; i < bi + block && i <= n; ++i)
+      for(int j = 0; i + j <= n; ++j) {
+        const double u = double(i) / n, v = double(j) / n, w = 1 - u - v;
+        balls_[index(i, j)] = {{{w * a[0] + u * b[0] + v * c[0], w * a[1] + u * b[1] + v * c[1],
+                                 w * a[2] + u * b[2] + v * c[2]}}, 0, s.face, {{0, 0, 0}}};
       }
+    std::vector<Point> candidates;
+    for(int bj = 0; bi + bj <= n; bj += block) {
+      std::array<double, 3> centre{{0, 0, 0}};
+      int count = 0;
+      for(int i = bi; i < bi + block && i <= n; ++i)
+        for(int j = bj; j < bj + block && i + j <= n; ++j, ++count)
+          for(int k = 0; k < 3; ++k) centre[std::size_t(k)] += balls_[index(i, j)].c[std::size_t(k)];
+      for(double& x : centre) x /= count;
+      double radius = 0;
+      for(int i = bi; i < bi + block && i <= n; ++i)
+        for(int j = bj; j < bj + block && i + j <= n; ++j) radius = std::max(radius, distance(balls_[index(i, j)].c, centre));
+      Search nearest(tree, Point(centre[0], centre[1], centre[2]), 1);
+      const double reach = (2 * radius + std::sqrt((*nearest.begin()).second)) * (1 + 1e-9) + 1e-300;
+      candidates.clear();
+      tree.search(std::back_inserter(candidates), Sphere(Point(centre[0], centre[1], centre[2]), reach, 0.));
+      for(int i = bi; i < bi + block && i <= n; ++i)
+        for(int j = bj; j < bj + block && i + j <= n; ++j) set_radius(balls_[index(i, j)], candidates);
+    }
   }
 
   // r(x), the distance from the ball's centre to the nearest of `sites` (which holds its

@@ -223,17 +223,20 @@ public:
   /// User points on the boundary (exactly on a model face or edge; model vertices are
   /// sites anyway) become boundary sites; returns how many.
   /// (Walked along a Hilbert curve: the distance to the surface is queried only where
-  /// its bound from the last query allows the point on it.)
-  std::size_t user_boundary_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
+  /// its bound from the last query allows the point on it; `order`, if given, is
+  /// `hilbert_order(pts)`.)
+  std::size_t user_boundary_points(const std::vector<Vec>& pts, std::vector<Site>& out,
+                                   const std::vector<std::size_t>* order = nullptr) const
   {
     const std::size_t before = out.size();
-    const std::vector<std::size_t> order = hilbert_order(pts);
+    const std::vector<std::size_t> own = order ? std::vector<std::size_t>() : hilbert_order(pts);
+    const std::vector<std::size_t>& along = order ? *order : own;
     const double tolerance = 1e-9 * h_;
     collect_in_order(threads, blocks(pts), 1, [&](std::size_t b, std::vector<Site>& sites) {
       Vec last{{0, 0, 0}};
       double last_d = -1;
       for(std::size_t i = b * block; i < std::min(pts.size(), (b + 1) * block); ++i) {
-        const Vec& p = pts[order[i]];
+        const Vec& p = pts[along[i]];
         if(last_d >= 0 && last_d - norm(sub(p, last)) > tolerance) continue;
         const Surface_queries::Point_3 x(p[0], p[1], p[2]);
         last = p;
@@ -254,16 +257,18 @@ public:
 
   /// User points strictly inside (with user boundary points: no margin, the user
   /// answers for conformity).
-  void user_interior_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
+  void user_interior_points(const std::vector<Vec>& pts, std::vector<Site>& out,
+                            const std::vector<std::size_t>* order = nullptr) const
   {
     const double off_surface = std::nextafter(1e-9 * h_, 1.0);     // more than 1e-9 H from it
-    walk_points(pts, off_surface, [](const Vec&, double) { return true; }, out);
+    walk_points(pts, off_surface, [](const Vec&, double) { return true; }, out, order);
   }
 
   /// User points: kept if inside, `interior_margin` H from the surface and admitted.
-  void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out) const
+  void filter_user_points(const std::vector<Vec>& pts, std::vector<Site>& out,
+                          const std::vector<std::size_t>* order = nullptr) const
   {
-    walk_points(pts, interior_margin * h_, admit, out);
+    walk_points(pts, interior_margin * h_, admit, out, order);
   }
 
 private:
@@ -275,16 +280,18 @@ private:
   static std::size_t blocks(const std::vector<Vec>& pts) { return (pts.size() + block - 1) / block; }
 
   // The points inside, `margin` from the surface and admitted, walked along a Hilbert
-  // curve in blocks on the threads (the sites come in that order).
+  // curve (`order`, else found here) in blocks on the threads (the sites come in that order).
   template <class Admit>
-  void walk_points(const std::vector<Vec>& pts, double margin, const Admit& admitted, std::vector<Site>& out) const
+  void walk_points(const std::vector<Vec>& pts, double margin, const Admit& admitted, std::vector<Site>& out,
+                   const std::vector<std::size_t>* order) const
   {
-    const std::vector<std::size_t> order = hilbert_order(pts);
+    const std::vector<std::size_t> own = order ? std::vector<std::size_t>() : hilbert_order(pts);
+    const std::vector<std::size_t>& along = order ? *order : own;
     collect_in_order(threads, blocks(pts), 1, [&](std::size_t b, std::vector<Site>& sites) {
       Clearance_walk walk(q_, margin);
       double clearance;
       for(std::size_t i = b * block; i < std::min(pts.size(), (b + 1) * block); ++i) {
-        const Vec& p = pts[order[i]];
+        const Vec& p = pts[along[i]];
         if(walk.inside(p, clearance) && admitted(p, clearance)) sites.push_back({p, Site::INTERIOR, -1});
       }
     }, out);
