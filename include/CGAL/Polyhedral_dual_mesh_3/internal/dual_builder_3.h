@@ -17,6 +17,10 @@
 #include <CGAL/Polyhedral_dual_mesh_3/internal/sampling_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/voronoi_dual_base_3.h>
 
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Uncertain.h>
+#include <CGAL/constructions/kernel_ftC3.h>
+
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -407,10 +411,24 @@ private:
   }
 
   // Where a Delaunay cell's dual lies against the plane: its circumcentre's side, or
-  // for an infinite cell the side its ray goes to (0: parallel).
-  int side_of_dual(Cell_handle c, const typename EK::Plane_3& h) const
+  // for an infinite cell the side its ray goes to (0: parallel). Interval arithmetic
+  // first; where its sign is uncertain, exact constructions.
+  typedef std::array<Interval_nt_advanced, 4> Interval_plane;     // a, b, c, d
+
+  static Interval_plane interval_plane(const typename EK::Plane_3& h)
+  { return {{to_interval(h.a()), to_interval(h.b()), to_interval(h.c()), to_interval(h.d())}}; }
+
+  int side_of_dual(Cell_handle c, const typename EK::Plane_3& h, const Interval_plane& hi) const
   {
     const int inf = dt_.is_infinite(c) ? c->index(dt_.infinite_vertex()) : -1;
+    const Uncertain<Sign> filtered = interval_side_of_dual(c, inf, hi);
+    if(is_certain(filtered)) {
+      if(inf < 0) return int(get_certain(filtered));
+      const Vertex_handle a = c->vertex((inf + 1) & 3), b = c->vertex((inf + 2) & 3), d = c->vertex((inf + 3) & 3);
+      const Cell_handle in = c->neighbor(inf);
+      const Vertex_handle q = in->vertex(in->index(c));
+      return -int(CGAL::orientation(a->point(), b->point(), d->point(), q->point())) * int(get_certain(filtered));
+    }
     if(inf < 0) {
       const EPoint cc = EK().construct_circumcenter_3_object()(this->epoint(c->vertex(0)->info()), this->epoint(c->vertex(1)->info()),
                                                               this->epoint(c->vertex(2)->info()), this->epoint(c->vertex(3)->info()));
@@ -425,6 +443,30 @@ private:
     return -o * int(CGAL::sign(n * h.orthogonal_vector()));
   }
 
+  // `side_of_dual()` in intervals (the plane's and the sites' coordinates as
+  // intervals): a sign, or an uncertain one; for an infinite cell the side of its
+  // hull facet's normal, to be turned by the facet's orientation.
+  Uncertain<Sign> interval_side_of_dual(Cell_handle c, int inf, const Interval_plane& h) const
+  {
+    typedef Interval_nt_advanced I;
+    Protect_FPU_rounding<true> rounding;
+    const I &a = h[0], &b = h[1], &cc = h[2];
+    auto coordinates = [&](int i) {
+      const auto& p = c->vertex(i)->point();
+      return std::array<I, 3>{{I(p.x()), I(p.y()), I(p.z())}};
+    };
+    if(inf < 0) {
+      const std::array<I, 3> p = coordinates(0), q = coordinates(1), r = coordinates(2), t = coordinates(3);
+      I x, y, z;
+      circumcenterC3(p[0], p[1], p[2], q[0], q[1], q[2], r[0], r[1], r[2], t[0], t[1], t[2], x, y, z);
+      return CGAL::sign(a * x + b * y + cc * z + h[3]);
+    }
+    // the ray's direction against the plane's normal: the sign of the hull facet's normal on it
+    const std::array<I, 3> A = coordinates((inf + 1) & 3), B = coordinates((inf + 2) & 3), D = coordinates((inf + 3) & 3);
+    const I u0 = B[0] - A[0], u1 = B[1] - A[1], u2 = B[2] - A[2], v0 = D[0] - A[0], v1 = D[1] - A[1], v2 = D[2] - A[2];
+    return CGAL::sign((u1 * v2 - u2 * v1) * a + (u2 * v0 - u0 * v2) * b + (u0 * v1 - u1 * v0) * cc);
+  }
+
   bool build_face_site_cell(std::size_t s, const Star& st, Site_out& out) const
   {
     const Constraint<EK>& h = pieces_[s][0][0];
@@ -432,8 +474,9 @@ private:
     const std::size_t c1 = cell_id(s, 0);
     thread_local std::vector<signed char> side;     // of st.cells, by position (sorted by index)
     side.resize(st.cells.size());
+    const Interval_plane hi = interval_plane(h.plane);
     for(std::size_t i = 0; i < st.cells.size(); ++i) {
-      side[i] = static_cast<signed char>(side_of_dual(st.cells[i], h.plane));
+      side[i] = static_cast<signed char>(side_of_dual(st.cells[i], h.plane, hi));
       if(side[i] <= 0 && dt_.is_infinite(st.cells[i])) return false;     // unbounded: the polytope says so
     }
     auto side_of = [&](Cell_handle c) {
@@ -454,11 +497,12 @@ private:
     thread_local std::vector<std::pair<int, bool> > poly;   // vertex, on the plane
     crossings.clear();
     cap.clear();
+    const EPoint site = this->epoint(s);
     auto crossing = [&](Vertex_handle w, Vertex_handle x) {
       const std::pair<std::size_t, std::size_t> k = std::minmax(w->info(), x->info());
       for(const auto& c : crossings) if(c.first == k) return c.second;
-      const typename EK::Plane_3 bw = EK().construct_bisector_3_object()(this->epoint(w->info()), this->epoint(s));
-      const typename EK::Plane_3 bx = EK().construct_bisector_3_object()(this->epoint(x->info()), this->epoint(s));
+      const typename EK::Plane_3 bw = EK().construct_bisector_3_object()(this->epoint(w->info()), site);
+      const typename EK::Plane_3 bx = EK().construct_bisector_3_object()(this->epoint(x->info()), site);
       const auto r = CGAL::intersection(h.plane, bw, bx);
       const EPoint* p = r ? boost::get<EPoint>(&*r) : nullptr;
       if(p == nullptr) return -1;
