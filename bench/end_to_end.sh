@@ -2,7 +2,9 @@
 # What a user waits for: the whole polydual_mesh command, timed from outside (wall clock
 # and peak RSS of the process, /usr/bin/time), beside the tool's own time line, against
 #   - CGAL's Delaunay_triangulation_3 of the same sites, same run (bench_delaunay:
-#     sequential, and the parallel triangulation on 2 threads for reference), and
+#     sequential, and the parallel triangulation on 2 threads for reference; run once as
+#     it is and once with glibc's malloc on transparent huge pages, as the tool runs
+#     itself, GLIBC_TUNABLES=glibc.malloc.hugetlb=1: the ratio is given against both), and
 #   - OpenFOAM's own pipeline from the same box STL (tetgen -pq1.4a V, tetgenToFoam,
 #     polyDualMesh 60), up to FOAM_MAX cells.
 # Models: the box at about CELLS cells (planar pipeline), and the box with RANDOM_POINTS random
@@ -47,7 +49,7 @@ phases() { tr '\r' '\n' < "$1" | sed -n 's/^time: //p' | sed 's/ s,\? */ /g; s/\
 field() { sed -n "s/.*\b$1=\([^ ]*\).*/\1/p" <<< "$2"; }
 
 tsv="$out/end_to_end.tsv"
-echo -e "case\tthreads\tcells\twall_s\tpeak_MB\tdelaunay_seq_s\tdelaunay_par2_s\tdelaunay_peak_MB\tratio\tus_per_cell\tKB_per_cell\tphases" > "$tsv"
+echo -e "case\tthreads\tcells\twall_s\tpeak_MB\tdelaunay_seq_s\tdelaunay_par2_s\tdelaunay_peak_MB\tratio\tus_per_cell\tKB_per_cell\tphases\tdelaunay_seq_huge_s\tratio_huge" > "$tsv"
 
 run_tool() {  # NAME THREADS ARGS...
   local name="$1" t="$2"; shift 2
@@ -60,9 +62,11 @@ run_tool() {  # NAME THREADS ARGS...
   local seq par
   seq=$(sed -n 's/.* sequential \([0-9.e-]*\).*/\1/p' "$d.delaunay.log")
   par=$(sed -n 's/.* parallel 2 \([0-9.e-]*\).*/\1/p' "$d.delaunay.log")
+  timed "$d.delaunay-huge" env GLIBC_TUNABLES=glibc.malloc.hugetlb=1 "$build/bin/bench_delaunay" "$d.xyz" 1 > /dev/null
+  local huge; huge=$(sed -n 's/.* sequential \([0-9.e-]*\).*/\1/p' "$d.delaunay-huge.log")
   local ph; ph=$(phases "$d.log" | tr ' ' ',')
-  awk -v n="$name" -v t="$t" -v c="$cells" -v w="$wall" -v p="$peak" -v s="$seq" -v q="${par:-nan}" -v dm="${dl#* }" -v ph="$ph" 'BEGIN {
-    printf "%s\t%s\t%d\t%.2f\t%d\t%.2f\t%s\t%d\t%.2f\t%.1f\t%.2f\t%s\n", n, t, c, w, p, s, q, dm, w / s, 1e6 * w / c, 1024 * p / c, ph }' >> "$tsv"
+  awk -v n="$name" -v t="$t" -v c="$cells" -v w="$wall" -v p="$peak" -v s="$seq" -v q="${par:-nan}" -v dm="${dl#* }" -v ph="$ph" -v hs="$huge" 'BEGIN {
+    printf "%s\t%s\t%d\t%.2f\t%d\t%.2f\t%s\t%d\t%.2f\t%.1f\t%.2f\t%s\t%.2f\t%.2f\n", n, t, c, w, p, s, q, dm, w / s, 1e6 * w / c, 1024 * p / c, ph, hs, w / hs }' >> "$tsv"
   rm -rf "$d" "$d.xyz"
 }
 
@@ -86,7 +90,7 @@ run_foam() {  # CELLS: tetgen -pq1.4a V on the STL, tetgenToFoam, polyDualMesh 6
   awk -v n="foam" -v c="$cells" -v a="$a" -v b="$b" -v cc="$c" 'BEGIN {
     split(a, x, " "); split(b, y, " "); split(cc, z, " ");
     w = x[1] + y[1] + z[1]; p = x[2]; if (y[2] > p) p = y[2]; if (z[2] > p) p = z[2];
-    printf "%s\t1\t%d\t%.2f\t%d\tnan\tnan\t0\tnan\t%.1f\t%.2f\ttetgen=%s,tetgenToFoam=%s,polyDualMesh=%s\n", n, c, w, p, 1e6 * w / c, 1024 * p / c, x[1], y[1], z[1] }' >> "$tsv"
+    printf "%s\t1\t%d\t%.2f\t%d\tnan\tnan\t0\tnan\t%.1f\t%.2f\ttetgen=%s,tetgenToFoam=%s,polyDualMesh=%s\tnan\tnan\n", n, c, w, p, 1e6 * w / c, 1024 * p / c, x[1], y[1], z[1] }' >> "$tsv"
   rm -rf "$d"
 }
 
@@ -106,11 +110,11 @@ fi
 
 table="$out/end_to_end.md"
 {
-  echo "Box (planar pipeline) and $RANDOM_POINTS random points in it; $(nproc) cores; whole command (wall, peak RSS) against CGAL's sequential Delaunay of the same sites in the same run (ratio = wall / Delaunay). OpenFOAM: tetgen -pq1.4 + tetgenToFoam + polyDualMesh 60 (one thread, times summed, peak = the largest)."
+  echo "Box (planar pipeline) and $RANDOM_POINTS random points in it; $(nproc) cores; whole command (wall, peak RSS) against CGAL's sequential Delaunay of the same sites in the same run (ratio = wall / Delaunay; huge: the Delaunay with glibc's malloc on transparent huge pages, as the tool runs). OpenFOAM: tetgen -pq1.4 + tetgenToFoam + polyDualMesh 60 (one thread, times summed, peak = the largest)."
   echo
-  echo "| case | threads | cells | wall s | peak MB | CGAL Delaunay s (seq / 2 threads) | ratio | us per cell | KB per cell | phases (s) |"
+  echo "| case | threads | cells | wall s | peak MB | CGAL Delaunay s (seq / seq huge / 2 threads) | ratio (/ huge) | us per cell | KB per cell | phases (s) |"
   echo "|---|---|---|---|---|---|---|---|---|---|"
-  tail -n +2 "$tsv" | awk -F'\t' '{ printf "| %s | %s | %s | %s | %s | %s / %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $9, $10, $11, $12 }'
+  tail -n +2 "$tsv" | awk -F'\t' '{ printf "| %s | %s | %s | %s | %s | %s / %s / %s | %s (%s) | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $13, $7, $9, $14, $10, $11, $12 }'
   echo
   /usr/bin/python3 - "$tsv" <<'EOF'
 import csv, sys

@@ -26,6 +26,9 @@
 #include <iostream>
 #include <sstream>
 #include <csignal>
+#if defined(__linux__)
+#include <unistd.h>
+#endif
 #include <new>
 #include <string>
 #include <vector>
@@ -793,10 +796,33 @@ int run(int argc, char** argv)
 
 } // namespace
 
+// glibc's malloc backs its heap with transparent huge pages only if told so before the
+// process starts (the tunable glibc.malloc.hugetlb=1). Where the kernel gives huge pages
+// on request (THP "madvise"), this takes a tenth off a large run: the box at a million
+// cells has 60% fewer page faults (518,000 to 201,000). So the tool starts itself once more
+// with it, unless GLIBC_TUNABLES already names it (glibc.malloc.hugetlb=0 keeps it off).
+// Where the restart cannot be done, the tool runs as it is.
+static void restart_with_huge_pages(char** argv)
+{
+#if defined(__linux__) && defined(__GLIBC__)
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  const std::string given = tunables ? tunables : "";
+  if(given.find("glibc.malloc.hugetlb") != std::string::npos) return;
+  const std::string wanted = (given.empty() ? "" : given + ":") + "glibc.malloc.hugetlb=1";
+  if(setenv("GLIBC_TUNABLES", wanted.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  if(tunables) setenv("GLIBC_TUNABLES", given.c_str(), 1);     // not restarted: as it was
+  else unsetenv("GLIBC_TUNABLES");
+#else
+  (void)argv;
+#endif
+}
+
 // What escapes run() (memory exhausted, an error no step expected) still ends with a
 // message and the exit status of a failed meshing; the output is written last, by rename.
 int main(int argc, char** argv)
 {
+  restart_with_huge_pages(argv);
 #ifdef SIGXFSZ
   std::signal(SIGXFSZ, SIG_IGN);     // over a file-size limit, a write fails with a message instead
 #endif
