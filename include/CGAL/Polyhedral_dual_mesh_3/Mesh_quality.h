@@ -402,6 +402,22 @@ inline void check_faces(const Polyhedral_mesh_3& mesh, const Mesh_geometry& g, M
 
 inline bool fail(std::string& problem, const std::string& what) { problem = what; return false; }
 
+// Whether a point is twice in `face`: pair by pair for a small face (no copy), else
+// sorted in `scratch`.
+inline bool has_repeated_point(const std::vector<std::size_t>& face, std::vector<std::size_t>& scratch)
+{
+  const std::size_t n = face.size();
+  if(n <= 16) {
+    for(std::size_t i = 1; i < n; ++i)
+      for(std::size_t j = 0; j < i; ++j)
+        if(face[i] == face[j]) return true;
+    return false;
+  }
+  scratch.assign(face.begin(), face.end());
+  std::sort(scratch.begin(), scratch.end());
+  return std::adjacent_find(scratch.begin(), scratch.end()) != scratch.end();
+}
+
 // Whether face f has a point out of range, a repeated point or fewer than 3 points,
 // or an owner or neighbour out of range or out of order; the problem if so.
 inline bool face_is_valid(const Polyhedral_mesh_3& mesh, std::size_t f, std::vector<std::size_t>& sorted,
@@ -414,10 +430,7 @@ inline bool face_is_valid(const Polyhedral_mesh_3& mesh, std::size_t f, std::vec
   const std::vector<std::size_t>& face = mesh.faces[f];
   for(std::size_t id : face)
     if(id >= mesh.points.size()) return bad("point index out of range");
-  sorted.assign(face.begin(), face.end());
-  std::sort(sorted.begin(), sorted.end());
-  if(sorted.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-    return bad("fewer than 3 distinct points or a repeated point");
+  if(face.size() < 3 || has_repeated_point(face, sorted)) return bad("fewer than 3 distinct points or a repeated point");
   if(mesh.owner[f] >= mesh.number_of_cells) return bad("owner out of range");
   if(f < mesh.neighbour.size())
   {
