@@ -800,11 +800,16 @@ int run(int argc, char** argv)
 // process starts (the tunable glibc.malloc.hugetlb=1). Where the kernel gives huge pages
 // on request (THP "madvise"), this takes a tenth off a large run: the box at a million
 // cells has 60% fewer page faults (518,000 to 201,000). So the tool starts itself once more
-// with it, unless GLIBC_TUNABLES already names it (glibc.malloc.hugetlb=0 keeps it off).
-// Where the restart cannot be done, the tool runs as it is.
+// with it, unless GLIBC_TUNABLES already names it (glibc.malloc.hugetlb=0 keeps it off)
+// or something is preloaded (valgrind, a sanitizer's runtime, another malloc: the restart
+// would leave valgrind behind, or not matter). Where the restart cannot be done, the tool
+// runs as it is. (A profiler that follows the restart may lose the binary's symbols: set
+// GLIBC_TUNABLES yourself when profiling.)
 static void restart_with_huge_pages(char** argv)
 {
 #if defined(__linux__) && defined(__GLIBC__)
+  if(const char* preload = std::getenv("LD_PRELOAD"))
+    if(*preload != '\0') return;
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   const std::string given = tunables ? tunables : "";
   if(given.find("glibc.malloc.hugetlb") != std::string::npos) return;
