@@ -422,14 +422,8 @@ private:
   {
     const int inf = dt_.is_infinite(c) ? c->index(dt_.infinite_vertex()) : -1;
     const Uncertain<Sign> filtered = interval_side_of_dual(c, inf, hi);
-    if(is_certain(filtered)) {
-      if(inf < 0) return int(get_certain(filtered));
-      const Vertex_handle a = c->vertex((inf + 1) & 3), b = c->vertex((inf + 2) & 3), d = c->vertex((inf + 3) & 3);
-      const Cell_handle in = c->neighbor(inf);
-      const Vertex_handle q = in->vertex(in->index(c));
-      return -int(CGAL::orientation(a->point(), b->point(), d->point(), q->point())) * int(get_certain(filtered));
-    }
     if(inf < 0) {
+      if(is_certain(filtered)) return int(get_certain(filtered));
       const EPoint cc = EK().construct_circumcenter_3_object()(this->epoint(c->vertex(0)->info()), this->epoint(c->vertex(1)->info()),
                                                               this->epoint(c->vertex(2)->info()), this->epoint(c->vertex(3)->info()));
       return int(h.oriented_side(cc));
@@ -438,6 +432,7 @@ private:
     const Cell_handle in = c->neighbor(inf);
     const Vertex_handle q = in->vertex(in->index(c));
     const int o = int(CGAL::orientation(a->point(), b->point(), d->point(), q->point()));     // q inside the hull
+    if(is_certain(filtered)) return -o * int(get_certain(filtered));
     const EPoint pa = this->epoint(a->info()), pb = this->epoint(b->info()), pd = this->epoint(d->info());
     const auto n = CGAL::cross_product(pb - pa, pd - pa);
     return -o * int(CGAL::sign(n * h.orthogonal_vector()));

@@ -229,8 +229,8 @@ public:
                                    const std::vector<std::size_t>* order = nullptr) const
   {
     const std::size_t before = out.size();
-    const std::vector<std::size_t> own = order ? std::vector<std::size_t>() : hilbert_order(pts);
-    const std::vector<std::size_t>& along = order ? *order : own;
+    std::vector<std::size_t> own;
+    const std::vector<std::size_t>& along = along_curve(pts, order, own);
     const double tolerance = 1e-9 * h_;
     collect_in_order(threads, blocks(pts), 1, [&](std::size_t b, std::vector<Site>& sites) {
       Vec last{{0, 0, 0}};
@@ -279,14 +279,23 @@ private:
 
   static std::size_t blocks(const std::vector<Vec>& pts) { return (pts.size() + block - 1) / block; }
 
+  // `order` (the points' Hilbert order) if given, else that order found into `own`.
+  static const std::vector<std::size_t>& along_curve(const std::vector<Vec>& pts, const std::vector<std::size_t>* order,
+                                                     std::vector<std::size_t>& own)
+  {
+    if(order != nullptr) return *order;
+    own = hilbert_order(pts);
+    return own;
+  }
+
   // The points inside, `margin` from the surface and admitted, walked along a Hilbert
   // curve (`order`, else found here) in blocks on the threads (the sites come in that order).
   template <class Admit>
   void walk_points(const std::vector<Vec>& pts, double margin, const Admit& admitted, std::vector<Site>& out,
                    const std::vector<std::size_t>* order) const
   {
-    const std::vector<std::size_t> own = order ? std::vector<std::size_t>() : hilbert_order(pts);
-    const std::vector<std::size_t>& along = order ? *order : own;
+    std::vector<std::size_t> own;
+    const std::vector<std::size_t>& along = along_curve(pts, order, own);
     collect_in_order(threads, blocks(pts), 1, [&](std::size_t b, std::vector<Site>& sites) {
       Clearance_walk walk(q_, margin);
       double clearance;
