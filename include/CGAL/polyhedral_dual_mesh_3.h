@@ -485,9 +485,9 @@ inline std::vector<std::string> region_names(const Triangle_surface_3& s, const 
   std::vector<std::string> names;
   for(int r = 0; r < bg.number_of_regions; ++r) names.push_back("region" + std::to_string(r));
   for(const auto& seed : s.region_seeds) {
-    const int t = bg.locate(seed.point);
-    if(t < 0) throw std::invalid_argument("the seed of region " + seed.name + " lies outside the model");
-    names[std::size_t(bg.region[std::size_t(t)])] = seed.name;
+    const int region = bg.region_of(seed.point);
+    if(region < 0) throw std::invalid_argument("the seed of region " + seed.name + " lies outside the model");
+    names[std::size_t(region)] = seed.name;
   }
   return names;
 }
@@ -503,10 +503,11 @@ struct Curved_model
 
   // `thin_walls`: the spacing also follows the thickness of the solid and of its gaps,
   // down to H/16 (the crust's balls of two sides must not meet); else only the curvature.
-  Curved_model(const Triangle_surface_3& s, const Options& options, double h, bool thin_walls)
+  // `tetrahedra`: the background's tets are needed (else a single solid goes without).
+  Curved_model(const Triangle_surface_3& s, const Options& options, double h, bool thin_walls, bool tetrahedra)
     : bg(s), features(s, bg, options.feature_angle)
   {
-    bg.build();
+    bg.build(tetrahedra, h);
     features.build();
     const double h_min = options.min_size > 0 ? options.min_size : h / 2;
     const double h_thin = !thin_walls ? 0 : options.min_size > 0 ? h_min : h / 16;
@@ -546,7 +547,7 @@ Polyhedral_mesh_3 general_pipeline(const Triangle_surface_3& surface, const Opti
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
   r.general_pipeline = true;
   progress("tetgen", 0);
-  const Curved_model model(surface, options, h, false);
+  const Curved_model model(surface, options, h, false, true);
   const Background_mesh_3& bg = model.bg;
   const Surface_features_3& features = model.features;
   const Sizing_field_3& sizing = *model.sizing;
@@ -643,7 +644,7 @@ Polyhedral_mesh_3 crust_pipeline(const Triangle_surface_3& surface, const Option
   auto progress = options.progress ? options.progress : [](const std::string&, double) {};
   r.general_pipeline = true;
   progress("tetgen", 0);
-  const Curved_model model(surface, options, h, true);
+  const Curved_model model(surface, options, h, true, false);
   const Background_mesh_3& bg = model.bg;
   const Surface_features_3& features = model.features;
   const Sizing_field_3& sizing = *model.sizing;

@@ -1398,6 +1398,69 @@ int main(int argc, char** argv)
     return "vertices " + str(lo) + " to " + str(hi) + ", beside the wall " + str(side) + ", on the axis " + str(axis);
   });
 
+  // A single solid's region without tets (Solid_shell_3): the same answer as TetGen's
+  // tetrahedralization for every point, on it, near it and far from it, at several grid
+  // spacings; surfaces that bound more than one solid, or a cavity, are not taken.
+  run_case("solid shell: inside exactly where TetGen's tets are, single solids only", [&]() {
+    std::vector<std::pair<std::string, PDM::Triangle_surface_3> > solids = {
+      {"L of voxels", voxel_solid({{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}, 0.25)},
+      {"cylinder", prism([] { std::vector<std::array<double, 2> > c;
+                              for(int k = 0; k < 40; ++k) c.push_back({{std::cos(k * 0.15707963267948966), std::sin(k * 0.15707963267948966)}});
+                              return c; }(), 0, 2)}};
+    for(const std::string f : {"mergedPipes/mergedPipes.stl", "external/fandisk.off"})
+      if(have_geometry && fs::exists(geometry + "/" + f)) {
+        PDM::Triangle_surface_3 s;
+        std::string error;
+        PDM3_CHECK_MSG(PDM::IO::read_triangle_surface(geometry + "/" + f, s, error), error);
+        solids.emplace_back(f, s);
+      }
+    std::size_t points = 0, inside = 0;
+    for(const auto& solid : solids) {
+      const PDM::Triangle_surface_3& s = solid.second;
+      PDM::internal::Background_mesh_3 bg(s);
+      bg.build();
+      CGAL::Bbox_3 box;
+      for(const Vec& p : s.points) box += CGAL::Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+      std::vector<Vec> probes = s.points;      // on the surface: inside the closed solid
+      for(const auto& t : s.triangles) {
+        const Vec &a = s.points[t[0]], &b = s.points[t[1]], &c = s.points[t[2]];
+        Vec m, g;
+        for(int k = 0; k < 3; ++k) { m[k] = (a[k] + b[k]) / 2; g[k] = (a[k] + b[k] + c[k]) / 3; }
+        probes.push_back(m);
+        probes.push_back(g);
+      }
+      const double side = std::max({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
+      for(int i = -2; i <= 42; ++i) for(int j = -2; j <= 42; ++j) for(int k = -2; k <= 42; ++k)   // on the grid planes too
+        probes.push_back({{box.xmin() + i * side / 40, box.ymin() + j * side / 40, box.zmin() + k * side / 40}});
+      for(double spacing : {side / 50, side / 7, 0.0}) {
+        const auto shell = PDM::internal::Solid_shell_3::of(s, spacing);
+        PDM3_CHECK_MSG(shell != nullptr, solid.first + " not taken for one solid");
+        PDM3_CHECK_MSG(shell->boxes_on_surface() > 0 && shell->boxes_on_surface() < shell->boxes(), solid.first + " grid");
+        for(const Vec& p : probes) {
+          const bool in = bg.locate(p) >= 0;
+          PDM3_CHECK_MSG(shell->contains(p) == in, solid.first + ": point (" + str(p[0]) + ", " + str(p[1]) + ", " + str(p[2])
+                                                     + ") is " + (in ? "in" : "out") + " for TetGen, not for the shell");
+          inside += in;
+        }
+        points += probes.size();
+      }
+    }
+    // not one solid: a cavity (two shells), an inward shell, a named region, two regions
+    PDM::Triangle_surface_3 inward = solids[0].second, seeded = solids[0].second;
+    for(auto& t : inward.triangles) std::swap(t[1], t[2]);
+    seeded.region_seeds.push_back({"fluid", {{0.1, 0.1, 0.1}}});
+    PDM3_CHECK(!PDM::internal::Solid_shell_3::of(box_with_ball_cavity(2, 0.5, 1), 0.1));
+    PDM3_CHECK(!PDM::internal::Solid_shell_3::of(inward, 0.1));
+    PDM3_CHECK(!PDM::internal::Solid_shell_3::of(seeded, 0.1));
+    if(have_geometry && fs::exists(geometry + "/mergedChecks/mergedChecks.stl")) {
+      PDM::Triangle_surface_3 checks;
+      std::string error;
+      PDM3_CHECK_MSG(PDM::IO::read_triangle_surface(geometry + "/mergedChecks/mergedChecks.stl", checks, error), error);
+      PDM3_CHECK(!PDM::internal::Solid_shell_3::of(checks, 0.1));
+    }
+    return std::to_string(points) + " points on " + std::to_string(solids.size()) + " solids, " + std::to_string(inside) + " inside";
+  });
+
   // A plate 2 x 2 x 0.1 at H = 0.5: the spacing follows its thickness (0.4 of it), and the
   // crust's cells of the two faces do not meet: the volume is the plate's.
   run_case("thin plate at H = 5 thicknesses (spacing by thickness, crust pipeline)", [&]() {

@@ -15,6 +15,7 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <CGAL/Polyhedral_dual_mesh_3/internal/solid_shell_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/tetgen_surface_3.h>
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -36,6 +38,11 @@ namespace internal {
 /// restricted Voronoi cell is the union of (Voronoi cell ∩ tetrahedron). Tets
 /// are grouped into regions (components not separated by input triangles); components
 /// that every triangle around them faces into are cavities, and their tets are removed.
+///
+/// Where only the regions are asked for (`build(false, spacing)`) and the surface bounds
+/// one solid (`Solid_shell_3`), there are no tets: one region, points located by the
+/// shell. TetGen's time grows faster than the triangles there (a sphere of 10^6
+/// triangles: over a minute); the shell's does not.
 class Background_mesh_3
 {
 public:
@@ -53,8 +60,16 @@ public:
 
   explicit Background_mesh_3(const Triangle_surface_3& s) : surface_(s) {}
 
-  void build()
+  /// With `tetrahedra` false, a surface that bounds one solid gets no tets (see above);
+  /// `spacing` is about the distance between the points that will be located.
+  void build(bool tetrahedra = true, double spacing = 0)
   {
+    if(!tetrahedra && (shell_ = Solid_shell_3::of(surface_, spacing))) {
+      number_of_regions = 1;
+      triangle_regions.assign(surface_.triangles.size(), {{0, -1}});   // outward: the solid on the negative side
+      for(const Vec& p : surface_.points) box_ += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+      return;
+    }
     tetrahedralize_surface();
     classify_facets();
     flood_regions();
@@ -97,9 +112,10 @@ public:
 
   /// The tet containing p (closed), -1 if p is outside every region (exact orientation
   /// tests): the first, in tet order, of those of p's grid cell. Read only: threads
-  /// may call it at once.
+  /// may call it at once. Only where there are tets.
   int locate(const Vec& p) const
   {
+    CGAL_precondition(!shell_);
     const IK::Point_3 q(p[0], p[1], p[2]);
     const Bbox_3 b(p[0], p[1], p[2], p[0], p[1], p[2]);
     for(int t : grid_[std::size_t((cell(p[0], 0) * n_[1] + cell(p[1], 1)) * n_[2] + cell(p[2], 2))])
@@ -116,6 +132,17 @@ public:
     }
     return true;
   }
+
+  /// The region of the closed regions that contains p, -1 if none (exact). Read only.
+  int region_of(const Vec& p) const
+  {
+    if(shell_) return shell_->contains(p) ? 0 : -1;
+    const int t = locate(p);
+    return t < 0 ? -1 : region[std::size_t(t)];
+  }
+
+  /// Whether the regions were found without tets (one solid).
+  bool without_tetrahedra() const { return shell_ != nullptr; }
 
   /// One id per facet, the same from both of its tets.
   std::int64_t canonical_facet(int t, int k) const
@@ -134,6 +161,7 @@ public:
 
 private:
   const Triangle_surface_3& surface_;
+  std::unique_ptr<Solid_shell_3> shell_;
   Bbox_3 box_;
   long n_[3] = {1, 1, 1};
   double cell_size_ = 1;

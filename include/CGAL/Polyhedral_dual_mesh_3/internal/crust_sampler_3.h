@@ -243,11 +243,7 @@ private:
 
   IK::Point_3 P(std::size_t v) const { return IK::Point_3(s_.points[v][0], s_.points[v][1], s_.points[v][2]); }
 
-  int region_at(const Vec& p) const
-  {
-    const int t = bg_.locate(p);
-    return t < 0 ? -1 : bg_.region[std::size_t(t)];
-  }
+  int region_at(const Vec& p) const { return bg_.region_of(p); }
 
   double feature_distance(const Vec& p) const
   {

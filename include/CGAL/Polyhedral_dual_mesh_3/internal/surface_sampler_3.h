@@ -194,7 +194,7 @@ private:
     const double d = std::sqrt(CGAL::squared_distance(x, q));
     if(d < interior_margin * size_(p)) return;
     if(d < protection_factor * nearest_boundary_site({{q.x(), q.y(), q.z()}}) || protected_point(p)) return;
-    if(bg_.locate(p) < 0) return;
+    if(bg_.region_of(p) < 0) return;
     out.push_back({p, Site::INTERIOR, -1});
   }
 
