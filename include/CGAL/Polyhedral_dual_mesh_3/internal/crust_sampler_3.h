@@ -130,6 +130,7 @@ public:
       if(is_near.size() < balls_.size()) is_near.assign(balls_.size(), 0);
       const int *first = nb.begin(i), *last = nb.end(i);
       for(const int* j = first; j != last; ++j) is_near[std::size_t(*j)] = 1;
+      std::ptrdiff_t hint = 0;
       for(const int* a = std::upper_bound(first, last, int(i)); a != last; ++a)
         for(const int* b = std::upper_bound(nb.begin(std::size_t(*a)), nb.end(std::size_t(*a)), *a);
             b != nb.end(std::size_t(*a)); ++b) {
@@ -138,7 +139,7 @@ public:
           if(!sphere_triple(balls_[i], balls_[std::size_t(*a)], balls_[std::size_t(*b)], p)) continue;
           const std::array<int, 3> on{{int(i), *a, *b}};
           for(const Vec& q : p)
-            if(!covered(q, on, first, last)) out.push_back({q, on});
+            if(!covered(q, on, first, last, hint)) out.push_back({q, on});
         }
       for(const int* j = first; j != last; ++j) is_near[std::size_t(*j)] = 0;
     }, corners);
@@ -271,14 +272,20 @@ private:
 
   // Is q strictly inside a ball other than the three it lies on (up to rounding)?
   // `[first, last)`: the balls that may cover it (those overlapping one of the three).
-  bool covered(const Vec& q, const std::array<int, 3>& on, const int* first, const int* last) const
+  // Whether a ball of [first, last), other than those q is on, has q inside. Where balls
+  // overlap heavily most corners are, and by the ball that covered the corner before:
+  // `hint`, its position in the range, is tried first and updated.
+  bool covered(const Vec& q, const std::array<int, 3>& on, const int* first, const int* last, std::ptrdiff_t& hint) const
   {
-    for(; first != last; ++first) {
-      const int m = *first;
-      if(m == on[0] || m == on[1] || m == on[2]) continue;
+    auto inside = [&](const int* it) {
+      const int m = *it;
+      if(m == on[0] || m == on[1] || m == on[2]) return false;
       const Crust_ball& b = balls_[std::size_t(m)];
-      if(squared_distance_between(q, b.c) < b.r * b.r * (1 - 1e-10)) return true;
-    }
+      return squared_distance_between(q, b.c) < b.r * b.r * (1 - 1e-10);
+    };
+    if(hint < last - first && inside(first + hint)) return true;
+    for(const int* it = first; it != last; ++it)
+      if(inside(it)) { hint = it - first; return true; }
     return false;
   }
 
