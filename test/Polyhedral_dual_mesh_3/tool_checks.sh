@@ -25,6 +25,7 @@
 #     tetrahedra), --concave insert (strips, healed; refused with another pipeline and for
 #     tetrahedra), --min-size and --feature-angle each change what
 #     they should; exit codes 1 (bad input), 2 (bad usage), 3 (meshing failed) told apart.
+#   * a UV sphere of 998,000 triangles (scripts/uv_sphere.py): a right mesh, Mesh OK.
 # The OpenFOAM parts print SKIP when checkMesh is not on PATH (FAIL with CI=true).
 # Prints "N passed, M failed" last; exits non-zero if any check failed.
 # Set KEEP=1 to keep the temporary directory.
@@ -434,6 +435,23 @@ if [ -n "$a" ] && [ -n "$b" ] && [ "$b" -gt "$a" ]; then
 else
     fail "--feature-angle: 30 degrees '$a' model edges, 5 degrees '$b'"; show "$tmp/angle5.log"
 fi
+
+# a surface of a million triangles (a UV sphere, all its vertices cospherical), one solid:
+# meshed without TetGen's tetrahedralization of it, a right mesh of the sphere's volume
+big="$tmp/sphere1m.stl"
+python3 "$(dirname "$0")/../../scripts/uv_sphere.py" 1000 500 "$big" >/dev/null
+run sphere1m "$big" -o "$tmp/sphere1m" --threads 2 --binary
+err="$(summary sphere1m volumeError)"; concave="$(summary sphere1m concaveCells)"
+if [ $rc -ne 0 ] || [ -z "$err" ] || ! awk -v e="$err" 'BEGIN { exit !(e < 2e-3) }' || [ "$concave" != 0 ]; then
+    fail "a sphere of 998,000 triangles: exit $rc, volume error '$err', concave cells '$concave'"; show "$tmp/sphere1m.log"
+elif [ $have_foam = 0 ]; then
+    skip "a sphere of 998,000 triangles: checkMesh not on PATH"
+elif "$SHARED/tools/foam-check.sh" --quick "$tmp/sphere1m" >"$tmp/sphere1m.check" 2>&1 && grep -q 'Mesh OK' "$tmp/sphere1m.check"; then
+    pass "a sphere of 998,000 triangles: $(summary sphere1m cells) cells, volume error $err, Mesh OK"
+else
+    fail "a sphere of 998,000 triangles: checkMesh"; show "$tmp/sphere1m.check"
+fi
+rm -f "$big"
 
 # exit codes: 2 bad usage, 1 bad input, 3 meshing failed; nothing left behind
 run usage "$SHARED/geometry/box/box.stl" -o "$tmp/usage" --no-such-option
