@@ -47,5 +47,6 @@ for kind in smooth noisy; do
     done
   done
 done
-echo "tetgen_s / shell_s: finding the regions (and locating the points) with TetGen's tetrahedralization, against"
-echo "the grid of boxes; wall_s and peak_MB: the whole command on $THREADS threads."
+echo "tetgen_s, shell_s: finding the regions with TetGen's tetrahedralization of the surface, and with the grid"
+echo "of boxes (agree: both then put the same 10^6 lattice points inside); wall_s and peak_MB: the whole"
+echo "command on $THREADS threads."

@@ -173,7 +173,7 @@ private:
   static constexpr int block = 8;     // samples' blocks of block x block, one range search each
 
   static double distance(const std::array<double, 3>& p, const std::array<double, 3>& q)
-  { return std::sqrt((p[0]-q[0])*(p[0]-q[0]) + (p[1]-q[1])*(p[1]-q[1]) + (p[2]-q[2])*(p[2]-q[2])); }
+  { return std::sqrt(squared_distance_between(p, q)); }
 
   int divisions(std::size_t t) const
   {
