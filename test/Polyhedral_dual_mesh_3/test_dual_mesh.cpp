@@ -1400,10 +1400,11 @@ int main(int argc, char** argv)
 
   // A single solid's region without tets (Solid_shell_3): the same answer as TetGen's
   // tetrahedralization for every point, on it, near it and far from it, at several grid
-  // spacings; surfaces that bound more than one solid, or a cavity, are not taken.
+  // spacings, also with a cavity; surfaces that bound more than one solid are not taken.
   run_case("solid shell: inside exactly where TetGen's tets are, single solids only", [&]() {
     std::vector<std::pair<std::string, PDM::Triangle_surface_3> > solids = {
       {"L of voxels", voxel_solid({{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}, 0.25)},
+      {"box with a ball cavity", box_with_ball_cavity(2, 0.5, 2)},
       {"cylinder", prism([] { std::vector<std::array<double, 2> > c;
                               for(int k = 0; k < 40; ++k) c.push_back({{std::cos(k * 0.15707963267948966), std::sin(k * 0.15707963267948966)}});
                               return c; }(), 0, 2)}};
@@ -1445,11 +1446,11 @@ int main(int argc, char** argv)
         points += probes.size();
       }
     }
-    // not one solid: a cavity (two shells), an inward shell, a named region, two regions
+    // not one solid: two solids apart, an inward shell, a named region, two regions
     PDM::Triangle_surface_3 inward = solids[0].second, seeded = solids[0].second;
     for(auto& t : inward.triangles) std::swap(t[1], t[2]);
     seeded.region_seeds.push_back({"fluid", {{0.1, 0.1, 0.1}}});
-    PDM3_CHECK(!PDM::internal::Solid_shell_3::of(box_with_ball_cavity(2, 0.5, 1), 0.1));
+    PDM3_CHECK(!PDM::internal::Solid_shell_3::of(voxel_solid({{{0, 0, 0}}, {{2, 0, 0}}}, 0.5), 0.1));
     PDM3_CHECK(!PDM::internal::Solid_shell_3::of(inward, 0.1));
     PDM3_CHECK(!PDM::internal::Solid_shell_3::of(seeded, 0.1));
     if(have_geometry && fs::exists(geometry + "/mergedChecks/mergedChecks.stl")) {

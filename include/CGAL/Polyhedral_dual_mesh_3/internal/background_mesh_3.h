@@ -40,8 +40,8 @@ namespace internal {
 /// that every triangle around them faces into are cavities, and their tets are removed.
 ///
 /// Where only the regions are asked for (`build(false, spacing)`) and the surface bounds
-/// one solid (`Solid_shell_3`), there are no tets: one region, points located by the
-/// shell. TetGen's time grows faster than the triangles there (a sphere of 10^6
+/// one solid (`Solid_shell_3`: one outward shell, and cavities in it), there are no tets:
+/// one region, points located by the shell. TetGen's time grows faster than the triangles there (a sphere of 10^6
 /// triangles: over a minute); the shell's does not.
 class Background_mesh_3
 {
@@ -66,7 +66,7 @@ public:
   {
     if(!tetrahedra && (shell_ = Solid_shell_3::of(surface_, spacing))) {
       number_of_regions = 1;
-      triangle_regions.assign(surface_.triangles.size(), {{0, -1}});   // outward: the solid on the negative side
+      triangle_regions.assign(surface_.triangles.size(), {{0, -1}});   // the solid on the negative side (cavities too)
       for(const Vec& p : surface_.points) box_ += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
       return;
     }

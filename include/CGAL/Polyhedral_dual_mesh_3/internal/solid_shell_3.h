@@ -30,8 +30,9 @@ namespace CGAL {
 namespace Polyhedral_dual_meshes_3 {
 namespace internal {
 
-/// The solid that a surface of one closed, consistently and outward oriented,
-/// connected shell bounds, with no region seed and no fin: one region, found with no
+/// The solid that a closed, consistently oriented surface bounds, with no region seed and
+/// no fin, where that solid is one region: one outward shell, and possibly inward shells
+/// inside it (cavities: a body in a box for external flow). It is found with no
 /// tetrahedralization. Whether a point lies in the closed solid is decided exactly:
 /// - a grid of boxes, each marked by whether its closed box (widened by a margin far
 ///   above rounding) meets the surface, by exact triangle-box tests;
@@ -48,7 +49,7 @@ public:
   Solid_shell_3(const Solid_shell_3&) = delete;
   Solid_shell_3& operator=(const Solid_shell_3&) = delete;
 
-  /// The shell of `s` with boxes of about `spacing` (fewer than 2^24 of them), or null
+  /// The solid of `s` with boxes of about `spacing` (fewer than 2^24 of them), or null
   /// if `s` does not bound one solid so.
   static std::unique_ptr<Solid_shell_3> of(const Triangle_surface_3& s, double spacing)
   {
@@ -91,7 +92,9 @@ private:
 
   bool exactly_inside(const Vec& p) const { return (*side_)(K::Point_3(p[0], p[1], p[2])) != ON_UNBOUNDED_SIDE; }
 
-  // Every edge in two triangles run both ways, one component, a positive volume.
+  // Every edge in two triangles run both ways; one shell of positive volume (outward),
+  // the others (cavities, e.g. a body in a box) of negative volume, each inside the outer
+  // shell and outside the other cavities.
   bool one_outward_shell()
   {
     for(const Vec& p : s_.points) {
@@ -104,9 +107,54 @@ private:
         return false;
     if(!CGAL::is_closed(mesh_)) return false;
     auto component = mesh_.add_property_map<Mesh::Face_index, std::size_t>("f:component", 0).first;
-    if(Polygon_mesh_processing::connected_components(mesh_, component) != 1) return false;
+    const std::size_t shells = Polygon_mesh_processing::connected_components(mesh_, component);
+    std::vector<std::size_t> shell_of(s_.triangles.size());
+    for(Mesh::Face_index f : mesh_.faces()) shell_of[std::size_t(f)] = component[f];
     mesh_.remove_property_map(component);
-    return enclosed_volume(s_) > 0;
+    if(shells == 1) return enclosed_volume(s_) > 0;
+    return shells <= max_shells && cavities_inside(shells, shell_of);
+  }
+
+  static constexpr std::size_t max_shells = 64;
+
+  // The shells one by one: one outward, the others inward, each inward one's first point
+  // inside the outward one and outside the other inward ones (exact: no shell meets another).
+  bool cavities_inside(std::size_t shells, const std::vector<std::size_t>& shell_of) const
+  {
+    std::vector<Mesh> meshes(shells);
+    std::vector<double> volume(shells, 0);
+    std::vector<std::size_t> first_point(shells, std::size_t(-1)), point_shell(s_.points.size(), std::size_t(-1));
+    std::vector<Mesh::Vertex_index> vertex(s_.points.size());
+    const std::array<double, 3> o = reference_point(s_);
+    for(std::size_t t = 0; t < s_.triangles.size(); ++t) {
+      const std::size_t c = shell_of[t];
+      std::array<Mesh::Vertex_index, 3> v;
+      for(std::size_t k = 0; k < 3; ++k) {
+        const std::size_t i = s_.triangles[t][k];
+        if(point_shell[i] == std::size_t(-1)) {
+          point_shell[i] = c;
+          vertex[i] = meshes[c].add_vertex(mesh_.point(Mesh::Vertex_index(std::uint32_t(i))));
+        }
+        if(point_shell[i] != c) return false;      // shells that touch at a point
+        v[k] = vertex[i];
+      }
+      meshes[c].add_face(v[0], v[1], v[2]);
+      volume[c] += tetrahedron_volume(s_, t, o);
+      if(first_point[c] == std::size_t(-1)) first_point[c] = s_.triangles[t][0];
+    }
+    const std::size_t outer = std::size_t(std::max_element(volume.begin(), volume.end()) - volume.begin());
+    for(std::size_t c = 0; c < shells; ++c)
+      if((c == outer) != (volume[c] > 0)) return false;
+    std::vector<std::unique_ptr<Side> > side(shells);
+    for(std::size_t c = 0; c < shells; ++c) side[c].reset(new Side(meshes[c]));
+    for(std::size_t c = 0; c < shells; ++c) {
+      if(c == outer) continue;
+      const Vec& p = s_.points[first_point[c]];
+      const K::Point_3 q(p[0], p[1], p[2]);
+      for(std::size_t d = 0; d < shells; ++d)
+        if(d != c && (*side[d])(q) != (d == outer ? ON_BOUNDED_SIDE : ON_UNBOUNDED_SIDE)) return false;
+    }
+    return true;
   }
 
   double plane(int a, std::size_t i) const { return lo_[a] + double(i) * d_; }
