@@ -7,7 +7,9 @@
 # tetrahedralization of the surface, which the crust pipeline made for every model before,
 # against the grid of boxes (Solid_shell_3) it uses now for a single solid; both locate the
 # same 10^6 lattice points and must agree.
-#   usage: [THREADS=2] [SPHERES="316x158 500x250 1000x500"] [NOISY="245x123 500x250"] bench/large_surface.sh [BUILD_DIR]
+# A sphere in a box (the sphere a cavity of the cube [-3, 3]^3, as for external flow) is
+# one solid too.
+#   usage: [THREADS=2] [SPHERES="316x158 500x250 1000x500"] [NOISY="245x123 500x250"] [BOXED="316x158"] bench/large_surface.sh [BUILD_DIR]
 # Every figure is measured in this run; nothing is stored.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -15,10 +17,11 @@ build="${1:-$here/../build}"
 THREADS=${THREADS:-2}
 SPHERES=${SPHERES:-"316x158 500x250 1000x500"}
 NOISY=${NOISY:-"245x123 500x250"}
+BOXED=${BOXED:-"316x158"}
 cmake --build "$build" --target polydual_mesh bench_regions -j2 >/dev/null
 work=$(mktemp -d /tmp/pdm3-bench-large.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-h=$(python3 -c "print(2 * 3 ** 0.5 / 20)")      # the default size: the bounding box's diagonal / 20
+hsphere=$(python3 -c "print(2 * 3 ** 0.5 / 20)")      # the default size: the bounding box's diagonal / 20
 
 # run STL H: prints "cells wall_s peak_MB"
 run() {
@@ -31,12 +34,15 @@ run() {
 }
 
 printf "%-28s %10s %8s %9s %9s %10s %9s %8s %7s\n" surface triangles cells "wall_s" "peak_MB" "tetgen_s" "shell_s" "ratio" agree
-for kind in smooth noisy; do
-  list=$SPHERES; noise=0
+for kind in smooth noisy boxed; do
+  list=$SPHERES; noise=0; box=0
   if [ $kind = noisy ]; then list=$NOISY; noise=0.002; fi
+  if [ $kind = boxed ]; then list=$BOXED; box=3; fi
   for uv in $list; do
     stl="$work/sphere-$kind-$uv.stl"
-    tris=$(python3 "$here/../scripts/uv_sphere.py" "${uv%x*}" "${uv#*x}" "$stl" $noise)
+    tris=$(python3 "$here/../scripts/uv_sphere.py" "${uv%x*}" "${uv#*x}" "$stl" $noise $box)
+    h=$hsphere
+    if [ $kind = boxed ]; then h=$(python3 -c "print(3 * $hsphere)"); fi
     sizes="$h"
     if [ $kind = smooth ] && [ "$uv" = "${SPHERES##* }" ]; then sizes="$h $(python3 -c "print($h / 4)")"; fi
     read -r _ _ _ tg _ sh _ _ _ _ _ agree < <("$build/bin/bench_regions" "$stl" "$h" 100)

@@ -39,7 +39,7 @@ namespace internal {
 /// - the boxes that meet no triangle are inside or outside as a whole, one connected
 ///   set of them at a time (one exact test of one of its points);
 /// - a point in a box that meets the surface gets CGAL's `Side_of_triangle_mesh`
-///   (exact ray parity).
+///   (exact ray parity over all the shells: inside the outward one and in no cavity).
 class Solid_shell_3
 {
 public:
@@ -55,7 +55,7 @@ public:
   {
     if(!s.region_seeds.empty() || !s.fin_triangles.empty() || s.triangles.empty()) return nullptr;
     std::unique_ptr<Solid_shell_3> shell(new Solid_shell_3(s));
-    if(!shell->one_outward_shell()) return nullptr;
+    if(!shell->one_solid()) return nullptr;
     shell->side_.reset(new Side(shell->mesh_));
     shell->build_grid(spacing);
     return shell;
@@ -95,7 +95,7 @@ private:
   // Every edge in two triangles run both ways; one shell of positive volume (outward),
   // the others (cavities, e.g. a body in a box) of negative volume, each inside the outer
   // shell and outside the other cavities.
-  bool one_outward_shell()
+  bool one_solid()
   {
     for(const Vec& p : s_.points) {
       mesh_.add_vertex(K::Point_3(p[0], p[1], p[2]));
