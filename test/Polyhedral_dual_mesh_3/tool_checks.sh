@@ -56,6 +56,18 @@ trap cleanup EXIT
 
 have_foam=0
 if command -v checkMesh >/dev/null 2>&1; then have_foam=1; fi
+
+# mesh_ok NAME CASE WHAT: passes WHAT if checkMesh says Mesh OK on CASE (SKIP without checkMesh)
+mesh_ok() {
+    if [ $have_foam = 0 ]; then
+        skip "$3: checkMesh not on PATH"
+    elif "$SHARED/tools/foam-check.sh" --quick "$2" >"$tmp/$1.check" 2>&1 && grep -q 'Mesh OK' "$tmp/$1.check"; then
+        pass "$3, Mesh OK"
+    else
+        fail "$3: checkMesh"; show "$tmp/$1.check"
+    fi
+}
+
 # checkMesh run directly needs only WM_PROJECT_DIR (see SHARED/tools/foam-env.sh)
 export WM_PROJECT_DIR="${WM_PROJECT_DIR:-/usr/share/openfoam}"
 
@@ -117,12 +129,8 @@ if [ $rc -ne 0 ]; then
     fail "cavityClipped turned about x: exit $rc"; show "$tmp/turned.log"
 elif grep -q 'meshing again with --pipeline crust' "$tmp/turned.log"; then
     fail "cavityClipped turned about x: the planar pipeline's mesh was not valid"; show "$tmp/turned.log"
-elif [ $have_foam = 0 ]; then
-    skip "cavityClipped turned about x: checkMesh not on PATH"
-elif "$SHARED/tools/foam-check.sh" --quick "$tmp/turned" >"$tmp/turned.check" 2>&1 && grep -q 'Mesh OK' "$tmp/turned.check"; then
-    pass "cavityClipped turned about x: planar pipeline, $(sed -n 's/^polydual_mesh: .*: cells=\([0-9]*\) .*/\1/p' "$tmp/turned.log") cells, Mesh OK"
 else
-    fail "cavityClipped turned about x: checkMesh"; show "$tmp/turned.check"
+    mesh_ok turned "$tmp/turned" "cavityClipped turned about x: planar pipeline, $(sed -n 's/^polydual_mesh: .*: cells=\([0-9]*\) .*/\1/p' "$tmp/turned.log") cells"
 fi
 
 # ---------------------------------------------------------------------------
@@ -302,12 +310,8 @@ run clip_tets "$SHARED/geometry/octantCutSphere/octantCutSphere.mesh" -o "$tmp/c
 if [ $rc -ne 0 ] || ! grep -q 'symmetryPlane;' "$tmp/clip_tets/constant/polyMesh/boundary" \
    || ! grep -q 'tetrahedra kept (.* cut).* points snapped onto the plane' "$tmp/clip_tets.log"; then
     fail "--clip of a tetrahedral mesh: exit $rc"; show "$tmp/clip_tets.log"
-elif [ $have_foam = 0 ]; then
-    skip "--clip of a tetrahedral mesh: no checkMesh"
-elif "$SHARED/tools/foam-check.sh" --quick "$tmp/clip_tets" >"$tmp/clip_tets.check" 2>&1 && grep -q 'Mesh OK' "$tmp/clip_tets.check"; then
-    pass "--clip of a tetrahedral mesh: octantCutSphere's tetrahedra clipped at x = 0.3, their dual Mesh OK, patch symmetryPlane"
 else
-    fail "--clip of a tetrahedral mesh: checkMesh"; show "$tmp/clip_tets.check"
+    mesh_ok clip_tets "$tmp/clip_tets" "--clip of a tetrahedral mesh: octantCutSphere's tetrahedra clipped at x = 0.3, patch symmetryPlane, their dual"
 fi
 # a plane that keeps nothing of a tetrahedral mesh's dual (the mesh is clipped): refused
 run clip_nothing "$SHARED/geometry/mergedChecks/mergedChecks.mesh" -o "$tmp/clip_nothing" --clip 0,1,0,10
@@ -444,12 +448,8 @@ run sphere1m "$big" -o "$tmp/sphere1m" --threads 2 --binary
 err="$(summary sphere1m volumeError)"; concave="$(summary sphere1m concaveCells)"
 if [ $rc -ne 0 ] || [ -z "$err" ] || ! awk -v e="$err" 'BEGIN { exit !(e < 2e-3) }' || [ "$concave" != 0 ]; then
     fail "a sphere of 998,000 triangles: exit $rc, volume error '$err', concave cells '$concave'"; show "$tmp/sphere1m.log"
-elif [ $have_foam = 0 ]; then
-    skip "a sphere of 998,000 triangles: checkMesh not on PATH"
-elif "$SHARED/tools/foam-check.sh" --quick "$tmp/sphere1m" >"$tmp/sphere1m.check" 2>&1 && grep -q 'Mesh OK' "$tmp/sphere1m.check"; then
-    pass "a sphere of 998,000 triangles: $(summary sphere1m cells) cells, volume error $err, Mesh OK"
 else
-    fail "a sphere of 998,000 triangles: checkMesh"; show "$tmp/sphere1m.check"
+    mesh_ok sphere1m "$tmp/sphere1m" "a sphere of 998,000 triangles: $(summary sphere1m cells) cells, volume error $err"
 fi
 rm -f "$big"
 
