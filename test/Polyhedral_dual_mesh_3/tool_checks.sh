@@ -335,12 +335,8 @@ run layers "$SHARED/geometry/mergedPipes/mergedPipes.stl" -o "$tmp/layers" --lay
 if [ $rc -ne 0 ] || ! grep -q '^layers$' "$tmp/layers/constant/polyMesh/cellZones" \
    || ! grep -q 'prism layers: .* cells (cellZone layers) .* coverage branch 100% walls 100%' "$tmp/layers.log"; then
     fail "--layers: exit $rc"; show "$tmp/layers.log"
-elif [ $have_foam = 0 ]; then
-    skip "--layers: no checkMesh"
-elif "$SHARED/tools/foam-check.sh" --quick "$tmp/layers" >"$tmp/layers.check" 2>&1 && grep -q 'Mesh OK' "$tmp/layers.check"; then
-    pass "--layers 5: mergedPipes with prism layers on branch and walls, cellZone layers, Mesh OK"
 else
-    fail "--layers: checkMesh"; show "$tmp/layers.check"
+    mesh_ok layers "$tmp/layers" "--layers 5: mergedPipes with prism layers on branch and walls, cellZone layers"
 fi
 run layers_regions "$SHARED/geometry/mergedChecks/mergedChecks.stl" -o "$tmp/layers_regions" --layers 5
 if [ $rc -eq 1 ] && grep -q 'several regions' "$tmp/layers_regions.log" && [ ! -e "$tmp/layers_regions" ]; then
