@@ -41,8 +41,8 @@ namespace internal {
 ///
 /// Where only the regions are asked for (`build(false, spacing)`) and the surface bounds
 /// one solid (`Solid_shell_3`: one outward shell, and cavities in it), there are no tets:
-/// one region, points located by the shell. TetGen's time grows faster than the triangles there (a sphere of 10^6
-/// triangles: over a minute); the shell's does not.
+/// one region, points located by the shell. TetGen's time grows faster than the triangles
+/// (a sphere of 10^6 triangles: over a minute); the shell's does not.
 class Background_mesh_3
 {
 public:

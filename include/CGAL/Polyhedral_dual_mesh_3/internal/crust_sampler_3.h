@@ -272,9 +272,8 @@ private:
 
   // Is q strictly inside a ball other than the three it lies on (up to rounding)?
   // `[first, last)`: the balls that may cover it (those overlapping one of the three).
-  // Whether a ball of [first, last), other than those q is on, has q inside. Where balls
-  // overlap heavily most corners are, and by the ball that covered the corner before:
-  // `hint`, its position in the range, is tried first and updated.
+  // Where balls overlap heavily most corners are covered, and by the ball that covered
+  // the corner before: `hint`, its position in the range, is tried first and updated.
   bool covered(const Vec& q, const std::array<int, 3>& on, const int* first, const int* last, std::ptrdiff_t& hint) const
   {
     auto inside = [&](const int* it) {
