@@ -15,6 +15,7 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -93,8 +94,9 @@ private:
   bool exactly_inside(const Vec& p) const { return (*side_)(K::Point_3(p[0], p[1], p[2])) != ON_UNBOUNDED_SIDE; }
 
   // Every edge in two triangles run both ways; one shell of positive volume (outward),
-  // the others (cavities, e.g. a body in a box) of negative volume, each inside the outer
-  // shell and outside the other cavities.
+  // the others (cavities, e.g. a body in a box) of negative volume. With the shells nested
+  // as their orientations say (`does_bound_a_volume`), the outward shell is the only one at
+  // depth 0, so every cavity lies in it and in no other cavity: one region.
   bool one_solid()
   {
     for(const Vec& p : s_.points) {
@@ -108,53 +110,14 @@ private:
     if(!CGAL::is_closed(mesh_)) return false;
     auto component = mesh_.add_property_map<Mesh::Face_index, std::size_t>("f:component", 0).first;
     const std::size_t shells = Polygon_mesh_processing::connected_components(mesh_, component);
-    std::vector<std::size_t> shell_of(s_.triangles.size());
-    for(Mesh::Face_index f : mesh_.faces()) shell_of[std::size_t(f)] = component[f];
-    mesh_.remove_property_map(component);
-    if(shells == 1) return enclosed_volume(s_) > 0;
-    return shells <= max_shells && cavities_inside(shells, shell_of);
-  }
-
-  static constexpr std::size_t max_shells = 64;
-
-  // The shells one by one: one outward, the others inward, each inward one's first point
-  // inside the outward one and outside the other inward ones (exact: no shell meets another).
-  bool cavities_inside(std::size_t shells, const std::vector<std::size_t>& shell_of) const
-  {
-    std::vector<Mesh> meshes(shells);
     std::vector<double> volume(shells, 0);
-    std::vector<std::size_t> first_point(shells, std::size_t(-1)), point_shell(s_.points.size(), std::size_t(-1));
-    std::vector<Mesh::Vertex_index> vertex(s_.points.size());
     const std::array<double, 3> o = reference_point(s_);
-    for(std::size_t t = 0; t < s_.triangles.size(); ++t) {
-      const std::size_t c = shell_of[t];
-      std::array<Mesh::Vertex_index, 3> v;
-      for(std::size_t k = 0; k < 3; ++k) {
-        const std::size_t i = s_.triangles[t][k];
-        if(point_shell[i] == std::size_t(-1)) {
-          point_shell[i] = c;
-          vertex[i] = meshes[c].add_vertex(mesh_.point(Mesh::Vertex_index(std::uint32_t(i))));
-        }
-        if(point_shell[i] != c) return false;      // shells that touch at a point
-        v[k] = vertex[i];
-      }
-      meshes[c].add_face(v[0], v[1], v[2]);
-      volume[c] += tetrahedron_volume(s_, t, o);
-      if(first_point[c] == std::size_t(-1)) first_point[c] = s_.triangles[t][0];
-    }
-    const std::size_t outer = std::size_t(std::max_element(volume.begin(), volume.end()) - volume.begin());
-    for(std::size_t c = 0; c < shells; ++c)
-      if((c == outer) != (volume[c] > 0)) return false;
-    std::vector<std::unique_ptr<Side> > side(shells);
-    for(std::size_t c = 0; c < shells; ++c) side[c].reset(new Side(meshes[c]));
-    for(std::size_t c = 0; c < shells; ++c) {
-      if(c == outer) continue;
-      const Vec& p = s_.points[first_point[c]];
-      const K::Point_3 q(p[0], p[1], p[2]);
-      for(std::size_t d = 0; d < shells; ++d)
-        if(d != c && (*side[d])(q) != (d == outer ? ON_BOUNDED_SIDE : ON_UNBOUNDED_SIDE)) return false;
-    }
-    return true;
+    for(Mesh::Face_index f : mesh_.faces()) volume[component[f]] += tetrahedron_volume(s_, std::size_t(f), o);
+    mesh_.remove_property_map(component);
+    if(std::count_if(volume.begin(), volume.end(), [](double v) { return v > 0; }) != 1
+       || std::count_if(volume.begin(), volume.end(), [](double v) { return v < 0; }) != std::ptrdiff_t(shells) - 1)
+      return false;
+    return shells == 1 || Polygon_mesh_processing::does_bound_a_volume(mesh_);
   }
 
   double plane(int a, std::size_t i) const { return lo_[a] + double(i) * d_; }
