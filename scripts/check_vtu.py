@@ -24,8 +24,9 @@ Reads CASE_DIR/VTK/mesh.vtu (VTK_POLYHEDRON cells) and reports
             octahedron, vtkOrderedTriangulator, which loses thin tetrahedra
             at the hull);
   hausdorff (--surface) two-sided distance between the mesh boundary
-            (CASE_DIR/VTK/boundary.vtp, else the VTU's outer faces) and the
-            input surface, sampled at vertices, triangle centroids and the
+            (CASE_DIR/VTK/boundary.vtp, else the VTU's outer faces), with the
+            faces between cells of different regions, and the input surface
+            (internal surfaces included), sampled at vertices, triangle centroids and the
             barycentric points (2/3,1/6,1/6), (1/6,2/3,1/6), (1/6,1/6,2/3);
             max and mean both ways, and max/H with --size H.
 One summary line per item; with --json these lines go to stderr and stdout
@@ -330,8 +331,41 @@ def distances(src, dst):
     return {"max": max(d), "mean": math.fsum(d) / len(d), "samples": len(d)}
 
 
+def region_interfaces(ug):
+    """The faces between cells of different regions (cell data `region`), as
+    polygons: with the boundary, the surfaces a multi-region input describes."""
+    reg = ug.GetCellData().GetArray("region")
+    out = vtk.vtkPolyData()
+    out.SetPoints(ug.GetPoints())
+    polys = vtk.vtkCellArray()
+    out.SetPolys(polys)
+    if reg is None:
+        return out
+    ids, seen = vtk.vtkIdList(), {}
+    for cid in range(ug.GetNumberOfCells()):
+        for face in cell_faces(ug, cid, ids):
+            key = tuple(sorted(face))
+            other = seen.pop(key, None)
+            if other is None:
+                seen[key] = (cid, face)
+            elif reg.GetValue(other[0]) != reg.GetValue(cid):
+                polys.InsertNextCell(len(face), face)
+    used = vtk.vtkCleanPolyData()     # only the faces' points (all are sampled)
+    used.SetInputData(out)
+    used.PointMergingOff()
+    used.Update()
+    return used.GetOutput()
+
+
 def hausdorff(case, ug, surface, size):
     bnd, src = boundary_of(case, ug)
+    interfaces = region_interfaces(ug)
+    if interfaces.GetNumberOfCells() > 0:
+        both = vtk.vtkAppendPolyData()
+        both.AddInputData(bnd)
+        both.AddInputData(interfaces)
+        both.Update()
+        bnd, src = both.GetOutput(), src + " and the faces between regions"
     a, b = triangles(bnd), triangles(read_surface(surface))
     if a.GetNumberOfCells() == 0 or b.GetNumberOfCells() == 0:
         fail("no triangles in the mesh boundary or in %s" % surface)
