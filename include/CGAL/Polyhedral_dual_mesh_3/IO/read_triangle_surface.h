@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_IO_READ_TRIANGLE_SURFACE_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/surface_mesh_of_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -1055,18 +1056,6 @@ inline std::size_t count_self_intersections(const Triangle_surface_3& s)
 // Orientation of several disjoint closed 2-manifold pieces (cavities)
 // ---------------------------------------------------------------------------
 
-inline bool build_surface_mesh(const Triangle_surface_3& s, Epick_surface_mesh& sm)
-{
-  typedef Epick_surface_mesh::Vertex_index Vertex_index;
-  typedef Epick_surface_mesh::size_type Size;
-  for(const Point_array& p : s.points) sm.add_vertex(to_epick(p));
-  for(const std::array<std::size_t, 3>& t : s.triangles)
-    if(sm.add_face(Vertex_index(Size(t[0])), Vertex_index(Size(t[1])), Vertex_index(Size(t[2])))
-       == Epick_surface_mesh::null_face())
-      return false;
-  return true;
-}
-
 /// Copies the face orientation of `sm` (same face and vertex numbering) back to `s`.
 inline void copy_orientation(const Epick_surface_mesh& sm, Triangle_surface_3& s)
 {
@@ -1085,7 +1074,7 @@ inline void orient_nested_pieces(Triangle_surface_3& s)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   Epick_surface_mesh sm;
-  if(!build_surface_mesh(s, sm)) return;
+  if(!Polyhedral_dual_meshes_3::internal::add_triangle_surface(s, sm)) return;
   Epick_surface_mesh::Property_map<Epick_surface_mesh::Face_index, std::size_t> component =
     sm.add_property_map<Epick_surface_mesh::Face_index, std::size_t>("f:pdm3_component", 0).first;
   if(PMP::connected_components(sm, component) < 2 || PMP::does_bound_a_volume(sm)) return;
@@ -1184,7 +1173,7 @@ inline bool validate_fins(const Triangle_surface_3& s, std::string& problem)
   }
   if(problems.empty()) {
     Epick_surface_mesh sm;
-    if(build_surface_mesh(s, sm)) {
+    if(Polyhedral_dual_meshes_3::internal::add_triangle_surface(s, sm)) {
       const CGAL::Side_of_triangle_mesh<Epick_surface_mesh, CGAL::Exact_predicates_inexact_constructions_kernel> inside(sm);
       bool outside = false;
       for(const auto& t : s.fin_triangles)

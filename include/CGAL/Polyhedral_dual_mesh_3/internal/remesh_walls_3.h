@@ -12,6 +12,7 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/surface_mesh_of_3.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
@@ -32,7 +33,7 @@ inline Triangle_surface_3 remesh_walls(const Triangle_surface_3& walls, double t
   namespace PMP = Polygon_mesh_processing;
   typedef IO::internal::Epick_surface_mesh Mesh;
   Mesh sm;
-  if(!IO::internal::build_surface_mesh(walls, sm))
+  if(!add_triangle_surface(walls, sm))
     throw std::invalid_argument("prism layers: the walls are not a 2-manifold surface");
   auto patch = sm.add_property_map<Mesh::Face_index, std::size_t>("f:patch", 0).first;
   for(Mesh::Face_index f : sm.faces()) patch[f] = walls.triangle_patch[std::size_t(f)];

@@ -12,6 +12,7 @@
 
 #include <CGAL/Polyhedral_dual_mesh_3/internal/domain_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/parallel_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/surface_mesh_of_3.h>
 
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -73,9 +74,7 @@ public:
       seg_tree_.insert(segments_.begin(), segments_.end());
       seg_tree_.accelerate_distance_queries();
     }
-    std::vector<Mesh::Vertex_index> vi;
-    for(std::size_t i = 0; i < s.points.size(); ++i) vi.push_back(mesh_.add_vertex(P(i)));
-    for(const auto& t : s.triangles) mesh_.add_face(vi[t[0]], vi[t[1]], vi[t[2]]);
+    add_triangle_surface(s, mesh_);
     side_.reset(new Side_of_triangle_mesh<Mesh, IK>(mesh_));
   }
 

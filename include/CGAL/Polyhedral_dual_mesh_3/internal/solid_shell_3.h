@@ -11,6 +11,7 @@
 #define CGAL_POLYHEDRAL_DUAL_MESH_3_INTERNAL_SOLID_SHELL_3_H
 
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/surface_mesh_of_3.h>
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -99,15 +100,8 @@ private:
   // depth 0, so every cavity lies in it and in no other cavity: one region.
   bool one_solid()
   {
-    for(const Vec& p : s_.points) {
-      mesh_.add_vertex(K::Point_3(p[0], p[1], p[2]));
-      box_ += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
-    }
-    for(const auto& t : s_.triangles)
-      if(mesh_.add_face(Mesh::Vertex_index(std::uint32_t(t[0])), Mesh::Vertex_index(std::uint32_t(t[1])),
-                        Mesh::Vertex_index(std::uint32_t(t[2]))) == Mesh::null_face())
-        return false;
-    if(!CGAL::is_closed(mesh_)) return false;
+    for(const Vec& p : s_.points) box_ += Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+    if(!add_triangle_surface(s_, mesh_) || !CGAL::is_closed(mesh_)) return false;
     auto component = mesh_.add_property_map<Mesh::Face_index, std::size_t>("f:component", 0).first;
     const std::size_t shells = Polygon_mesh_processing::connected_components(mesh_, component);
     std::vector<double> volume(shells, 0);
