@@ -440,6 +440,7 @@ void print_layers(std::ostream& os, const Arguments& a, std::size_t merged_core_
   os << "\n  first layer thickness min " << s.min_first_thickness << " mean " << s.mean_first_thickness << " max "
      << s.max_first_thickness << "; " << s.shrunk_faces << " faces thinner than 95% of it";
   if(s.shrunk_faces) os << " (down to " << 100 * s.smallest_shrink << "%)";
+  if(s.fanned_points) os << "; " << s.fanned_points << " wall points fanned out round sharp edges";
   os << "; max aspect ratio " << s.max_aspect_ratio << "\n";
 }
 
@@ -758,6 +759,7 @@ int run(int argc, char** argv)
               << " s, delaunay " << report.time_delaunay << " s, cospherical " << report.time_cospherical << " s, cells "
               << report.time_cells << " s, assemble " << report.time_assemble << " s"
               << (report.balls ? ", mending " + std::to_string(report.time_mending) + " s" : std::string())
+              << (a.layers.layers > 0 ? ", layers " + std::to_string(report.time_layers) + " s" : std::string())
               << ", release " << report.time_release << " s, check " << time_check << " s, write " << time_write
               << " s, quality " << time_quality << (a.options.threads == 1 ? " s" : " s (while writing)") << ", total "
               << total.time() << " s\n";

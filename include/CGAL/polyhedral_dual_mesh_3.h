@@ -89,6 +89,7 @@ struct Report
   double time_classify = 0, time_sample = 0, time_delaunay = 0, time_cospherical = 0, time_cells = 0, time_assemble = 0;
   double time_mending = 0;          ///< crust pipeline: removing the sites of rejected faces (the rounds' cells and assembly are in theirs)
   double time_release = 0;          ///< freeing the triangulation and the other data of the meshing, once the mesh is made
+  double time_layers = 0;           ///< `polyhedral_dual_mesh_with_prism_layers_3()`: the layers' inner surface, the walls' remeshing (curved models) and the prisms, not the core
   std::vector<std::array<double, 3> > site_points;   ///< the Delaunay sites, if `CGAL::parameters::report_site_points()`
   /// planar pipeline from a user's triangulation: its copy became the sites' Delaunay
   /// triangulation (false: its vertices were triangulated anew, see `polyhedral_dual_mesh_3()`)

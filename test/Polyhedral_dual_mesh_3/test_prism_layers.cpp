@@ -56,7 +56,8 @@ void check_prisms(const PDM::Polyhedral_mesh_3& m, std::size_t layer_cells)
 // volume of the surface, every layered wall covered, the first layer `first` thick where
 // not shrunk; with checkMesh.
 PDM::Polyhedral_mesh_3 check_layers(const std::string& name, std::size_t layers, double first, double volume_tolerance,
-                                    bool planar_core, const std::string& case_name)
+                                    bool planar_core, const std::string& case_name,
+                                    PDM::Prism_layer_statistics* statistics = nullptr)
 {
   const PDM::Triangle_surface_3 s = read_model(name);
   PDM::Prism_layer_parameters p;
@@ -92,6 +93,7 @@ PDM::Polyhedral_mesh_3 check_layers(const std::string& name, std::size_t layers,
   PDM3_CHECK(read_text(dir / "constant" / "polyMesh" / "cellZones").find("layers") != std::string::npos);
   run_check_mesh(dir, m.number_of_cells);
   std::filesystem::remove_all(dir);
+  if(statistics) *statistics = stats;
   return m;
 }
 
@@ -102,6 +104,16 @@ void test_planar_models()
   check_layers("box", 5, 0.003, 1e-12, true, "box5");
   const PDM::Polyhedral_mesh_3 m = check_layers("cavityClipped", 10, 0.001, 1e-12, true, "cavity10");
   PDM3_CHECK(PDM::compute_mesh_quality(m).concave_cells <= 5);   // where the layers turn round the concave edge
+
+  // layers thicker than the walls' triangles (a first layer of 0.2 H, 1.5 H in all, on
+  // walls of triangles about H / 2): mitred alone, the triangles next to the edges would
+  // turn over; the move fans out, and the layers keep their thickness on every face
+  const double h = PDM::internal::default_size(read_model("box"));
+  for(const char* name : {"box", "cavityClipped"}) {
+    PDM::Prism_layer_statistics stats;
+    check_layers(name, 5, 0.2 * h, 1e-12, true, std::string(name) + "_thick", &stats);
+    PDM3_CHECK(stats.fanned_points > 0 && stats.shrunk_points == 0);
+  }
 }
 
 // A curved model: the walls remeshed, the core the dual of a TetGen mesh of the inner surface.

@@ -69,31 +69,41 @@ Polyhedral_mesh_3 mesh_with_layers(const Triangle_surface_3& surface, Prism_laye
   layered_patches(surface, p);   // a patch name the model lacks is refused here, not taken for a non-planar model
   Prism_layer_statistics s;
   Report r;
+  Real_timer layer_timer;      // the layers' own steps, not the core's meshing
   Triangle_surface_3 walls = surface, inner;
   Polyhedral_mesh_3 core;
   bool planar = options.pipeline == Pipeline::AUTOMATIC || options.pipeline == Pipeline::PLANAR;
   if(planar) {
     Options forced = options;
     forced.pipeline = Pipeline::PLANAR;
+    forced.size = h;     // the model's cell size, not the smaller inner surface's default
     try {
+      layer_timer.start();
       inner = prism_layer_core_surface(walls, p, &s);   // moved planes: planar where the walls are
+      layer_timer.stop();
       core = mesh_in_local_frame<EK>(inner, forced, &r, nullptr);
     } catch(const std::invalid_argument&) {   // not planar, or the mitred move does not fit
+      if(layer_timer.is_running()) layer_timer.stop();
       if(options.pipeline == Pipeline::PLANAR) throw;
       planar = false;
     }
   }
   if(!planar) {
+    layer_timer.start();
     walls = remesh_walls(surface, h / 2, p.feature_angle);
     Prism_layer_parameters smooth = p;
     smooth.feature_angle = 180;
     inner = prism_layer_core_surface(walls, smooth, &s, true);
+    layer_timer.stop();
     core = tetrahedral_dual_mesh(tetrahedralize_surface(inner, h, "region0"), options, &r);
     r.merged_cells = merge_rejected_core_cells(core);
   }
   std::string problem;
   if(!check_mesh_topology(core, problem, options.threads)) throw std::runtime_error("the core mesh is not valid: " + problem);
+  layer_timer.start();
   Polyhedral_mesh_3 mesh = add_prism_layers(core, walls, inner, p, &s);
+  layer_timer.stop();
+  r.time_layers = layer_timer.time();
   s.planar_core = planar;
   s.wall_triangles = walls.triangles.size();
   r.domain_volume = enclosed_volume(surface);

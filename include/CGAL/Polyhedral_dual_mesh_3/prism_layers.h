@@ -15,6 +15,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Triangle_surface_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/IO/read_triangle_surface.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/assemble_mesh.h>
+#include <CGAL/Polyhedral_dual_mesh_3/internal/layer_fan_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/layer_offset_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/layer_surface_map_3.h>
 
@@ -58,6 +59,7 @@ struct Prism_layer_statistics
   std::size_t layer_cells = 0;        ///< cells in the layers
   std::size_t wall_faces = 0;         ///< faces of the walls under the layers
   std::size_t shrunk_points = 0;      ///< points of the inner surface moved less than the layers' thickness (narrow places)
+  std::size_t fanned_points = 0;      ///< points of planar walls whose move fans out round a sharp edge or corner (layers thicker than the walls' triangles near it)
   std::size_t shrunk_faces = 0;       ///< wall faces whose first layer is thinner than 95% of `first_thickness`
   double smallest_shrink = 1;         ///< the smallest first-layer thickness over `first_thickness`
   double min_first_thickness = 0, max_first_thickness = 0, mean_first_thickness = 0;  ///< from a wall face's plane to the centre of the face over it
@@ -115,8 +117,6 @@ inline std::vector<char> layered_patches(const Triangle_surface_3& s, const Pris
 }
 
 namespace internal {
-
-typedef std::vector<std::vector<std::pair<std::size_t, double> > > Vertex_triangle_angles;
 
 /// The triangles around each vertex of `s`, with the triangle's angle there.
 inline Vertex_triangle_angles triangles_around_vertices(const Triangle_surface_3& s)
@@ -225,6 +225,29 @@ inline void smooth_displacements(const Triangle_surface_3& s, const std::vector<
   }
 }
 
+/// Per point of `s`: its triangles grouped where they bend less than the feature angle
+/// (`groups`), and the move to where the groups' planes, moved by their targets, meet.
+inline std::vector<Vec3> mitred_displacements(const Triangle_surface_3& s, const Vertex_triangle_angles& around,
+                                              const std::vector<char>& layered, double cos_feature, double thickness,
+                                              std::vector<std::vector<Layer_normal_cluster> >& groups)
+{
+  std::vector<Vec3> displacement(s.points.size(), Vec3{{0, 0, 0}});
+  groups.assign(s.points.size(), {});
+  for(std::size_t v = 0; v < s.points.size(); ++v) {
+    std::vector<Vec3> normals;
+    std::vector<double> weights;
+    std::vector<char> flags;
+    for(const auto& ta : around[v]) {
+      normals.push_back(triangle_unit_normal(s, ta.first));
+      weights.push_back(ta.second);
+      flags.push_back(layered[s.triangle_patch[ta.first]]);
+    }
+    groups[v] = cluster_normals(normals, weights, flags, cos_feature, thickness);
+    displacement[v] = plane_offset(groups[v], 3 * thickness);
+  }
+  return displacement;
+}
+
 } // namespace internal
 
 /*!
@@ -235,9 +258,13 @@ the layers' thickness and those of the other patches stay (the layers end agains
 
 Around each point the triangles are grouped where they bend less than `p.feature_angle`;
 the point moves to where the groups' moved planes meet (at a sharp edge or corner the
-layers keep their thickness on both sides). Where the solid is narrower than about twice
-the layers (a gap, an opposite wall), the move shrinks to 45% of the gap, and smoothly
-around it. The core is meshed on the result; `add_prism_layers()` then fills the space
+layers keep their thickness on both sides). Where that would turn triangles over (layers
+thicker than the triangles next to an edge or corner), the points of planar walls near a
+convex sharp edge or corner also move part of the way to the moved plane of the face
+across it, fully at the edge and not at all three extra moves away: the move fans out
+from the edge (without `smooth_directions`; `stats->fanned_points` counts them). Where the
+solid is narrower than about twice the layers (a gap, an opposite wall), the move shrinks
+to 45% of the gap, and smoothly around it. The core is meshed on the result; `add_prism_layers()` then fills the space
 between it and `walls`.
 
 With `smooth_directions`, where the walls are smooth the directions of the moves are
@@ -256,32 +283,33 @@ inline Triangle_surface_3 prism_layer_core_surface(const Triangle_surface_3& wal
   const double cos_feature = std::cos(p.feature_angle * 3.14159265358979323846 / 180.0);
   const std::vector<char> layered = layered_patches(walls, p);
   const Vertex_triangle_angles around = triangles_around_vertices(walls);
-  std::vector<Vec3> displacement(walls.points.size(), Vec3{{0, 0, 0}});
-  std::vector<char> smooth(walls.points.size(), 0);
-  for(std::size_t v = 0; v < walls.points.size(); ++v) {
-    std::vector<Vec3> normals;
-    std::vector<double> weights;
-    std::vector<char> flags;
-    for(const auto& ta : around[v]) {
-      normals.push_back(triangle_unit_normal(walls, ta.first));
-      weights.push_back(ta.second);
-      flags.push_back(layered[walls.triangle_patch[ta.first]]);
-    }
-    const std::vector<Layer_normal_cluster> groups = cluster_normals(normals, weights, flags, cos_feature, thickness);
-    displacement[v] = plane_offset(groups, 3 * thickness);
-    smooth[v] = groups.size() == 1 && groups[0].layered;
+  std::vector<std::vector<Layer_normal_cluster> > groups_at;
+  std::vector<Vec3> displacement = mitred_displacements(walls, around, layered, cos_feature, thickness, groups_at);
+  if(smooth_directions) {
+    std::vector<char> smooth(walls.points.size(), 0);
+    for(std::size_t v = 0; v < walls.points.size(); ++v) smooth[v] = groups_at[v].size() == 1 && groups_at[v][0].layered;
+    smooth_displacements(walls, smooth, displacement, thickness);
   }
-  if(smooth_directions) smooth_displacements(walls, smooth, displacement, thickness);
-  const std::vector<double> factor = layer_shrink_factors(walls, around, displacement, thickness);
   Triangle_surface_3 inner = walls;
-  std::size_t shrunk = 0;
-  for(std::size_t v = 0; v < walls.points.size(); ++v) {
-    shrunk += factor[v] < 1;
-    inner.points[v] = walls.points[v] - factor[v] * displacement[v];
+  std::size_t shrunk = 0, folded = 0, fanned = 0;
+  auto move = [&]() {
+    const std::vector<double> factor = layer_shrink_factors(walls, around, displacement, thickness);
+    shrunk = folded = 0;
+    for(std::size_t v = 0; v < walls.points.size(); ++v) {
+      shrunk += factor[v] < 1;
+      inner.points[v] = walls.points[v] - factor[v] * displacement[v];
+    }
+    for(std::size_t t = 0; t < walls.triangles.size(); ++t)
+      folded += dot(triangle_unit_normal(walls, t), triangle_unit_normal(inner, t)) <= 0;
+  };
+  move();
+  const Wall_faces faces = folded > 0 && !smooth_directions ? wall_faces(walls, layered, cos_feature) : Wall_faces();
+  if(folded > 0 && !smooth_directions && std::find(faces.planar.begin(), faces.planar.end(), 0) == faces.planar.end()) {
+    const std::vector<Vec3> mitred = displacement;     // the mitres turn triangles of planar walls over: fan them out
+    fan_out_mitres(walls, around, faces, groups_at, thickness, displacement);
+    for(std::size_t v = 0; v < walls.points.size(); ++v) fanned += displacement[v] != mitred[v];
+    move();
   }
-  std::size_t folded = 0;
-  for(std::size_t t = 0; t < walls.triangles.size(); ++t)
-    folded += dot(triangle_unit_normal(walls, t), triangle_unit_normal(inner, t)) <= 0;
   if(folded > 0)
     throw std::invalid_argument("prism layers: " + std::to_string(folded) + " triangles of the walls turn over when "
                                 "moved by the layers' thickness " + std::to_string(thickness)
@@ -289,7 +317,7 @@ inline Triangle_surface_3 prism_layer_core_surface(const Triangle_surface_3& wal
   if(const std::size_t pairs = IO::internal::count_self_intersections(inner))
     throw std::invalid_argument("prism layers: the layers' inner surface intersects itself (" + std::to_string(pairs)
                                 + " pairs of triangles): the layers are too thick for this model");
-  if(stats) stats->shrunk_points = shrunk;
+  if(stats) { stats->shrunk_points = shrunk; stats->fanned_points = fanned; }
   return inner;
 }
 
