@@ -13,6 +13,7 @@
 #include <CGAL/Polyhedral_dual_mesh_3/Polyhedral_mesh_3.h>
 #include <CGAL/Polyhedral_dual_mesh_3/internal/assemble_mesh.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/assertions.h>
 
 #include <algorithm>
 #include <array>
@@ -155,7 +156,7 @@ private:
   {
     for(std::size_t k = cell_face_begin_[c]; k < cell_face_begin_[c + 1]; ++k)
       if(cell_faces_[k] == f) return cone_of_face_[k];
-    throw std::logic_error("cone decomposition: a face is not one of its cell's");
+    CGAL_error_msg("cone decomposition: a face is not one of its cell's");
   }
 
   // The cell that takes face f on the side of cell c (c itself if it is not decomposed).
@@ -179,7 +180,7 @@ private:
         cone_of_face_[k] = next_id_++;
         ++bases;
       }
-      if(bases == 0) throw std::logic_error("cone decomposition: every face of a cell holds its apex");
+      if(bases == 0) CGAL_error_msg("cone decomposition: every face of a cell holds its apex");
       ++decomposed_;
       cones_ += bases;
     }
@@ -243,11 +244,11 @@ private:
     if(!fan_o && !fan_n) { out.push_back(record(l, cell_on(o, f), cell_on(n, f), f)); return; }
     const std::size_t v = fan_o ? apex_[o] : apex_[n];
     if(fan_o && fan_n && apex_[n] != v)
-      throw std::logic_error("cone decomposition: a face holds the apexes of both its cells");
+      CGAL_error_msg("cone decomposition: a face holds the apexes of both its cells");
     auto side = [&](std::size_t c, bool fan, std::size_t a, std::size_t b) {
       if(!fan) return cell_on(c, f);
       const std::size_t g = across(c, f, a, b);
-      if(g == no_index) throw std::logic_error("cone decomposition: a cell is not closed");
+      if(g == no_index) CGAL_error_msg("cone decomposition: a cell is not closed");
       return contains(m_.faces[g], v) ? no_index : cone(c, g);   // no_index: (v, a, b) is flat
     };
     for(std::size_t i = 0; i < l.size(); ++i) {
@@ -273,7 +274,7 @@ private:
       for(std::size_t i = 0; i < l.size(); ++i) {
         const std::size_t a = l[i], b = l[(i + 1) % l.size()];
         const std::size_t g = across(c, f, a, b);
-        if(g == no_index) throw std::logic_error("cone decomposition: a cell is not closed");
+        if(g == no_index) CGAL_error_msg("cone decomposition: a cell is not closed");
         if(contains(m_.faces[g], v)) continue;     // a fan triangle of g
         const std::size_t other = cone(c, g);
         if(me < other) out.push_back(record({b, a, v}, me, other, no_index));
