@@ -46,22 +46,35 @@ struct Wall_faces
   std::vector<char> layered, planar;
 };
 
+/// Per edge of `s` met twice: its points, its first triangle and its second.
+struct Shared_edge
+{
+  std::size_t a, b, first, second;
+};
+
+inline std::vector<Shared_edge> shared_edges(const Triangle_surface_3& s)
+{
+  std::vector<Shared_edge> edges;
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> first;    // an edge's first triangle
+  for(std::size_t t = 0; t < s.triangles.size(); ++t)
+    for(std::size_t k = 0; k < 3; ++k) {
+      const std::size_t a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
+      const auto it = first.emplace(std::make_pair(std::min(a, b), std::max(a, b)), t);
+      if(!it.second) edges.push_back({a, b, it.first->second, t});
+    }
+  return edges;
+}
+
 inline Wall_faces wall_faces(const Triangle_surface_3& s, const std::vector<char>& layered, double cos_feature)
 {
   const std::size_t nt = s.triangles.size();
   std::vector<std::size_t> parent(nt);
   for(std::size_t t = 0; t < nt; ++t) parent[t] = t;
   auto root = [&](std::size_t t) { while(parent[t] != t) t = parent[t] = parent[parent[t]]; return t; };
-  std::map<std::pair<std::size_t, std::size_t>, std::size_t> first;    // an edge's first triangle
-  for(std::size_t t = 0; t < nt; ++t)
-    for(std::size_t k = 0; k < 3; ++k) {
-      const std::size_t a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
-      const auto it = first.emplace(std::make_pair(std::min(a, b), std::max(a, b)), t);
-      const std::size_t u = it.first->second;
-      if(!it.second && s.triangle_patch[t] == s.triangle_patch[u]
-         && dot(triangle_unit_normal(s, t), triangle_unit_normal(s, u)) >= cos_feature)
-        parent[root(t)] = root(u);
-    }
+  for(const Shared_edge& e : shared_edges(s))
+    if(s.triangle_patch[e.first] == s.triangle_patch[e.second]
+       && dot(triangle_unit_normal(s, e.first), triangle_unit_normal(s, e.second)) >= cos_feature)
+      parent[root(e.second)] = root(e.first);
   Wall_faces w;
   w.of_triangle.assign(nt, 0);
   std::vector<std::size_t> index(nt, std::size_t(-1));
@@ -105,17 +118,13 @@ public:
   Wall_face_contacts(const Triangle_surface_3& s, const Vertex_triangle_angles& around, const Wall_faces& w)
     : s_(s), around_(around), w_(w), of_face_(w.normal.size())
   {
-    std::map<std::pair<std::size_t, std::size_t>, std::size_t> first;
-    for(std::size_t t = 0; t < s.triangles.size(); ++t)
-      for(std::size_t k = 0; k < 3; ++k) {
-        const std::size_t a = s.triangles[t][k], b = s.triangles[t][(k + 1) % 3];
-        const auto it = first.emplace(std::make_pair(std::min(a, b), std::max(a, b)), t);
-        const std::size_t f = w.of_triangle[t], g = w.of_triangle[it.first->second];
-        if(it.second || f == g) continue;
-        const Epick::Segment_3 e(point(a), point(b));
-        contact(f, g).segments.push_back(e);
-        contact(g, f).segments.push_back(e);
-      }
+    for(const Shared_edge& e : shared_edges(s)) {
+      const std::size_t f = w.of_triangle[e.second], g = w.of_triangle[e.first];
+      if(f == g) continue;
+      const Epick::Segment_3 segment(point(e.a), point(e.b));
+      contact(f, g).segments.push_back(segment);
+      contact(g, f).segments.push_back(segment);
+    }
     for(std::size_t v = 0; v < s.points.size(); ++v) {      // faces touching at a point only
       const std::vector<std::size_t> faces = faces_at(v);
       for(std::size_t f : faces)
